@@ -1,0 +1,243 @@
+"""The chain solver: every handle on the path, one bench's handle distance
+behind the handle ahead of it, at many times at once.
+
+Handle 0 is the head's front handle; handle i+1 is the first point behind
+handle i along the path whose straight-line (chord) distance from it equals
+bench i's handle distance. Work is vectorized over time: the loop runs over
+handles, each step solving all times together by a safeguarded Newton
+iteration in the path parameter ``u``.
+
+Speeds follow from the rigid-bench condition: both handles of a bench have the
+same velocity component along the bench, v_i (t_i . e) = v_{i+1} (t_{i+1} . e),
+with t the unit tangents and e the bench direction.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .paths import Path
+
+_MAX_ITER = 40
+_MAX_EXPAND = 60
+# Convergence: a Newton step below this many parameter units (radians on a
+# spiral, metres on an arc) moves a handle by far less than 1e-9 m.
+_U_TOL = 1e-13
+# The fast path stops after a Newton step this small (parameter units): the
+# error left is of order its square.
+_POLISH_TOL = 1e-7
+# Polynomial extrapolation of the next handle's parameter from the k+1 before
+# it (newest first), k gaps of equal benches: the k-th finite difference of
+# the gaps taken as zero.
+_EXTRAPOLATE = {2: (3.0, -3.0, 1.0), 3: (4.0, -6.0, 4.0, -1.0), 4: (5.0, -10.0, 10.0, -5.0, 1.0)}
+# Largest accepted error of a chord (m) before falling back to the safe solver.
+_CHORD_TOL = 1e-10
+
+
+class ChainError(RuntimeError):
+    """The dragon cannot be placed on the path (no handle position behind one ahead)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class ChainState:
+    """Every handle at every requested time.
+
+    Attributes:
+      times_s: the times (s), shape (T,).
+      u: path parameter of each handle, shape (H, T); row 0 is the head's front handle.
+      xy_m: handle centres (m), shape (H, T, 2).
+      speed_mps: handle speeds (m/s), shape (H, T).
+    """
+
+    times_s: np.ndarray
+    u: np.ndarray
+    xy_m: np.ndarray
+    speed_mps: np.ndarray
+
+
+def _residual(path: Path, u: np.ndarray, ax: np.ndarray, ay: np.ndarray, d2: float):
+    """g = |P(u) - ahead|^2 - d^2 and dg/du."""
+    x, y, dx, dy = path.frame_at(u)
+    cx, cy = x - ax, y - ay
+    return cx * cx + cy * cy - d2, 2.0 * (cx * dx + cy * dy)
+
+
+def _converged(step: np.ndarray, scale: float) -> bool:
+    """Whether every Newton step is below the tolerance, relative to the parameter scale."""
+    return bool(np.max(np.abs(step)) <= _U_TOL * scale)
+
+
+def _scale(u: np.ndarray) -> float:
+    return max(1.0, float(np.max(np.abs(u))))
+
+
+def next_handle(path: Path, ahead_u: np.ndarray, distance_m: float) -> np.ndarray:
+    """Parameter of the handle one chord ``distance_m`` behind each ``ahead_u``.
+
+    The plain, safe solver: a bracket [lo, hi] is grown backward from the
+    handle ahead (where the chord is 0), a quarter bench at a time, until the
+    chord exceeds the distance, so the root found is the nearest one behind;
+    Newton steps that leave the bracket are replaced by bisection.
+
+    Args:
+      path: the path.
+      ahead_u: parameter of the handle ahead, shape (T,).
+      distance_m: the bench's handle distance (m).
+
+    Raises:
+      ChainError: when no point behind is that far away, or Newton fails.
+    """
+    d2 = distance_m * distance_m
+    ax, ay, vx, vy = path.frame_at(ahead_u)
+    step = 0.25 * distance_m / np.hypot(vx, vy)
+    hi = ahead_u.copy()
+    lo = np.full_like(ahead_u, -np.inf)
+    probe = ahead_u.copy()
+    for _ in range(_MAX_EXPAND):
+        open_ = ~np.isfinite(lo)
+        if not np.any(open_):
+            break
+        probe = np.where(open_, probe - step, probe)
+        g, _ = _residual(path, probe, ax, ay, d2)
+        lo = np.where(open_ & (g > 0), probe, lo)
+        hi = np.where(open_ & (g <= 0), probe, hi)
+        step = step * 1.5
+    else:
+        raise ChainError(f"no handle position {distance_m:.6g} m behind the one ahead on this path")
+    x = 0.5 * (lo + hi)
+    for _ in range(_MAX_ITER):
+        g, dg = _residual(path, x, ax, ay, d2)
+        lo = np.where(g > 0, x, lo)
+        hi = np.where(g <= 0, x, hi)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = x - g / dg
+        inside = (newton >= lo) & (newton <= hi)
+        new = np.where(inside, newton, 0.5 * (lo + hi))
+        if _converged(new - x, _scale(x)):
+            return new
+        x = new
+    raise ChainError(f"the handle {distance_m:.6g} m behind did not converge on this path")
+
+
+def _next_handle_fast(path: Path, ahead_u: np.ndarray, ax: np.ndarray, ay: np.ndarray, d2: float,
+                      guess_u: np.ndarray, iterations: int = 6):
+    """Plain Newton from a close guess.
+
+    Stops once every step is below ``_POLISH_TOL`` (quadratic convergence: the
+    step applied then leaves an error of order its square) and moves the point
+    by the same step to first order. Returns (u, x, y), or None when it has
+    not converged.
+    """
+    x = guess_u
+    for _ in range(iterations):
+        px, py, dx, dy = path.frame_at(x)
+        cx, cy = px - ax, py - ay
+        step = (cx * cx + cy * cy - d2) / (2.0 * (cx * dx + cy * dy))
+        x = x - step
+        if np.max(np.abs(step)) <= _POLISH_TOL:
+            if not np.all(x < ahead_u):
+                return None
+            return x, px - step * dx, py - step * dy
+    return None
+
+
+def place_handles_reference(path: Path, head_u: np.ndarray, distances_m: np.ndarray) -> np.ndarray:
+    """Handle parameters by the safe solver alone, shape (len(distances_m) + 1, T)."""
+    head_u = np.atleast_1d(np.asarray(head_u, dtype=float))
+    u = np.empty((len(distances_m) + 1, head_u.size))
+    u[0] = head_u
+    for i, d in enumerate(distances_m):
+        u[i + 1] = next_handle(path, u[i], float(d))
+    return u
+
+
+def place_handles(path: Path, head_u: np.ndarray, distances_m: np.ndarray) -> np.ndarray:
+    """Parameters of all handles, shape (len(distances_m) + 1, T), row 0 = ``head_u``.
+
+    Fast path: inside a run of benches of one handle distance, the next
+    bench's parameter gap is extrapolated from the gaps before it (they vary
+    smoothly along the chain) and polished by Newton steps. A handle where
+    that does not converge is solved by the safe :func:`next_handle`. The
+    result is verified as a whole (:func:`chord_errors`, :func:`nearest_behind`);
+    if it fails, the chain is solved again by :func:`place_handles_reference`.
+    """
+    head_u = np.atleast_1d(np.asarray(head_u, dtype=float))
+    distances_m = np.asarray(distances_m, dtype=float)
+    u = np.empty((len(distances_m) + 1, head_u.size))
+    u[0] = head_u
+    ax, ay, _, _ = path.frame_at(head_u)
+    run = 0  # benches before this one, in the current run of equal distances
+    for i, d in enumerate(distances_m):
+        run = run + 1 if i > 0 and distances_m[i - 1] == d else 0
+        found = None
+        if run >= 2:
+            coeffs = _EXTRAPOLATE[min(run, max(_EXTRAPOLATE))]
+            guess = coeffs[0] * u[i]
+            for j in range(1, len(coeffs)):
+                guess += coeffs[j] * u[i - j]
+            found = _next_handle_fast(path, u[i], ax, ay, d * d, guess)
+        if found is None:
+            u[i + 1] = next_handle(path, u[i], float(d))
+            ax, ay, _, _ = path.frame_at(u[i + 1])
+        else:
+            u[i + 1], ax, ay = found
+    x, y, _, _ = path.frame_at(u)
+    if np.max(chord_errors(x, y, distances_m)) > _CHORD_TOL or not np.all(nearest_behind(path, u, distances_m)):
+        return place_handles_reference(path, head_u, distances_m)
+    return u
+
+
+def chord_errors(x: np.ndarray, y: np.ndarray, distances_m: np.ndarray) -> np.ndarray:
+    """|distance between neighbouring handles - the bench's handle distance| (m), shape (benches, T)."""
+    return np.abs(np.hypot(x[:-1] - x[1:], y[:-1] - y[1:]) - np.asarray(distances_m, dtype=float)[:, None])
+
+
+def nearest_behind(path: Path, u: np.ndarray, distances_m: np.ndarray, samples: int = 1) -> np.ndarray:
+    """For each bench and time, whether the path between its handles stays within a chord of the front one.
+
+    Samples ``samples`` evenly spaced parameters strictly between the two
+    handles: each must be closer than the handle distance to the front handle,
+    so the rear handle is the nearest point behind at that distance (up to the
+    sampling). Shape (benches, T).
+    """
+    fx, fy, _, _ = path.frame_at(u[:-1])
+    ok = np.ones(u[:-1].shape, dtype=bool)
+    d2 = (np.asarray(distances_m, dtype=float) ** 2)[:, None]
+    for k in range(1, samples + 1):
+        w = k / (samples + 1)
+        x, y, _, _ = path.frame_at((1 - w) * u[:-1] + w * u[1:])
+        ok &= (x - fx) ** 2 + (y - fy) ** 2 < d2
+    return ok
+
+
+def speed_ratios(x: np.ndarray, y: np.ndarray, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
+    """Each handle's speed over the head's, from positions and dP/du of all handles (rows).
+
+    Rigid bench i: v_i (t_i . e_i) = v_{i+1} (t_{i+1} . e_i), e_i the bench
+    direction, t the unit tangents.
+    """
+    norm = np.hypot(dx, dy)
+    tx, ty = dx / norm, dy / norm
+    ex, ey = x[:-1] - x[1:], y[:-1] - y[1:]
+    ratio = (tx[:-1] * ex + ty[:-1] * ey) / (tx[1:] * ex + ty[1:] * ey)
+    out = np.ones(x.shape)
+    np.cumprod(ratio, axis=0, out=out[1:])
+    return np.abs(out)
+
+
+def handle_speeds(path: Path, u: np.ndarray, head_speed_mps: float) -> np.ndarray:
+    """Speeds (m/s) of all handles from the rigid-bench condition, shape of ``u``."""
+    return head_speed_mps * speed_ratios(*path.frame_at(u))
+
+
+def solve(path: Path, head_s_m: np.ndarray, distances_m: np.ndarray, head_speed_mps: float,
+          times_s: np.ndarray | None = None) -> ChainState:
+    """Place every handle and its speed at each head arc length ``head_s_m`` (m)."""
+    head_s_m = np.atleast_1d(np.asarray(head_s_m, dtype=float))
+    u = place_handles(path, path.param(head_s_m), np.asarray(distances_m, dtype=float))
+    x, y, dx, dy = path.frame_at(u)
+    speeds = head_speed_mps * speed_ratios(x, y, dx, dy)
+    times = head_s_m / head_speed_mps if times_s is None else np.asarray(times_s, dtype=float)
+    return ChainState(times, u, np.stack((x, y), axis=-1), speeds)

@@ -1,0 +1,59 @@
+"""Coiling in: the head walks the Archimedean spiral inward at constant speed.
+
+Question 1's kinematics: where every handle is, and how fast it moves, at
+any set of times.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import chain
+from .geometry import DragonGeometry
+from .paths import ArchimedeanSpiral
+from .scenario import Scenario
+
+
+class CoilIn:
+    """The coil-in motion of one dragon on one spiral.
+
+    Time 0 is the start, with the head's front handle at polar angle
+    ``scenario.start_theta_rad`` on the positive x axis; it then walks the
+    spiral inward at ``head_speed_mps``.
+
+    Args:
+      geometry: the dragon, read from its model.
+      scenario: the parameters (pitch, head speed, start turn).
+      pitch_m: override of ``scenario.pitch_m`` (question 3 varies it).
+    """
+
+    def __init__(self, geometry: DragonGeometry, scenario: Scenario, pitch_m: float | None = None):
+        self.geometry = geometry
+        self.scenario = scenario
+        self.path = ArchimedeanSpiral(scenario.pitch_m if pitch_m is None else pitch_m)
+        self.start_s_m = float(self.path.arclength(self.path.u_at_theta(scenario.start_theta_rad)))
+        self.head_speed_mps = scenario.head_speed_mps
+
+    def head_s(self, times_s: np.ndarray) -> np.ndarray:
+        """Arc length (m) of the head's front handle at ``times_s`` (s)."""
+        return self.start_s_m + self.head_speed_mps * np.asarray(times_s, dtype=float)
+
+    def time_at_head_radius(self, radius_m: float) -> float:
+        """Time (s) at which the head's front handle is ``radius_m`` from the centre."""
+        s = float(self.path.arclength(self.path.u_at_radius(radius_m)))
+        return (s - self.start_s_m) / self.head_speed_mps
+
+    @property
+    def centre_time_s(self) -> float:
+        """Time (s) at which the head would reach the spiral centre."""
+        return -self.start_s_m / self.head_speed_mps
+
+    def states(self, times_s: np.ndarray) -> chain.ChainState:
+        """Every handle's position (m) and speed (m/s) at ``times_s`` (s)."""
+        times_s = np.atleast_1d(np.asarray(times_s, dtype=float))
+        if np.any(times_s >= self.centre_time_s):
+            raise chain.ChainError(
+                f"the head reaches the spiral centre at {self.centre_time_s:.6f} s; "
+                "ask for earlier times")
+        return chain.solve(self.path, self.head_s(times_s), self.geometry.handle_distance_m,
+                           self.head_speed_mps, times_s)

@@ -1,0 +1,137 @@
+"""The dragon's geometry, read back from a compiled MuJoCo model.
+
+Nothing downstream types in a bench size: handle distances, board reaches and
+widths all come from the model's sites and board geoms through
+:func:`read_geometry`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+
+import mujoco
+import numpy as np
+
+BODY_NAME = re.compile(r"^body_(\d+)$")
+
+
+class ModelError(ValueError):
+    """The model is not a valid bench dragon; the message names the bench and the fix."""
+
+
+@dataclasses.dataclass(frozen=True)
+class DragonGeometry:
+    """Planar geometry of every bench, front (head) to back (tail).
+
+    Attributes:
+      names: body names, ``head``, ``body_001``, ..., ``tail``.
+      body_ids: MuJoCo body id of each bench.
+      handle_distance_m: distance between a bench's front and rear handle centres.
+      front_reach_m: how far the board reaches beyond the front handle, along the bench.
+      rear_reach_m: how far the board reaches beyond the rear handle, along the bench.
+      half_width_m: half the board width, each side of the bench axis.
+    """
+
+    names: tuple[str, ...]
+    body_ids: np.ndarray
+    handle_distance_m: np.ndarray
+    front_reach_m: np.ndarray
+    rear_reach_m: np.ndarray
+    half_width_m: np.ndarray
+
+    @property
+    def benches(self) -> int:
+        """Number of benches, head and tail included."""
+        return len(self.names)
+
+    @property
+    def handles(self) -> int:
+        """Number of handles: one more than the benches."""
+        return len(self.names) + 1
+
+
+def bench_order(model: mujoco.MjModel) -> list[str]:
+    """Bench body names front to back, checked to be ``head``, ``body_001..``, ``tail``."""
+    names = [model.body(i).name for i in range(model.nbody)]
+    if "head" not in names:
+        raise ModelError("the model has no body named 'head': is this a bench dragon model?")
+    if "tail" not in names:
+        raise ModelError("the model has no body named 'tail': is this a bench dragon model?")
+    numbers = sorted(int(m.group(1)) for n in names if (m := BODY_NAME.match(n)))
+    if numbers != list(range(1, len(numbers) + 1)):
+        raise ModelError(f"body benches must be numbered body_001 .. body_{len(numbers):03d} without gaps")
+    return ["head"] + [f"body_{k:03d}" for k in numbers] + ["tail"]
+
+
+def _named_id(model: mujoco.MjModel, obj: mujoco.mjtObj, name: str, bench: str, what: str) -> int:
+    ident = mujoco.mj_name2id(model, obj, name)
+    if ident < 0:
+        raise ModelError(f"bench {bench}: missing {what} '{name}'")
+    return ident
+
+
+def read_geometry(model: mujoco.MjModel) -> DragonGeometry:
+    """Read and validate every bench's handle distance, board reach and width.
+
+    Raises:
+      ModelError: naming the bench, when a site or board is missing, a board
+        has a non-positive size, is not a box, or does not contain its handles.
+    """
+    names = bench_order(model)
+    ids, dist, front_reach, rear_reach, half_width = [], [], [], [], []
+    for name in names:
+        body_id = model.body(name).id
+        front = _named_id(model, mujoco.mjtObj.mjOBJ_SITE, f"{name}_front", name, "handle site")
+        rear = _named_id(model, mujoco.mjtObj.mjOBJ_SITE, f"{name}_rear", name, "handle site")
+        board = _named_id(model, mujoco.mjtObj.mjOBJ_GEOM, f"{name}_board", name, "board geom")
+        for site, what in ((front, "front"), (rear, "rear")):
+            if model.site_bodyid[site] != body_id:
+                raise ModelError(f"bench {name}: site {name}_{what} is not in body {name}")
+        if model.geom_bodyid[board] != body_id:
+            raise ModelError(f"bench {name}: geom {name}_board is not in body {name}")
+        if model.geom_type[board] != mujoco.mjtGeom.mjGEOM_BOX:
+            raise ModelError(f"bench {name}: {name}_board must be a box")
+        size = model.geom_size[board]
+        if not np.all(size > 0):
+            raise ModelError(f"bench {name}: {name}_board has a non-positive size {size.tolist()}")
+
+        # Handle centres and the board in the board's own frame (x along the board).
+        rot = model.geom_quat[board]
+        f_local = _to_frame(model.site_pos[front] - model.geom_pos[board], rot)
+        r_local = _to_frame(model.site_pos[rear] - model.geom_pos[board], rot)
+        axis = f_local[:2] - r_local[:2]
+        d = float(np.hypot(*axis))
+        if not d > 0:
+            raise ModelError(f"bench {name}: its front and rear handle sites coincide")
+        u = axis / d
+        n = np.array([-u[1], u[0]])
+        corners = np.array([[sx, sy] for sx in (-size[0], size[0]) for sy in (-size[1], size[1])])
+        along = corners @ u
+        across = corners @ n
+        fr = float(along.max() - f_local[:2] @ u)
+        rr = float(r_local[:2] @ u - along.min())
+        # The planar rectangle must be aligned with the handle axis and centred on it.
+        aligned = abs(abs(u[0]) - 1) < 1e-9 or abs(u[0]) < 1e-9
+        centred = abs(across.max() + across.min()) < 1e-9 and abs(f_local[:2] @ n) < 1e-9
+        if not (aligned and centred):
+            raise ModelError(f"bench {name}: {name}_board must be aligned with and centred on the line "
+                             "through its two handle sites")
+        if not (fr > 0 and rr > 0):
+            raise ModelError(f"bench {name}: {name}_board does not contain its handles "
+                             f"(reach beyond front {fr:.6g} m, beyond rear {rr:.6g} m); lengthen the board "
+                             "or move the sites inward")
+        ids.append(body_id)
+        dist.append(d)
+        front_reach.append(fr)
+        rear_reach.append(rr)
+        half_width.append(float(across.max()))
+    return DragonGeometry(tuple(names), np.array(ids), np.array(dist), np.array(front_reach),
+                          np.array(rear_reach), np.array(half_width))
+
+
+def _to_frame(vec: np.ndarray, quat: np.ndarray) -> np.ndarray:
+    """Express ``vec`` (body frame) in the frame rotated by ``quat`` from the body frame."""
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, quat)
+    return mat.reshape(3, 3).T @ vec

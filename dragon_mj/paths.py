@@ -1,0 +1,260 @@
+"""Exact planar paths the dragon walks: the Archimedean spiral, circular arcs
+and the composite turn-around path.
+
+Every path is walked towards increasing arc length ``s`` (metres). Each path
+also has a parameter ``u`` that increases with ``s`` and in which its points
+are closed-form (radians for a spiral, metres for an arc); the chain solver
+works in ``u`` so that it never inverts an arc length per handle.
+
+All functions take numpy arrays of any shape; points have a trailing axis 2.
+"""
+
+from __future__ import annotations
+
+import abc
+
+import numpy as np
+
+_NEWTON_MAX_ITER = 60
+
+
+class Path(abc.ABC):
+    """A planar curve walked towards increasing arc length ``s`` (m)."""
+
+    @abc.abstractmethod
+    def point_at(self, u: np.ndarray) -> np.ndarray:
+        """Point (m) at parameter ``u``; shape ``u.shape + (2,)``."""
+
+    @abc.abstractmethod
+    def velocity_at(self, u: np.ndarray) -> np.ndarray:
+        """Derivative dP/du at parameter ``u``; shape ``u.shape + (2,)``."""
+
+    @abc.abstractmethod
+    def arclength(self, u: np.ndarray) -> np.ndarray:
+        """Arc length ``s`` (m) at parameter ``u``."""
+
+    @abc.abstractmethod
+    def param(self, s: np.ndarray) -> np.ndarray:
+        """Parameter ``u`` at arc length ``s`` (m); the inverse of :meth:`arclength`."""
+
+    def frame_at(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Point and dP/du at ``u`` as four arrays (x, y, dx/du, dy/du): the chain solver's hot path."""
+        p, v = self.point_at(u), self.velocity_at(u)
+        return p[..., 0], p[..., 1], v[..., 0], v[..., 1]
+
+    def point(self, s: np.ndarray) -> np.ndarray:
+        """Point (m) at arc length ``s`` (m)."""
+        return self.point_at(self.param(np.asarray(s, dtype=float)))
+
+    def tangent(self, s: np.ndarray) -> np.ndarray:
+        """Unit tangent, in the walking direction, at arc length ``s`` (m)."""
+        return unit(self.velocity_at(self.param(np.asarray(s, dtype=float))))
+
+
+def unit(v: np.ndarray) -> np.ndarray:
+    """``v`` divided by its length along the last axis."""
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def spiral_arclength(b: float, theta: np.ndarray) -> np.ndarray:
+    """Arc length (m) of r = b*theta from theta = 0 to ``theta`` >= 0 (radians).
+
+    S(theta) = b/2 * (theta*sqrt(1 + theta^2) + asinh(theta)).
+    """
+    return 0.5 * b * (theta * np.sqrt(1.0 + theta * theta) + np.arcsinh(theta))
+
+
+def spiral_theta(b: float, s: np.ndarray) -> np.ndarray:
+    """Inverse of :func:`spiral_arclength`: theta (radians) at arc length ``s`` >= 0 (m).
+
+    Newton's method from theta0 = sqrt(2 s / b), an upper bound (S(theta) >= b
+    theta^2 / 2); S is convex, so the iterates decrease monotonically to the root.
+    """
+    s = np.asarray(s, dtype=float)
+    if np.any(s < 0):
+        raise ValueError("spiral arc length must be >= 0 (the centre is at s = 0)")
+    theta = np.sqrt(2.0 * s / b)
+    for _ in range(_NEWTON_MAX_ITER):
+        step = (spiral_arclength(b, theta) - s) / (b * np.sqrt(1.0 + theta * theta))
+        theta = theta - step
+        if np.all(np.abs(step) <= 1e-15 * np.maximum(theta, 1.0)):
+            break
+    return theta
+
+
+class ArchimedeanSpiral(Path):
+    """The spiral r = p*theta/(2 pi), turned by ``rotation`` about the centre.
+
+    Points: (r cos(theta + rotation), r sin(theta + rotation)), r = b*theta,
+    b = pitch/(2 pi). Walked inward (clockwise, theta decreasing) by default:
+    then u = -theta and s = -S(theta) <= 0, s = 0 at the centre. Walked
+    outward: u = theta, s = S(theta).
+
+    Args:
+      pitch_m: distance between successive turns (m), > 0.
+      outward: walk it from the centre outward.
+      rotation_rad: rotation of the whole spiral about the centre (radians).
+    """
+
+    def __init__(self, pitch_m: float, outward: bool = False, rotation_rad: float = 0.0):
+        if not pitch_m > 0:
+            raise ValueError(f"pitch must be positive, got {pitch_m}")
+        self.pitch_m = float(pitch_m)
+        self.b = self.pitch_m / (2.0 * np.pi)
+        self.sign = 1.0 if outward else -1.0
+        self.rotation_rad = float(rotation_rad)
+
+    def theta(self, u: np.ndarray) -> np.ndarray:
+        """Polar angle of the spiral (radians, before rotation) at parameter ``u``."""
+        return self.sign * np.asarray(u, dtype=float)
+
+    def u_at_theta(self, theta: np.ndarray) -> np.ndarray:
+        """Parameter at polar angle ``theta`` (radians)."""
+        return self.sign * np.asarray(theta, dtype=float)
+
+    def u_at_radius(self, radius_m: np.ndarray) -> np.ndarray:
+        """Parameter where the spiral is ``radius_m`` from the centre."""
+        return self.u_at_theta(np.asarray(radius_m, dtype=float) / self.b)
+
+    def point_at(self, u):
+        theta = self.theta(u)
+        phi = theta + self.rotation_rad
+        r = self.b * theta
+        return np.stack((r * np.cos(phi), r * np.sin(phi)), axis=-1)
+
+    def velocity_at(self, u):
+        theta = self.theta(u)
+        phi = theta + self.rotation_rad
+        c, s = np.cos(phi), np.sin(phi)
+        k = self.sign * self.b
+        return np.stack((k * (c - theta * s), k * (s + theta * c)), axis=-1)
+
+    def frame_at(self, u):
+        theta = self.sign * u
+        phi = theta + self.rotation_rad if self.rotation_rad else theta
+        c, s = np.cos(phi), np.sin(phi)
+        k = self.sign * self.b
+        r = self.b * theta
+        return r * c, r * s, k * (c - theta * s), k * (s + theta * c)
+
+    def arclength(self, u):
+        return self.sign * spiral_arclength(self.b, self.theta(u))
+
+    def param(self, s):
+        return self.u_at_theta(spiral_theta(self.b, self.sign * np.asarray(s, dtype=float)))
+
+
+class CircularArc(Path):
+    """A circular arc walked at unit speed in ``u``: u = s (m).
+
+    Args:
+      center: centre (m).
+      radius_m: radius (m), > 0.
+      start_angle_rad: polar angle, about the centre, of the point at s = 0.
+      turn: +1 walked counter-clockwise, -1 clockwise.
+    """
+
+    def __init__(self, center, radius_m: float, start_angle_rad: float, turn: float):
+        if not radius_m > 0:
+            raise ValueError(f"arc radius must be positive, got {radius_m}")
+        self.center = np.asarray(center, dtype=float)
+        self.radius_m = float(radius_m)
+        self.start_angle_rad = float(start_angle_rad)
+        self.turn = float(np.sign(turn))
+
+    def angle(self, u):
+        """Polar angle about the centre (radians) at parameter ``u``."""
+        return self.start_angle_rad + self.turn * np.asarray(u, dtype=float) / self.radius_m
+
+    def point_at(self, u):
+        a = self.angle(u)
+        return self.center + self.radius_m * np.stack((np.cos(a), np.sin(a)), axis=-1)
+
+    def velocity_at(self, u):
+        a = self.angle(u)
+        return self.turn * np.stack((-np.sin(a), np.cos(a)), axis=-1)
+
+    def arclength(self, u):
+        return np.asarray(u, dtype=float)
+
+    def param(self, s):
+        return np.asarray(s, dtype=float)
+
+
+class CompositePath(Path):
+    """Pieces joined end to end at joints; the first piece extends backward and
+    the last forward without end.
+
+    Global ``u`` and ``s`` are both 0 at the first joint (the end of piece 0)
+    and grow along the path; inside piece k, u_global = U_k + (u_local - a_k)
+    and s_global = S_k + (s_local(u_local) - s_local(a_k)), where a_k is the
+    piece's local parameter at its reference joint (its start; for piece 0 its
+    end) and U_k, S_k are that joint's global parameter and arc length.
+
+    Args:
+      pieces: the paths, in walking order.
+      joints_u: for each joint between piece k and k+1, the pair
+        (local u where piece k ends, local u where piece k+1 starts).
+    """
+
+    def __init__(self, pieces: list[Path], joints_u: list[tuple[float, float]]):
+        if len(joints_u) != len(pieces) - 1 or not pieces:
+            raise ValueError("need one joint between every two consecutive pieces")
+        self.pieces = pieces
+        ref = [joints_u[0][0]] + [start for _, start in joints_u]
+        ends = [end for end, _ in joints_u]
+        ref_u, ref_s = [0.0, 0.0], [0.0, 0.0]
+        for k in range(1, len(pieces) - 1):
+            ref_u.append(ref_u[-1] + ends[k] - ref[k])
+            ref_s.append(ref_s[-1] + self._local_s(pieces[k], ends[k]) - self._local_s(pieces[k], ref[k]))
+        self.ref_local_u = np.asarray(ref, dtype=float)
+        self.ref_local_s = np.array([self._local_s(p, a) for p, a in zip(pieces, ref)])
+        self.ref_u = np.asarray(ref_u[: len(pieces)], dtype=float)
+        self.ref_s = np.asarray(ref_s[: len(pieces)], dtype=float)
+        self.joint_u = self.ref_u[1:]
+        self.joint_s = self.ref_s[1:]
+
+    @staticmethod
+    def _local_s(piece: Path, u: float) -> float:
+        return float(piece.arclength(np.array(u, dtype=float)))
+
+    def piece_index(self, u: np.ndarray) -> np.ndarray:
+        """Index of the piece that holds global parameter ``u``."""
+        return np.searchsorted(self.joint_u, u, side="right")
+
+    def _dispatch(self, u, method: str):
+        u = np.asarray(u, dtype=float)
+        which = self.piece_index(u)
+        out = np.empty(u.shape + ((2,) if method != "arclength" else ()), dtype=float)
+        for k, piece in enumerate(self.pieces):
+            mask = which == k
+            if np.any(mask):
+                value = getattr(piece, method)(self.ref_local_u[k] + (u[mask] - self.ref_u[k]))
+                if method == "arclength":
+                    value = self.ref_s[k] + (value - self.ref_local_s[k])
+                out[mask] = value
+        return out
+
+    def point_at(self, u):
+        return self._dispatch(u, "point_at")
+
+    def frame_at(self, u):
+        p, v = self._dispatch(u, "point_at"), self._dispatch(u, "velocity_at")
+        return p[..., 0], p[..., 1], v[..., 0], v[..., 1]
+
+    def velocity_at(self, u):
+        return self._dispatch(u, "velocity_at")
+
+    def arclength(self, u):
+        return self._dispatch(u, "arclength")
+
+    def param(self, s):
+        s = np.asarray(s, dtype=float)
+        which = np.searchsorted(self.joint_s, s, side="right")
+        out = np.empty(s.shape, dtype=float)
+        for k, piece in enumerate(self.pieces):
+            mask = which == k
+            if np.any(mask):
+                local = piece.param(self.ref_local_s[k] + (s[mask] - self.ref_s[k]))
+                out[mask] = self.ref_u[k] + (local - self.ref_local_u[k])
+        return out
