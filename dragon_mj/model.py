@@ -12,14 +12,14 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import os
 import sys
-import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import mujoco
 import numpy as np
+
+from .files import write_text_atomic
 
 REPO_MODEL_PATH = Path(__file__).resolve().parents[1] / "models" / "bench_dragon.xml"
 PACKAGED_MODEL_PATH = Path(__file__).resolve().parent / "data" / "bench_dragon.xml"
@@ -237,19 +237,6 @@ def _same_vector(a: str | None, b: str) -> bool:
     return len(va) == len(vb) and all(abs(x - y) <= 1e-12 for x, y in zip(va, vb))
 
 
-def write_xml_atomic(text: str, out: Path) -> None:
-    """Write ``text`` to ``out`` through a temporary file and a rename."""
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.replace(tmp, out)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def generate(design: DragonDesign, out: Path) -> Path:
     """Build, compile (to check it) and write the model XML; return the path."""
     spec = build_spec(design)
@@ -260,7 +247,7 @@ def generate(design: DragonDesign, out: Path) -> Path:
             and np.allclose(written.geom_pos, expected.geom_pos, atol=1e-12)
             and np.allclose(written.geom_size, expected.geom_size, atol=1e-12)):
         raise RuntimeError("the written MJCF does not compile to the spec's model")
-    write_xml_atomic(text, out)
+    write_text_atomic(out, text)
     return out
 
 

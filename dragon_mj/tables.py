@@ -20,6 +20,11 @@ SNAPSHOT_COLUMNS = ("横坐标x (m)", "纵坐标y (m)", "速度 (m/s)")
 DECIMALS = 6
 
 
+def rounded(values: np.ndarray) -> np.ndarray:
+    """Values rounded to six decimals, with -0.0 written as 0.0."""
+    return np.round(values, DECIMALS) + 0.0
+
+
 def handle_names(handles: int) -> list[str]:
     """Names of the handles front to back, for a dragon with ``handles - 1`` benches."""
     benches = handles - 1
@@ -49,14 +54,14 @@ def position_table(state: ChainState) -> pd.DataFrame:
     """Positions (m), rows x/y per handle, one column per time, rounded to 6 decimals."""
     handles, times = state.u.shape
     values = state.xy_m.transpose(0, 2, 1).reshape(2 * handles, times)
-    return pd.DataFrame(np.round(values, DECIMALS), index=position_labels(handles),
+    return pd.DataFrame(rounded(values), index=position_labels(handles),
                         columns=time_headers(state.times_s))
 
 
 def speed_table(state: ChainState) -> pd.DataFrame:
     """Speeds (m/s), one row per handle, one column per time, rounded to 6 decimals."""
     handles = state.u.shape[0]
-    return pd.DataFrame(np.round(state.speed_mps, DECIMALS), index=speed_labels(handles),
+    return pd.DataFrame(rounded(state.speed_mps), index=speed_labels(handles),
                         columns=time_headers(state.times_s))
 
 
@@ -64,7 +69,7 @@ def snapshot_table(state: ChainState, column: int = 0) -> pd.DataFrame:
     """One moment: x, y (m) and speed (m/s) of every handle, rounded to 6 decimals."""
     handles = state.u.shape[0]
     values = np.column_stack((state.xy_m[:, column, 0], state.xy_m[:, column, 1], state.speed_mps[:, column]))
-    return pd.DataFrame(np.round(values, DECIMALS), index=handle_names(handles), columns=list(SNAPSHOT_COLUMNS))
+    return pd.DataFrame(rounded(values), index=handle_names(handles), columns=list(SNAPSHOT_COLUMNS))
 
 
 def report_handles(handles: int) -> list[int]:
@@ -81,6 +86,6 @@ def report_table(state: ChainState, times_s: list[float]) -> pd.DataFrame:
     for h in report_handles(state.u.shape[0]):
         for what, values in (("x (m)", state.xy_m[h, :, 0]), ("y (m)", state.xy_m[h, :, 1]),
                              ("speed (m/s)", state.speed_mps[h])):
-            rows.append(np.round(values[cols], DECIMALS))
+            rows.append(rounded(values[cols]))
             index.append(f"{names[h]} {what}")
     return pd.DataFrame(rows, index=index, columns=time_headers(np.asarray(times_s)))

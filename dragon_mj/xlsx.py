@@ -6,24 +6,20 @@ values are numbers rounded to six decimals and shown with six decimals.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import pandas as pd
 import xlsxwriter
+
+from .files import atomic_path
 
 NUMBER_FORMAT = "0.000000"
 
 
 def write_workbook(path: Path, sheets: dict[str, pd.DataFrame]) -> Path:
     """Write ``sheets`` (sheet name -> table) to ``path`` through a temporary file and a rename."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".xlsx")
-    os.close(fd)
-    try:
-        workbook = xlsxwriter.Workbook(tmp, {"constant_memory": True})
+    with atomic_path(path) as tmp:
+        workbook = xlsxwriter.Workbook(str(tmp), {"constant_memory": True})
         number = workbook.add_format({"num_format": NUMBER_FORMAT})
         for name, table in sheets.items():
             sheet = workbook.add_worksheet(name)
@@ -33,8 +29,4 @@ def write_workbook(path: Path, sheets: dict[str, pd.DataFrame]) -> Path:
                 sheet.write_string(r, 0, str(label))
                 sheet.write_row(r, 1, values.tolist(), number)
         workbook.close()
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    return Path(path)

@@ -1,0 +1,30 @@
+"""Shared fixtures: the default model, the templates beside the checkout, a scalar reference chain."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+DEFAULT_MODEL = REPO / "models" / "bench_dragon.xml"
+TEMPLATES = REPO.parent / "shared" / "templates"
+
+
+@pytest.fixture(scope="session")
+def default_model() -> mujoco.MjModel:
+    return mujoco.MjModel.from_xml_path(str(DEFAULT_MODEL))
+
+
+@pytest.fixture(scope="session")
+def dragon():
+    from dragon_mj.sim import DragonSim
+    return DragonSim.from_xml_path(DEFAULT_MODEL)
+
+
+@pytest.fixture(scope="session")
+def templates() -> Path:
+    if not TEMPLATES.is_dir():
+        pytest.skip("../shared/templates is not beside this checkout")
+    return TEMPLATES

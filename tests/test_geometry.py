@@ -1,0 +1,50 @@
+"""Geometry read back from the model, and its validation."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from conftest import DEFAULT_MODEL
+from dragon_mj.geometry import ModelError, read_geometry
+
+
+def test_default_dragon_matches_the_problem(default_model):
+    g = read_geometry(default_model)
+    assert g.benches == 223 and g.handles == 224
+    assert g.handle_distance_m[0] == pytest.approx(2.86, abs=1e-12)
+    np.testing.assert_allclose(g.handle_distance_m[1:], 1.65, atol=1e-12)
+    np.testing.assert_allclose(g.front_reach_m, 0.275, atol=1e-12)
+    np.testing.assert_allclose(g.rear_reach_m, 0.275, atol=1e-12)
+    np.testing.assert_allclose(g.half_width_m, 0.15, atol=1e-12)
+
+
+def test_a_missing_site_names_the_bench():
+    text = DEFAULT_MODEL.read_text().replace('"body_017_rear"', '"body_017_back"')
+    with pytest.raises(ModelError, match="body_017.*body_017_rear"):
+        read_geometry(mujoco.MjModel.from_xml_string(text))
+
+
+def test_a_board_that_does_not_contain_its_handles_names_the_bench():
+    text = DEFAULT_MODEL.read_text().replace(
+        '<geom name="body_042_board" class="body_board" />',
+        '<geom name="body_042_board" class="body_board" size="0.7 0.15 1" />')
+    with pytest.raises(ModelError, match="body_042.*does not contain its handles"):
+        read_geometry(mujoco.MjModel.from_xml_string(text))
+
+
+def test_a_non_positive_size_names_the_bench(default_model):
+    m = mujoco.MjModel.from_xml_path(str(DEFAULT_MODEL))
+    m.geom_size[m.geom("tail_board").id, 1] = 0.0
+    with pytest.raises(ModelError, match="tail.*non-positive"):
+        read_geometry(m)
+
+
+def test_a_hand_edit_of_one_bench_is_read():
+    text = DEFAULT_MODEL.read_text().replace(
+        '<site name="body_100_rear" class="body_rear" />', '<site name="body_100_rear" class="body_rear" pos="-0.725 0 0" />')
+    g = read_geometry(mujoco.MjModel.from_xml_string(text))
+    assert g.handle_distance_m[100] == pytest.approx(1.55, abs=1e-12)
+    assert g.rear_reach_m[100] == pytest.approx(0.375, abs=1e-12)
+    assert g.handle_distance_m[99] == pytest.approx(1.65, abs=1e-12)

@@ -1,0 +1,118 @@
+"""The generated MJCF: structure, classes, invariants, and that it is the generator's output."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from conftest import DEFAULT_MODEL
+from dragon_mj import model as gen
+from dragon_mj.geometry import read_geometry
+
+
+def test_committed_model_is_the_generators_output(tmp_path):
+    out = gen.generate(gen.DragonDesign(), tmp_path / "dragon.xml")
+    assert out.read_text() == DEFAULT_MODEL.read_text()
+
+
+def test_every_bench_has_its_parts(default_model):
+    m = default_model
+    names = gen.bench_names(223)
+    assert names[0] == "head" and names[1] == "body_001" and names[-2] == "body_221" and names[-1] == "tail"
+    for name in names:
+        body = m.body(name)
+        assert body.jntnum[0] == 1 and m.jnt_type[body.jntadr[0]] == mujoco.mjtJoint.mjJNT_FREE
+        for geom in (f"{name}_board", f"{name}_look", f"{name}_front_handle", f"{name}_rear_handle"):
+            assert m.geom_bodyid[m.geom(geom).id] == body.id
+        for site in (f"{name}_front", f"{name}_rear"):
+            assert m.site_bodyid[m.site(site).id] == body.id
+    assert m.body("head_mocap").mocapid[0] == 0
+
+
+def test_only_boards_collide_and_visuals_are_separate(default_model):
+    m = default_model
+    for g in range(m.ngeom):
+        name = m.geom(g).name
+        colliding = m.geom_contype[g] != 0 or m.geom_conaffinity[g] != 0
+        assert colliding == name.endswith("_board"), name
+        if name.endswith("_board"):
+            assert m.geom_group[g] == gen.COLLISION_GROUP
+        elif name:
+            assert m.geom_group[g] == gen.VISUAL_GROUP
+
+
+def test_boards_span_the_same_heights(default_model):
+    m = default_model
+    boards = [m.geom(f"{n}_board").id for n in gen.bench_names(223)]
+    bottoms = m.geom_pos[boards, 2] - m.geom_size[boards, 2]
+    tops = m.geom_pos[boards, 2] + m.geom_size[boards, 2]
+    assert np.ptp(bottoms) == 0 and np.ptp(tops) == 0
+
+
+def test_neighbours_are_connected_at_their_shared_handle_and_excluded(default_model):
+    m = default_model
+    names = gen.bench_names(223)
+    connects = {}
+    for e in range(m.neq):
+        if m.eq_type[e] == mujoco.mjtEq.mjEQ_CONNECT:
+            assert m.eq_objtype[e] == mujoco.mjtObj.mjOBJ_SITE
+            connects[(m.site(m.eq_obj1id[e]).name, m.site(m.eq_obj2id[e]).name)] = e
+    assert set(connects) == {(f"{a}_rear", f"{b}_front") for a, b in zip(names[:-1], names[1:])}
+    welds = [e for e in range(m.neq) if m.eq_type[e] == mujoco.mjtEq.mjEQ_WELD]
+    assert len(welds) == 1
+    assert {m.site(m.eq_obj1id[welds[0]]).name, m.site(m.eq_obj2id[welds[0]]).name} == {"head_mocap_site",
+                                                                                           "head_front"}
+    # Excluded pairs, as body-id signatures (body1 << 16) + body2.
+    excluded = set(int(s) for s in m.exclude_signature)
+    for a, b in zip(names[:-1], names[1:]):
+        ia, ib = sorted((m.body(a).id, m.body(b).id))
+        assert (ia << 16) + ib in excluded
+
+
+def test_model_loads_and_steps_without_warnings(default_model):
+    d = mujoco.MjData(default_model)
+    for _ in range(10):
+        mujoco.mj_step(default_model, d)
+    assert all(w.number == 0 for w in d.warning)
+    # The straight layout is consistent: every equality holds at qpos0.
+    mujoco.mj_forward(default_model, d)
+    assert np.max(np.abs(d.efc_pos[: d.ne])) < 1e-12
+
+
+def test_visual_settings_keep_offscreen_rendering_fast(default_model):
+    m = default_model
+    assert m.vis.quality.shadowsize == 0 and m.vis.quality.offsamples == 0
+    assert m.vis.global_.offwidth >= 1280 and m.vis.global_.offheight >= 720
+
+
+def test_one_class_edit_changes_every_body_bench():
+    text = DEFAULT_MODEL.read_text()
+    # Longer body benches: the board's half length and both handle positions, in the body class only.
+    start = text.index('<default class="body">')
+    end = text.index('<default class="tail">')
+    block = text[start:end].replace('size="1.1 0.15 1"', 'size="1.2 0.15 1"')
+    block = block.replace('pos="0.825 0 0"', 'pos="0.925 0 0"').replace('pos="-0.825 0 0"', 'pos="-0.925 0 0"')
+    text = text[:start] + block + text[end:]
+    geometry = read_geometry(mujoco.MjModel.from_xml_string(text))
+    assert geometry.handle_distance_m[0] == pytest.approx(2.86)
+    np.testing.assert_allclose(geometry.handle_distance_m[1:-1], 1.85, atol=1e-12)
+    np.testing.assert_allclose(geometry.front_reach_m[1:-1], 0.275, atol=1e-12)
+    assert geometry.handle_distance_m[-1] == pytest.approx(1.65)  # the tail has its own class
+
+
+def test_generator_options(tmp_path):
+    out = gen.generate(gen.DragonDesign(benches=10, body_length_m=2.0, width_m=0.25, hole_offset_m=0.2),
+                       tmp_path / "small.xml")
+    geometry = read_geometry(mujoco.MjModel.from_xml_path(str(out)))
+    assert geometry.benches == 10
+    np.testing.assert_allclose(geometry.handle_distance_m, [3.01] + [1.6] * 8 + [1.8], atol=1e-12)
+    np.testing.assert_allclose(geometry.half_width_m, 0.125)
+    np.testing.assert_allclose(geometry.front_reach_m, 0.2, atol=1e-12)
+
+
+def test_generator_rejects_impossible_designs():
+    with pytest.raises(ValueError, match="too short"):
+        gen.DragonDesign(body_length_m=0.5).validate()
+    with pytest.raises(ValueError, match="at least 2"):
+        gen.DragonDesign(benches=1).validate()
