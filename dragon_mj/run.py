@@ -16,6 +16,7 @@ from pathlib import Path
 import pandas as pd
 
 from . import api
+from .cli import EXIT_BAD_INPUT, OneLineParser
 from .chain import ChainError
 from .geometry import ModelError
 from .files import write_text_atomic
@@ -23,16 +24,13 @@ from .model import default_model_path
 from .scenario import Scenario, ScenarioError
 from .xlsx import write_workbook
 
-EXIT_BAD_INPUT = 2
-
-
 class UsageError(ValueError):
     """Bad command-line input."""
 
 
 def _parser() -> argparse.ArgumentParser:
     d = Scenario()
-    p = argparse.ArgumentParser(
+    p = OneLineParser(
         prog="python -m dragon_mj.run",
         description="Answer the bench dragon questions (CUMCM 2024 A) on a MuJoCo dragon model and "
                     "write result workbooks and summary.json.")
@@ -47,6 +45,14 @@ def _parser() -> argparse.ArgumentParser:
                    help="head's front handle speed, m/s (%(default)s)")
     p.add_argument("--start-turn", type=float, default=d.start_turn,
                    help="the head starts on this turn of the spiral, on the +x axis (%(default)s)")
+    p.add_argument("--turn-pitch", type=float, default=d.turn_pitch_m,
+                   help="spiral pitch of the turn-around questions 4 and 5, m (%(default)s)")
+    p.add_argument("--turn-diameter", type=float, default=d.turn_diameter_m,
+                   help="diameter of the turn-around disc, m (%(default)s)")
+    p.add_argument("--radius-ratio", type=float, default=d.radius_ratio,
+                   help="first turn-around arc's radius over the second's (%(default)s)")
+    p.add_argument("--speed-limit", type=float, default=d.speed_limit_mps,
+                   help="largest allowed handle speed in question 5, m/s (%(default)s)")
     return p
 
 
@@ -71,7 +77,9 @@ def parse_questions(text: str | None) -> list[int]:
 
 def scenario_from_args(args: argparse.Namespace) -> Scenario:
     """The Scenario the flags describe, validated."""
-    scenario = Scenario(pitch_m=args.pitch, head_speed_mps=args.head_speed, start_turn=args.start_turn)
+    scenario = Scenario(pitch_m=args.pitch, head_speed_mps=args.head_speed, start_turn=args.start_turn,
+                        turn_pitch_m=args.turn_pitch, turn_diameter_m=args.turn_diameter,
+                        radius_ratio=args.radius_ratio, speed_limit_mps=args.speed_limit)
     scenario.validate()
     return scenario
 
@@ -86,26 +94,27 @@ def print_report(answer: api.Answer) -> None:
 
 
 def write_results(out: Path, model_path: Path, benches: int, answers: list[api.Answer]) -> list[Path]:
-    """Write every answer's workbook and summary.json into ``out``; return the paths."""
-    written = []
-    for answer in answers:
-        if answer.workbook:
-            written.append(write_workbook(out / answer.workbook, answer.tables))
-    summary_path = out / "summary.json"
+    """Write every answer's workbook and summary.json (this run's answers only) into ``out``."""
+    written = [write_workbook(out / a.workbook, a.tables) for a in answers if a.workbook]
     summary = {"model": str(model_path), "benches": benches}
-    if summary_path.is_file():
-        try:
-            previous = json.loads(summary_path.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            previous = {}
-        # Keep answers of questions not asked this time only when they belong to the same model.
-        if previous.get("model") == str(model_path) and previous.get("benches") == benches:
-            summary.update({k: v for k, v in previous.items() if k.startswith("q")})
     summary.update({f"q{a.question}": a.summary for a in answers})
-    summary = {k: summary[k] for k in ["model", "benches"] + sorted(k for k in summary if k.startswith("q"))}
-    write_text_atomic(summary_path, json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
-    written.append(summary_path)
+    written.append(write_text_atomic(out / "summary.json", json.dumps(summary, indent=2, ensure_ascii=False) + "\n"))
     return written
+
+
+def answer_all(dragon, scenario: Scenario, questions: list[int]) -> list[api.Answer]:
+    """Compute the answers in order, showing progress on stderr."""
+    answers = []
+    for q in questions:
+        start = time.perf_counter()
+        print(f"question {q} ...", end="", file=sys.stderr, flush=True)
+        try:
+            answers.append(api.QUESTIONS[q](dragon, scenario))
+        except BaseException:
+            print(" failed", file=sys.stderr)
+            raise
+        print(f" done in {time.perf_counter() - start:.3f} s", file=sys.stderr)
+    return answers
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -117,15 +126,10 @@ def main(argv: list[str] | None = None) -> int:
             raise UsageError(f"--out {args.out} is a file; give a folder")
         model_path = (args.model or default_model_path()).resolve()
         dragon = api.load(model_path)
-        answers = []
-        for q in questions:
-            start = time.perf_counter()
-            print(f"question {q} ...", end="", file=sys.stderr, flush=True)
-            answers.append(api.QUESTIONS[q](dragon, scenario))
-            print(f" done in {time.perf_counter() - start:.3f} s", file=sys.stderr)
+        answers = answer_all(dragon, scenario, questions)
         written = write_results(args.out, model_path, dragon.geometry.benches, answers)
     except (UsageError, ScenarioError, ModelError, ChainError, OSError) as err:
-        print(f"\nerror: {err}", file=sys.stderr)
+        print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
     print(f"model: {model_path} ({dragon.geometry.benches} benches)")
     for answer in answers:
