@@ -10,7 +10,6 @@ Run ``python -m dragon_mj.model --help`` for the command line.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import sys
 import xml.etree.ElementTree as ET
@@ -19,6 +18,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from .cli import OneLineParser
 from .files import write_text_atomic
 
 REPO_MODEL_PATH = Path(__file__).resolve().parents[1] / "models" / "bench_dragon.xml"
@@ -251,9 +251,9 @@ def generate(design: DragonDesign, out: Path) -> Path:
     return out
 
 
-def _parser() -> argparse.ArgumentParser:
+def _parser() -> OneLineParser:
     d = DragonDesign()
-    p = argparse.ArgumentParser(prog="python -m dragon_mj.model",
+    p = OneLineParser(prog="python -m dragon_mj.model",
                                 description="Generate the bench dragon MJCF model with MjSpec.")
     p.add_argument("--out", type=Path, default=REPO_MODEL_PATH, help="output XML (default: %(default)s)")
     p.add_argument("--benches", type=int, default=d.benches, help="benches, head and tail included (%(default)s)")
