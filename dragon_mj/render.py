@@ -962,30 +962,49 @@ def default_clips(model_path: Path | None = None, out_dir: Path | None = None, s
                   progress: bool = True, **kwargs) -> list[Path]:
     """Render the default clips (:func:`default_clip_specs`, whose keywords ``kwargs`` takes); return the MP4s.
 
-    Renders in this process when the GL backend can still be chosen here; when
-    MuJoCo was already imported without an off-screen backend (the batch
-    command imports it first), each clip runs as ``python -m dragon_mj.render``
-    in a subprocess instead.
+    A clip whose module is not in this checkout yet (the coil's termination
+    search, the turn's motion) is skipped with a line on stderr. Renders in
+    this process when the GL backend can still be chosen here; when MuJoCo was
+    already imported without an off-screen backend (the batch command imports
+    it first), each clip runs as ``python -m dragon_mj.render`` in a subprocess.
 
     Raises:
       RenderError, GLUnavailable: as :func:`render_clip`, for the first clip that fails.
     """
     specs = default_clip_specs(out_dir, **kwargs)
-    in_process = "mujoco" not in sys.modules or os.environ.get("MUJOCO_GL", "").lower() in GL_BACKENDS
+    in_process = "mujoco" not in sys.modules or os.environ.get("MUJOCO_GL", "").strip().lower() in GL_BACKENDS
     written = []
     for spec in specs:
+        missing = missing_scene_module(spec.scene)
+        if missing:
+            print(f"render: skipped the {spec.scene} clip: {missing} is not in this checkout yet", file=sys.stderr)
+            continue
         if in_process:
             result = render_clip(spec, model_path, scenario, progress)
             print(_summary(result), file=sys.stderr)
             written.append(result.path)
         else:
-            written.append(_render_in_subprocess(spec, model_path, scenario or Scenario()))
+            written.append(_render_in_subprocess(spec, model_path, scenario or Scenario(), progress))
     return written
 
 
-def _render_in_subprocess(spec: ClipSpec, model_path: Path | None, scenario: Scenario) -> Path:
+def missing_scene_module(scene: str) -> str | None:
+    """The module a scene's default clip needs and this checkout lacks, or None."""
+    import importlib.util
+
+    needed = {"coil": "dragon_mj.search.termination", "turn": "dragon_mj.turn"}[scene]
+    try:
+        found = importlib.util.find_spec(needed) is not None
+    except ImportError:
+        found = False
+    return None if found else needed
+
+
+def _render_in_subprocess(spec: ClipSpec, model_path: Path | None, scenario: Scenario, progress: bool) -> Path:
     """Run one clip as ``python -m dragon_mj.render`` (stderr passes through); return its MP4."""
     argv = [sys.executable, "-m", "dragon_mj.render", *clip_argv(spec, model_path, scenario)]
+    if not progress:
+        argv.append("--no-progress")
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), env.get("PYTHONPATH")]))
     done = subprocess.run(argv, env=env, stdout=subprocess.PIPE, text=True)

@@ -259,3 +259,13 @@ def test_turn_scene_renders(tmp_path):
                       "--width", "160", "--height", "90", "--camera", "chase", "--out", str(out))
     assert done.returncode == 0, done.stderr
     assert read_video(out).shape == (2, 90, 160, 3)
+
+
+def test_default_clips_render_what_this_checkout_has(tmp_path):
+    """The batch command's entry point: each clip whose module is present renders and decodes."""
+    written = render.default_clips(out_dir=tmp_path, progress=False, fps=1.0, speedup=100.0, width=160, height=90)
+    expected = [scene for scene in render.SCENES if render.missing_scene_module(scene) is None]
+    assert [p.name for p in written] == [f"{scene}_top.mp4" for scene in expected]
+    for path in written:
+        frames = read_video(path)
+        assert frames.shape[1:] == (90, 160, 3) and len(frames) >= 2
