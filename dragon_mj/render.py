@@ -20,7 +20,8 @@ is renamed into place only when complete.
 
 Exit status of the command: 0 on success, 2 on bad input (one line on
 stderr), 1 when this machine cannot render (one line naming the missing
-Debian packages).
+Debian packages) or ffmpeg fails, 130 when interrupted; on any failure no
+file is left at the output path.
 """
 
 from __future__ import annotations
@@ -55,6 +56,7 @@ DEFAULT_OUT_DIR = REPO / "render"
 EXIT_OK = 0
 EXIT_CANNOT_RENDER = 1
 EXIT_BAD_INPUT = 2  # as dragon_mj.cli's
+EXIT_INTERRUPTED = 130
 
 SCENES = ("coil", "turn")
 CAMERAS = ("top", "chase")
@@ -117,6 +119,10 @@ class RenderError(ValueError):
 
 class GLUnavailable(RuntimeError):
     """No off-screen OpenGL backend can start here; the message names the missing Debian packages."""
+
+
+class EncodeError(RuntimeError):
+    """ffmpeg failed while writing the MP4 (a full disk, say); nothing was left at the output path."""
 
 
 # ---------------------------------------------------------------------------
@@ -926,9 +932,14 @@ def _encode(spec: ClipSpec, out: Path, count: int, hold: int, make_frame, model,
         bar.close()
         _chmod_as_new_file(tmp)
         os.replace(tmp, out)
-    except BaseException:
+    except BaseException as err:
         bar.close()
         tmp.unlink(missing_ok=True)
+        if isinstance(err.__context__, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):
+            raise KeyboardInterrupt from None  # Ctrl-C stopped ffmpeg too, whose close then failed
+        if isinstance(err, RuntimeError) and str(err).startswith("Error writing"):
+            raise EncodeError(f"ffmpeg could not write {out}: {str(err).split(':', 2)[-1].strip() or 'no reason given'}"
+                              ) from None
         raise
     return wall_s, render_s, encode_s
 
@@ -1090,9 +1101,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                         radius_ratio=args.radius_ratio)
     try:
         result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
-    except GLUnavailable as err:
+    except (GLUnavailable, EncodeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_CANNOT_RENDER
+    except KeyboardInterrupt:
+        print("\nerror: interrupted; no file written", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except Exception as err:  # noqa: BLE001 - narrowed below; these imports load mujoco, so only now
         from .chain import ChainError
         from .geometry import ModelError
