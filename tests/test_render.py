@@ -269,3 +269,16 @@ def test_default_clips_render_what_this_checkout_has(tmp_path):
     for path in written:
         frames = read_video(path)
         assert frames.shape[1:] == (90, 160, 3) and len(frames) >= 2
+
+
+def test_the_stage_takes_any_dragon_model(tmp_path):
+    """A 40-bench dragon with shorter boards renders on the same stage, every bench in the top view."""
+    from dragon_mj.model import DragonDesign, generate
+
+    model = generate(DragonDesign(benches=40, body_length_m=1.5), tmp_path / "small_dragon.xml")
+    out = tmp_path / "small.mp4"
+    done = run_render("--model", str(model), "--start", "200", "--end", "201", "--fps", "2", "--speedup", "1",
+                      "--width", "160", "--height", "90", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    frames = read_video(out)
+    assert frames.shape == (2, 90, 160, 3) and frames[0].std() > 10.0
