@@ -237,9 +237,10 @@ def frame_times(start_s: float, end_s: float, fps: float, speedup: float,
     if not end_s > start_s:
         raise RenderError(f"--end ({end_s:g} s) must be after --start ({start_s:g} s)")
     step = speedup / fps
-    count = math.ceil((end_s - start_s) / step - 1e-9)
-    if count > MAX_FRAMES:
-        raise RenderError(f"{count} frames is more than {MAX_FRAMES}; lower --fps or raise --speedup")
+    steps = (end_s - start_s) / step if step > 0 else math.inf
+    if not steps <= MAX_FRAMES:
+        raise RenderError(f"{steps:.3g} frames is more than {MAX_FRAMES}; lower --fps or raise --speedup")
+    count = math.ceil(steps - 1e-9)
     times = start_s + step * np.arange(count)
     extra = [t for t in extra_s if start_s <= t <= end_s and not np.any(np.abs(times - t) < 1e-9 * step)]
     return np.sort(np.concatenate((times, extra))) if extra else times
@@ -415,11 +416,11 @@ def scene_motion(scene: str, geometry, scenario: Scenario):
     if scene == "coil":
         from .coil import CoilIn
         return CoilIn(geometry, scenario)
-    try:
-        from .turn import TurnMotion
-    except ImportError:
+    if missing_scene_module("turn"):
         raise RenderError("the turn scene needs dragon_mj.turn.TurnMotion (question 4), "
-                          "which this checkout does not have yet") from None
+                          "which this checkout does not have yet")
+    from .turn import TurnMotion
+
     return TurnMotion(geometry, scenario)
 
 
@@ -428,10 +429,9 @@ def find_first_contact(model_path: Path, scenario: Scenario) -> Termination | No
 
     Runs on the bare dragon model (not the staged one), as the search expects.
     """
-    try:
-        from .search.termination import find_termination
-    except ImportError:
+    if missing_scene_module("coil"):
         return None
+    from .search.termination import find_termination
     from .sim import DragonSim
 
     found = find_termination(DragonSim.from_xml_path(model_path), scenario)
