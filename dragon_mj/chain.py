@@ -28,10 +28,15 @@ _U_TOL = 1e-13
 # The fast path stops after a Newton step this small (parameter units): the
 # error left is of order its square.
 _POLISH_TOL = 1e-7
+# Largest array (elements) evaluated at once when checking the whole chain.
+_BLOCK_ELEMENTS = 8192
+# Newton steps the fast path tries before handing a time to the safe solver.
+_FAST_ITER = 8
 # Polynomial extrapolation of the next handle's parameter from the k+1 before
 # it (newest first), k gaps of equal benches: the k-th finite difference of
 # the gaps taken as zero.
 _EXTRAPOLATE = {2: (3.0, -3.0, 1.0), 3: (4.0, -6.0, 4.0, -1.0), 4: (5.0, -10.0, 10.0, -5.0, 1.0)}
+_EXTRAPOLATE_OLDEST_FIRST = {k: np.array(c[::-1]) for k, c in _EXTRAPOLATE.items()}
 # Largest accepted error of a chord (m) before falling back to the safe solver.
 _CHORD_TOL = 1e-10
 
@@ -130,17 +135,40 @@ def _next_handle_fast(path: Path, ahead_u: np.ndarray, ax: np.ndarray, ay: np.nd
     by the same step to first order. Returns (u, x, y), or None when it has
     not converged.
     """
-    x = guess_u
-    for _ in range(iterations):
-        px, py, dx, dy = path.frame_at(x)
-        cx, cy = px - ax, py - ay
+    x, px, py, ok = _polish(path, ahead_u, ax, ay, d2, guess_u, iterations)
+    return (x, px, py) if np.all(ok) else None
+
+
+def _polish(path: Path, ahead_u: np.ndarray, ax: np.ndarray, ay: np.ndarray, d2: float,
+            guess_u: np.ndarray, iterations: int):
+    """Newton from a close guess, time by time.
+
+    Iterates until every step is below ``_POLISH_TOL`` or ``iterations`` are
+    spent; after the first step, only the times not yet settled are iterated
+    (near a joint of a composite path a few times need more steps than the
+    rest). Returns (u, x, y, ok): the parameters, the points moved by the
+    last step to first order, and for each time whether its last step was
+    below the tolerance and it lies behind ``ahead_u``.
+    """
+    u, x, y, small = _newton_step(path, guess_u, ax, ay, d2)
+    if not small.all():
+        todo = np.flatnonzero(~small)
+        su, sax, say = u[todo], ax[todo], ay[todo]
+        for _ in range(iterations - 1):
+            su, sx, sy, ssmall = _newton_step(path, su, sax, say, d2)
+            if ssmall.all():
+                break
+        u[todo], x[todo], y[todo], small[todo] = su, sx, sy, ssmall
+    return u, x, y, small & (u < ahead_u)
+
+
+def _newton_step(path: Path, u: np.ndarray, ax: np.ndarray, ay: np.ndarray, d2: float):
+    """One Newton step on |P(u) - ahead|^2 = d^2: (new u, point moved to first order, |step| small)."""
+    px, py, dx, dy = path.frame_at(u)
+    cx, cy = px - ax, py - ay
+    with np.errstate(divide="ignore", invalid="ignore"):
         step = (cx * cx + cy * cy - d2) / (2.0 * (cx * dx + cy * dy))
-        x = x - step
-        if np.max(np.abs(step)) <= _POLISH_TOL:
-            if not np.all(x < ahead_u):
-                return None
-            return x, px - step * dx, py - step * dy
-    return None
+    return u - step, px - step * dx, py - step * dy, abs(step) <= _POLISH_TOL
 
 
 def place_handles_reference(path: Path, head_u: np.ndarray, distances_m: np.ndarray) -> np.ndarray:
@@ -158,35 +186,78 @@ def place_handles(path: Path, head_u: np.ndarray, distances_m: np.ndarray) -> np
 
     Fast path: inside a run of benches of one handle distance, the next
     bench's parameter gap is extrapolated from the gaps before it (they vary
-    smoothly along the chain) and polished by Newton steps. A handle where
-    that does not converge is solved by the safe :func:`next_handle`. The
+    smoothly along the chain) and polished by Newton steps; the first benches
+    of a run start from the gap before it, scaled by the distances, and the
+    head bench from one handle distance of arc behind the head. The times at
+    which that does not converge (a bench straddling a joint of a composite
+    path, say) are solved by the safe :func:`next_handle`, the others kept. The
     result is verified as a whole (:func:`chord_errors`, :func:`nearest_behind`);
     if it fails, the chain is solved again by :func:`place_handles_reference`.
     """
+    return _place_with_frame(path, head_u, distances_m)[0]
+
+
+def _place_with_frame(path: Path, head_u: np.ndarray, distances_m: np.ndarray):
+    """:func:`place_handles`, also returning the verified handles' ``path.frame_at(u)`` (x, y, dx, dy)."""
     head_u = np.atleast_1d(np.asarray(head_u, dtype=float))
     distances_m = np.asarray(distances_m, dtype=float)
     u = np.empty((len(distances_m) + 1, head_u.size))
     u[0] = head_u
-    ax, ay, _, _ = path.frame_at(head_u)
+    ax, ay, dx, dy = path.frame_at(head_u)
     run = 0  # benches before this one, in the current run of equal distances
     for i, d in enumerate(distances_m):
         run = run + 1 if i > 0 and distances_m[i - 1] == d else 0
-        found = None
         if run >= 2:
-            coeffs = _EXTRAPOLATE[min(run, max(_EXTRAPOLATE))]
-            guess = coeffs[0] * u[i]
-            for j in range(1, len(coeffs)):
-                guess += coeffs[j] * u[i - j]
-            found = _next_handle_fast(path, u[i], ax, ay, d * d, guess)
-        if found is None:
-            u[i + 1] = next_handle(path, u[i], float(d))
-            ax, ay, _, _ = path.frame_at(u[i + 1])
+            coeffs = _EXTRAPOLATE_OLDEST_FIRST[min(run, max(_EXTRAPOLATE))]
+            guess = coeffs @ u[i + 1 - len(coeffs):i + 1]
+        elif run == 1:
+            guess = 2.0 * u[i] - u[i - 1]
+        elif i > 0:
+            guess = u[i] - (u[i - 1] - u[i]) * (d / distances_m[i - 1])
         else:
-            u[i + 1], ax, ay = found
-    x, y, _, _ = path.frame_at(u)
-    if np.max(chord_errors(x, y, distances_m)) > _CHORD_TOL or not np.all(nearest_behind(path, u, distances_m)):
-        return place_handles_reference(path, head_u, distances_m)
-    return u
+            # One chord's worth of arc behind: never past the root, as a chord is never longer than its arc.
+            guess = u[0] - d / np.hypot(dx, dy)
+        u[i + 1], ax, ay, ok = _polish(path, u[i], ax, ay, d * d, guess, _FAST_ITER)
+        if not ok.all():
+            # Only the times where Newton did not settle go to the safe solver.
+            bad = ~ok
+            u[i + 1, bad] = next_handle(path, u[i, bad], float(d))
+            ax[bad], ay[bad], _, _ = path.frame_at(u[i + 1, bad])
+    frame = _frame_in_blocks(path, u)
+    if not _verified(path, u, frame[0], frame[1], distances_m):
+        u = place_handles_reference(path, head_u, distances_m)
+        frame = _frame_in_blocks(path, u)
+    return u, frame
+
+
+def _row_blocks(rows: int, columns: int):
+    """Slices of at most ``_BLOCK_ELEMENTS`` elements' worth of rows, covering ``rows``."""
+    step = max(1, _BLOCK_ELEMENTS // max(columns, 1))
+    return [slice(r, min(r + step, rows)) for r in range(0, rows, step)]
+
+
+def _frame_in_blocks(path: Path, u: np.ndarray):
+    """``path.frame_at(u)`` for a (handles, T) array, evaluated a block of rows at a time.
+
+    Same values; keeps the temporaries small (large fresh arrays cost page faults).
+    """
+    out = tuple(np.empty(u.shape) for _ in range(4))
+    for rows in _row_blocks(u.shape[0], u[0].size):
+        for target, value in zip(out, path.frame_at(u[rows])):
+            target[rows] = value
+    return out
+
+
+def _verified(path: Path, u: np.ndarray, x: np.ndarray, y: np.ndarray, distances_m: np.ndarray) -> bool:
+    """Whether every chord is within ``_CHORD_TOL`` and every rear handle the nearest behind (one sample)."""
+    d = np.asarray(distances_m, dtype=float)
+    for rows in _row_blocks(u.shape[0] - 1, u[0].size):
+        pair = slice(rows.start, rows.stop + 1)  # the benches' front handles and the one behind the last
+        if chord_errors(x[pair], y[pair], d[rows]).max() > _CHORD_TOL:
+            return False
+        if not _nearest_behind(path, u[pair], x[rows], y[rows], d[rows], 1).all():
+            return False
+    return True
 
 
 def chord_errors(x: np.ndarray, y: np.ndarray, distances_m: np.ndarray) -> np.ndarray:
@@ -203,6 +274,12 @@ def nearest_behind(path: Path, u: np.ndarray, distances_m: np.ndarray, samples: 
     sampling). Shape (benches, T).
     """
     fx, fy, _, _ = path.frame_at(u[:-1])
+    return _nearest_behind(path, u, fx, fy, distances_m, samples)
+
+
+def _nearest_behind(path: Path, u: np.ndarray, fx: np.ndarray, fy: np.ndarray, distances_m: np.ndarray,
+                    samples: int) -> np.ndarray:
+    """:func:`nearest_behind` given the front handles' points ``fx``, ``fy`` (m), shape (benches, T)."""
     ok = np.ones(u[:-1].shape, dtype=bool)
     d2 = (np.asarray(distances_m, dtype=float) ** 2)[:, None]
     for k in range(1, samples + 1):
@@ -236,8 +313,7 @@ def solve(path: Path, head_s_m: np.ndarray, distances_m: np.ndarray, head_speed_
           times_s: np.ndarray | None = None) -> ChainState:
     """Place every handle and its speed at each head arc length ``head_s_m`` (m)."""
     head_s_m = np.atleast_1d(np.asarray(head_s_m, dtype=float))
-    u = place_handles(path, path.param(head_s_m), np.asarray(distances_m, dtype=float))
-    x, y, dx, dy = path.frame_at(u)
+    u, (x, y, dx, dy) = _place_with_frame(path, path.param(head_s_m), np.asarray(distances_m, dtype=float))
     speeds = head_speed_mps * speed_ratios(x, y, dx, dy)
     times = head_s_m / head_speed_mps if times_s is None else np.asarray(times_s, dtype=float)
     return ChainState(times, u, np.stack((x, y), axis=-1), speeds)

@@ -42,6 +42,13 @@ class Path(abc.ABC):
         p, v = self.point_at(u), self.velocity_at(u)
         return p[..., 0], p[..., 1], v[..., 0], v[..., 1]
 
+    def polar_form(self) -> tuple[float, float, float, float, float, float] | None:
+        """Coefficients (cx, cy, rho0, rho1, phi0, phi1) with which, for every ``u``,
+        P(u) = (cx, cy) + rho (cos phi, sin phi), rho = rho0 + rho1 u (m), phi = phi0 + phi1 u (rad);
+        None when the path has no such form. Lets :class:`CompositePath` evaluate all its
+        pieces with one vectorized formula."""
+        return None
+
     def point(self, s: np.ndarray) -> np.ndarray:
         """Point (m) at arc length ``s`` (m)."""
         return self.point_at(self.param(np.asarray(s, dtype=float)))
@@ -137,6 +144,10 @@ class ArchimedeanSpiral(Path):
         r = self.b * theta
         return r * c, r * s, k * (c - theta * s), k * (s + theta * c)
 
+    def polar_form(self):
+        """rho = b theta = b sign u, phi = theta + rotation = sign u + rotation."""
+        return 0.0, 0.0, 0.0, self.sign * self.b, self.rotation_rad, self.sign
+
     def arclength(self, u):
         return self.sign * spiral_arclength(self.b, self.theta(u))
 
@@ -173,6 +184,11 @@ class CircularArc(Path):
     def velocity_at(self, u):
         a = self.angle(u)
         return self.turn * np.stack((-np.sin(a), np.cos(a)), axis=-1)
+
+    def polar_form(self):
+        """rho = radius, phi = start angle + turn u / radius."""
+        return (float(self.center[0]), float(self.center[1]), self.radius_m, 0.0, self.start_angle_rad,
+                self.turn / self.radius_m)
 
     def arclength(self, u):
         return np.asarray(u, dtype=float)
@@ -213,6 +229,30 @@ class CompositePath(Path):
         self.ref_s = np.asarray(ref_s[: len(pieces)], dtype=float)
         self.joint_u = self.ref_u[1:]
         self.joint_s = self.ref_s[1:]
+        self._polar = self._polar_table()
+
+    def _polar_table(self) -> np.ndarray | None:
+        """Each piece's :meth:`Path.polar_form` in the global parameter, shape (6, pieces), or None.
+
+        Inside piece k, local u = global u + (a_k - U_k), folded into rho0 and phi0.
+        """
+        forms = [piece.polar_form() for piece in self.pieces]
+        if any(form is None for form in forms):
+            return None
+        table = np.array(forms, dtype=float).T
+        offset = self.ref_local_u - self.ref_u
+        table[2] += table[3] * offset
+        table[4] += table[5] * offset
+        return table
+
+    def _polar_frame(self, u: np.ndarray):
+        """(x, y, dx/du, dy/du) of every piece by one formula: P = C + rho (cos phi, sin phi)."""
+        cx, cy, r0, r1, p0, p1 = self._polar.take(self.joint_u.searchsorted(u, side="right"), axis=1)
+        rho = r0 + r1 * u
+        phi = p0 + p1 * u
+        c, s = np.cos(phi), np.sin(phi)
+        w = rho * p1
+        return cx + rho * c, cy + rho * s, r1 * c - w * s, r1 * s + w * c
 
     @staticmethod
     def _local_s(piece: Path, u: float) -> float:
@@ -236,14 +276,22 @@ class CompositePath(Path):
         return out
 
     def point_at(self, u):
-        return self._dispatch(u, "point_at")
+        if self._polar is None:
+            return self._dispatch(u, "point_at")
+        x, y, _, _ = self._polar_frame(np.asarray(u, dtype=float))
+        return np.stack((x, y), axis=-1)
 
     def frame_at(self, u):
-        p, v = self._dispatch(u, "point_at"), self._dispatch(u, "velocity_at")
-        return p[..., 0], p[..., 1], v[..., 0], v[..., 1]
+        if self._polar is None:
+            p, v = self._dispatch(u, "point_at"), self._dispatch(u, "velocity_at")
+            return p[..., 0], p[..., 1], v[..., 0], v[..., 1]
+        return self._polar_frame(np.asarray(u, dtype=float))
 
     def velocity_at(self, u):
-        return self._dispatch(u, "velocity_at")
+        if self._polar is None:
+            return self._dispatch(u, "velocity_at")
+        _, _, dx, dy = self._polar_frame(np.asarray(u, dtype=float))
+        return np.stack((dx, dy), axis=-1)
 
     def arclength(self, u):
         return self._dispatch(u, "arclength")
@@ -258,3 +306,46 @@ class CompositePath(Path):
                 local = piece.param(self.ref_local_s[k] + (s[mask] - self.ref_s[k]))
                 out[mask] = self.ref_u[k] + (local - self.ref_local_u[k])
         return out
+
+
+class ScaledPath(Path):
+    """The same curve as ``path`` in the parameter u = ``scale`` * (the path's own u).
+
+    A composite path whose pieces have parameters in different units (radians
+    on a spiral, metres on an arc) is smoother in its global parameter when
+    each piece is scaled so that ds/du matches at the joints; the chain
+    solver's parameter extrapolation then carries across the joints.
+
+    Args:
+      path: the curve.
+      scale: the factor, > 0 (keeps the walking direction).
+    """
+
+    def __init__(self, path: Path, scale: float):
+        if not scale > 0:
+            raise ValueError(f"the parameter scale must be positive, got {scale}")
+        self.path = path
+        self.scale = float(scale)
+
+    def point_at(self, u):
+        return self.path.point_at(np.asarray(u, dtype=float) / self.scale)
+
+    def velocity_at(self, u):
+        return self.path.velocity_at(np.asarray(u, dtype=float) / self.scale) / self.scale
+
+    def frame_at(self, u):
+        x, y, dx, dy = self.path.frame_at(np.asarray(u, dtype=float) / self.scale)
+        return x, y, dx / self.scale, dy / self.scale
+
+    def arclength(self, u):
+        return self.path.arclength(np.asarray(u, dtype=float) / self.scale)
+
+    def param(self, s):
+        return self.scale * self.path.param(s)
+
+    def polar_form(self):
+        form = self.path.polar_form()
+        if form is None:
+            return None
+        cx, cy, rho0, rho1, phi0, phi1 = form
+        return cx, cy, rho0, rho1 / self.scale, phi0, phi1 / self.scale
