@@ -24,6 +24,7 @@ from .scenario import Scenario
 from .sim import DragonSim
 
 REPORT_TIMES_Q1_S = (0.0, 60.0, 120.0, 180.0, 240.0, 300.0)
+REPORT_TIMES_Q4_S = (-100.0, -50.0, 0.0, 50.0, 100.0)
 
 
 @dataclasses.dataclass
@@ -69,4 +70,51 @@ def question1(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     )
 
 
-QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {1: question1}
+def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
+    """Turning around: the S-curve, whether it can be shortened, and the motion from -100 s to 100 s."""
+    from .turn import TurnMotion
+
+    scenario.validate()
+    motion = TurnMotion(dragon.geometry, scenario)
+    state = motion.states(scenario.q4_times_s())
+    summary = motion.turn.summary()
+    report_times = [t for t in REPORT_TIMES_Q4_S if scenario.q4_start_s <= t <= scenario.q4_end_s]
+    r1, r2 = summary["arc_radii_m"]
+    lines = "\n".join([
+        f"arc radii {r1:.6f} m and {r2:.6f} m (ratio {scenario.radius_ratio:g}), "
+        f"centres ({summary['arc_centres_m'][0][0]:.6f}, {summary['arc_centres_m'][0][1]:.6f}) and "
+        f"({summary['arc_centres_m'][1][0]:.6f}, {summary['arc_centres_m'][1][1]:.6f}), "
+        f"tangent point ({summary['tangent_point_m'][0]:.6f}, {summary['tangent_point_m'][1]:.6f})",
+        f"turn-around length {summary['turn_length_m']:.6f} m",
+        "lengths by radius ratio: " + ", ".join(
+            f"{k:g}: {v:.6f} m" for k, v in zip(summary["lengths_by_ratio"]["ratios"],
+                                                 summary["lengths_by_ratio"]["lengths_m"])),
+        f"can the arcs be adjusted to shorten it? {summary['reason']}",
+    ])
+    return Answer(
+        question=4,
+        summary=summary,
+        tables={tables.POSITION_SHEET: tables.position_table(state), tables.SPEED_SHEET: tables.speed_table(state)},
+        workbook="result4.xlsx",
+        report=[("Question 4: turning around", lines),
+                ("Question 4: positions (m) and speeds (m/s), time 0 at the start of the turn",
+                 tables.report_table(state, report_times))],
+        detail=(motion, state),
+    )
+
+
+def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
+    """Speed limit: the largest head speed on the question-4 path with no handle above the limit."""
+    from .search.speed import find_speed_limit
+
+    scenario.validate()
+    limit = find_speed_limit(dragon.geometry, scenario)
+    lines = (f"largest head speed {limit.max_head_speed_mps:.6f} m/s (no handle above "
+             f"{limit.speed_limit_mps:g} m/s); peak speed ratio {limit.peak_speed_ratio:.6f} at handle "
+             f"{limit.peak_handle_label}, on the {limit.where}, {limit.peak_time_unit_speed_s:.6f} s into the "
+             f"turn at 1 m/s ({limit.peak_time_s:.6f} s at the largest speed)")
+    return Answer(question=5, summary=limit.summary(), tables={}, workbook=None,
+                  report=[("Question 5: speed limit", lines)], detail=limit)
+
+
+QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {1: question1, 4: question4, 5: question5}
