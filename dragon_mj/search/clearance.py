@@ -1,0 +1,684 @@
+"""A certified scan of the benches' signed clearance along a coil-in.
+
+The clearance c(t) is the smallest signed distance between two non-neighbour
+benches at time t (m; negative = overlap), read from MuJoCo. Contacts open and
+close as the dragon coils, so the scan proves, interval by interval, that no
+contact can hide between two samples:
+
+* **Rate bound.** Distances are invariant under a common rigid motion, so
+  the rate of change of the distance between benches i and j is bounded by
+  the speed of one board's points in the other's frame: with each bench's
+  planar twist written as a rotation omega about the spiral centre plus a
+  translation c (c = the bench's velocity field at the centre),
+  |d'_ij| <= |c_i| + |c_j| + |omega_i - omega_j| * (radius of bench i's
+  farthest corner). Benches side by side on neighbouring turns nearly co-rotate,
+  so this is about 10-30 times tighter than a bound from absolute speeds. The
+  bound is taken over every pair whose radial extents can meet within the
+  interval (:func:`rate_bound`); between two samples it is the larger of the
+  two samples' bounds, widened by ``RATE_ALLOWANCE``.
+* **Conservative advancement.** With rate bound L on [a, b], the clearance
+  cannot dip below zero between two positive samples when
+  c(a) + c(b) > L (b - a). Every pair beyond the detection distance D at a
+  and b is covered the same way with D in place of its distance, and each
+  sample's D is set (as the boards' ``gap``) large enough for that.
+* **Two levels.** Samples of the whole dragon (MuJoCo's contact buffer) are
+  spaced by the bulk of the pairs; the few pairs that fail the test in an
+  interval are resolved there alone (``mj_geomDistance`` on a chain truncated
+  behind the pair's rear bench): subdivided, then, where a pair passes close
+  to zero without crossing it, its distance is minimised on the remaining
+  short interval (a unimodality step: the only part of the scan that is not
+  a Lipschitz argument), and a sign change is refined to a root whose left
+  side is then covered by geometric samples up to ``ROOT_TOL_S`` before it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from .. import chain
+from ..coil import CoilIn
+from ..sim import BenchPoses, DragonSim
+
+# Relative allowance for the change of the rate bound within one interval
+# between two samples (the bench twists vary on the time scale of a turn,
+# seconds to a minute; intervals last at most MAX_STEP_S).
+RATE_ALLOWANCE = 0.1
+# Longest and shortest interval between two samples of the whole dragon (s).
+MAX_STEP_S = 5.0
+MIN_STEP_S = 1e-6
+# A sample's rate bound covers intervals at least this long (s) on either side.
+MIN_RATE_HORIZON_S = 0.05
+# Whole samples: PILOT_SAMPLES evenly spaced over the range first (listing the
+# pairs within two half widths), then, between each two of them, samples
+# whose detection distance lists about LISTED_TARGET pairs, spaced as far as
+# the pairs beyond it allow (rate bounds widened by PLAN_MARGIN); the listed
+# pairs that fail the test are resolved at the pair level.
+PILOT_SAMPLES = 16
+LISTED_TARGET = 24
+PLAN_MARGIN = 0.1
+# An interval with more failing pairs than this gets a whole sample in its middle.
+MAX_FAILING_PAIRS = 64
+# Pair level: the most points put in one interval per round.
+SUBDIVIDE_MAX = 16
+# Pair level: an interval shorter than this (s) is accepted unsplit; a contact
+# hidden in it would be shallower than (rate bound) * RESOLUTION_S / 2 and
+# last less than RESOLUTION_S.
+RESOLUTION_S = 1e-9
+# Roots: located to ROOT_TOL_S (Brent's method); the
+# left side of the first root is covered up to COVER_TOL_S before it, with
+# at most MAX_COVER samples.
+ROOT_TOL_S = 1e-10
+COVER_TOL_S = 1e-9
+MAX_COVER = 20000
+# Local minimisation (following a close approach): points per zoom round, resolution (s).
+ZOOM_POINTS = 13
+ZOOM_TOL_S = 1e-6
+# Distances above this (m) are reported as this by mj_geomDistance (a lower bound).
+PAIR_DISTMAX_M = 1.0
+
+
+class ScanError(RuntimeError):
+    """The scan could not certify an interval (a safeguard count was exceeded)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Event:
+    """A moment of the scan: a contact or the closest approach.
+
+    Attributes:
+      time_s: the time (s).
+      benches: the 0-based bench pair (i, j), i < j - 1.
+      distance_m: their signed distance then (m); 0 at a contact's first moment.
+    """
+
+    time_s: float
+    benches: tuple[int, int]
+    distance_m: float
+
+
+@dataclasses.dataclass(frozen=True)
+class ScanResult:
+    """What a scan of [start, end] found.
+
+    Attributes:
+      contact: the first contact (the first root of the clearance), or None when
+        the benches stay apart over the whole range.
+      closest: the smallest clearance seen up to the contact or the end.
+      whole_samples: samples of the whole dragon (MuJoCo collision runs).
+      pair_samples: moments at which single pairs were evaluated.
+    """
+
+    contact: Event | None
+    closest: Event | None
+    whole_samples: int
+    pair_samples: int
+
+
+def bench_extents(geometry, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Smallest and largest distance (m) from the spiral centre to each board.
+
+    Args:
+      geometry: the dragon's geometry.
+      xy_m: handle centres (m), shape (K+1, T, 2).
+
+    Returns:
+      (rho_min, rho_max), each shape (K, T).
+    """
+    k = xy_m.shape[0] - 1
+    front, rear = xy_m[:-1], xy_m[1:]
+    axis = front - rear
+    length = np.hypot(axis[..., 0], axis[..., 1])
+    ux, uy = axis[..., 0] / length, axis[..., 1] / length
+    fr = geometry.front_reach_m[:k, None]
+    rr = geometry.rear_reach_m[:k, None]
+    hw = geometry.half_width_m[:k, None]
+    rho_max = np.zeros(length.shape)
+    for base, reach in ((front, fr), (rear, -rr)):
+        for side in (hw, -hw):
+            x = base[..., 0] + reach * ux - side * uy
+            y = base[..., 1] + reach * uy + side * ux
+            np.maximum(rho_max, np.hypot(x, y), out=rho_max)
+    # The centre in the bench's frame (from the rear handle, along and across the axis).
+    ox, oy = -rear[..., 0], -rear[..., 1]
+    along = ox * ux + oy * uy
+    across = oy * ux - ox * uy
+    out_along = np.maximum(0.0, np.maximum(along - (length + fr), -rr - along))
+    out_across = np.maximum(0.0, np.abs(across) - hw)
+    return np.hypot(out_along, out_across), rho_max
+
+
+def rate_bound(geometry, xy_m: np.ndarray, poses: BenchPoses, horizon_s) -> np.ndarray:
+    """Bound on |d/dt| of every non-neighbour pair distance that can reach contact (m/s), shape (T,).
+
+    For benches i < j - 1: |d'_ij| <= |c_i| + |c_j| + |omega_i - omega_j| * R_i,
+    where omega is a bench's angular velocity, c its velocity field at the
+    spiral centre and R_i the radius of bench i's farthest corner (plus its
+    radial drift over ``horizon_s``). Only pairs whose radial extents can meet
+    within ``horizon_s`` count (the extents move at most |c| per second); the
+    spread of omega over those j is bounded with prefix and suffix extrema
+    over supersets of that window, exact where omega is monotone along the chain.
+
+    Args:
+      geometry: the dragon's geometry.
+      xy_m: handle centres (m), shape (N+1, T, 2).
+      poses: the benches' poses and twists at those moments (with velocities).
+      horizon_s: length of the intervals the bound must cover (s), one or one per moment.
+    """
+    omega = poses.omega_radps
+    k, t = omega.shape
+    ox, oy = poses.origin_m[..., 0], poses.origin_m[..., 1]
+    cx = poses.linear_mps[..., 0] + omega * oy
+    cy = poses.linear_mps[..., 1] - omega * ox
+    c_max = np.hypot(cx, cy).max(axis=0)
+    horizon_s = np.broadcast_to(np.asarray(horizon_s, dtype=float), c_max.shape)
+    rho_min, rho_max = bench_extents(geometry, xy_m)
+    reach = 2.0 * c_max * horizon_s
+    # j is a candidate partner of i (j >= i + 2) only if rho_min_j <= rho_max_i + reach;
+    # every such j lies below J_i, the first index from which all rho_min exceed it.
+    suffix_min_rho = np.minimum.accumulate(rho_min[::-1], axis=0)[::-1]
+    span = float(np.max(rho_max) + np.max(reach) + 1.0)
+    offset = np.arange(t) * 4.0 * span
+    flat = (suffix_min_rho.T + offset[:, None]).ravel()
+    query = (rho_max.T + (reach + offset)[:, None] + 1e-9).ravel()
+    stop = (np.searchsorted(flat, query, side="right").reshape(t, k) - (np.arange(t) * k)[:, None]).T
+    index = np.arange(k)[:, None]
+    has = stop > index + 2
+    first = np.minimum(index + 2, k - 1) + np.zeros((1, t), dtype=int)
+    last = np.clip(stop - 1, 0, k - 1)
+    cols = np.arange(t)[None, :]
+    suf_min = np.minimum.accumulate(omega[::-1], axis=0)[::-1]
+    suf_max = np.maximum.accumulate(omega[::-1], axis=0)[::-1]
+    pre_min = np.minimum.accumulate(omega, axis=0)
+    pre_max = np.maximum.accumulate(omega, axis=0)
+    lo = np.maximum(suf_min[first, cols], pre_min[last, cols])
+    hi = np.minimum(suf_max[first, cols], pre_max[last, cols])
+    spread = np.where(has, np.maximum(np.maximum(omega - lo, hi - omega), 0.0), 0.0)
+    lever = rho_max + (c_max * horizon_s)[None, :]
+    return 2.0 * c_max + np.max(spread * lever, axis=0)
+
+
+@dataclasses.dataclass
+class _Whole:
+    """One sample of the whole dragon (the contact buffer)."""
+
+    time_s: float
+    rate: float                 # rate bound (m/s)
+    detection_m: float
+    pairs: np.ndarray           # (n, 2) 0-based, sorted by distance
+    distance_m: np.ndarray      # (n,)
+
+    @property
+    def value(self) -> float:
+        """Clearance, clamped at the detection distance (m)."""
+        return float(self.distance_m[0]) if self.distance_m.size else self.detection_m
+
+    def bulk(self, rank: int) -> float:
+        """The rank-th smallest pair distance, or the detection distance (m)."""
+        return float(self.distance_m[rank - 1]) if self.distance_m.size >= rank else self.detection_m
+
+    def lookup(self, pairs: np.ndarray) -> np.ndarray:
+        """Each pair's listed distance, or the detection distance (a lower bound) when not listed (m)."""
+        out = np.full(len(pairs), self.detection_m)
+        if self.pairs.size and len(pairs):
+            key = self.pairs[:, 0] * _KEY + self.pairs[:, 1]
+            want = pairs[:, 0] * _KEY + pairs[:, 1]
+            order = np.argsort(key)
+            pos = np.clip(np.searchsorted(key[order], want), 0, len(key) - 1)
+            hit = key[order][pos] == want
+            out[hit] = self.distance_m[order][pos[hit]]
+        return out
+
+
+_KEY = 1 << 20
+
+
+class _Task:
+    """One interval [a, b] between whole samples, resolved for its few failing pairs.
+
+    A small state machine driven by :meth:`CoilScan._run_tasks`: it asks for
+    the times at which its pairs must be evaluated next (Lipschitz
+    subdivision), and ends ``free`` (no contact in [a, b]), with a bracket
+    [lo, hi] of its first sign change (every interval before lo certified),
+    or, when no root is needed, with the first sample that overlaps.
+
+    Args:
+      pairs: 0-based pairs, shape (P, 2).
+      a, b: the interval (s); a is known free.
+      va, vb: each pair's distance at a and b, or a lower bound (m), shape (P,).
+      rate: bound on the rate of change of every pair distance on [a, b] (m/s).
+    """
+
+    def __init__(self, pairs, a, b, va, vb, rate):
+        self.pairs = pairs
+        self.times = np.array([a, b], dtype=float)
+        self.values = np.vstack((va, vb)).astype(float)
+        self.done = np.zeros(1, dtype=bool)
+        self.rate = rate
+        self.outcome: str | None = None      # "free" or "bracket"
+        self.bracket: tuple[int, int] | None = None
+        self._pending = None
+
+    def request(self) -> np.ndarray | None:
+        """Times (s) to evaluate next, or None once the outcome is known."""
+        if self.outcome is not None:
+            return None
+        self._drop_certified_pairs()
+        f = self.values.min(axis=1)
+        negative = np.flatnonzero(f < 0)
+        # Intervals before the first negative sample must be certified; the one ending there is the bracket.
+        upto = int(negative[0]) - 1 if negative.size else len(self.times) - 1
+        h = np.diff(self.times[:upto + 1])
+        ok = self.done[:upto] | (f[:upto] + f[1:upto + 1] > self.rate * h) | (h <= RESOLUTION_S)
+        self.done[:upto] = ok
+        todo = np.flatnonzero(~ok)
+        if todo.size:
+            new = []
+            for i in todo:
+                low = max(min(f[i], f[i + 1]), 1e-15)
+                m = int(np.clip(math.ceil(self.rate * h[i] / (1.5 * low)), 2, SUBDIVIDE_MAX))
+                new.append(np.linspace(self.times[i], self.times[i + 1], m + 1)[1:-1])
+            self._pending = np.concatenate(new)
+            return self._pending
+        if negative.size:
+            self.outcome, self.bracket = "bracket", (upto, upto + 1)
+        else:
+            self.outcome = "free"
+        return None
+
+    def _drop_certified_pairs(self) -> None:
+        """Forget the pairs that pass the test on every interval (they stay certified on any part of one)."""
+        if len(self.pairs) < 2:
+            return
+        h = np.diff(self.times)[:, None]
+        passed = self.done[:, None] | (self.values[:-1] + self.values[1:] > self.rate * h) | (h <= RESOLUTION_S)
+        keep = ~np.all(passed, axis=0)
+        if not np.any(keep):
+            keep[int(np.argmin(self.values.min(axis=0)))] = True
+        if not np.all(keep):
+            self.pairs, self.values = self.pairs[keep], self.values[:, keep]
+
+    def receive(self, values: np.ndarray) -> None:
+        """Take the pair distances (m) at the requested times, shape (T, P)."""
+        self.merge(self._pending, values)
+        self._pending = None
+
+    def event(self, index: int) -> Event:
+        """The sample ``index`` as an Event (its closest pair)."""
+        p = int(np.argmin(self.values[index]))
+        return Event(float(self.times[index]), (int(self.pairs[p][0]), int(self.pairs[p][1])),
+                     float(self.values[index, p]))
+
+    def merge(self, new_t, new_v):
+        """Insert samples; an interval that gained a point is no longer certified."""
+        all_t = np.concatenate((self.times, new_t))
+        all_v = np.vstack((self.values, np.asarray(new_v).reshape(len(new_t), -1)))
+        order = np.argsort(all_t, kind="stable")
+        all_t, all_v = all_t[order], all_v[order]
+        keep = np.concatenate(([True], np.diff(all_t) > 0))
+        all_t, all_v = all_t[keep], all_v[keep]
+        old = np.isin(all_t, self.times)
+        done = np.zeros(len(all_t) - 1, dtype=bool)
+        both = old[:-1] & old[1:]
+        index = np.searchsorted(self.times, all_t[:-1][both])
+        done[both] = self.done[np.minimum(index, len(self.done) - 1)]
+        self.times, self.values, self.done = all_t, all_v, done
+        self.outcome = None
+
+
+class CoilScan:
+    """Scans the clearance of one coil-in, from MuJoCo.
+
+    Args:
+      sim: the MuJoCo driver of the dragon (its boards' gaps are changed).
+      coil: the coil-in motion.
+    """
+
+    def __init__(self, sim: DragonSim, coil: CoilIn):
+        self.sim = sim
+        self.coil = coil
+        self.geometry = sim.geometry
+        self.whole_samples = 0
+        self.pair_samples = 0
+        self._closest: Event | None = None
+
+    # -- evaluations ----------------------------------------------------------------
+
+    def _chain(self, times: np.ndarray, benches: int | None = None) -> chain.ChainState:
+        """Chain state at ``times`` for the first ``benches`` benches (all by default)."""
+        times = np.atleast_1d(np.asarray(times, dtype=float))
+        if np.any(times >= self.coil.centre_time_s):
+            raise chain.ChainError(f"the head reaches the spiral centre at {self.coil.centre_time_s:.6f} s")
+        k = self.geometry.benches if benches is None else benches
+        return chain.solve(self.coil.path, self.coil.head_s(times), self.geometry.handle_distance_m[:k],
+                           self.coil.head_speed_mps, times)
+
+    def _velocities(self, state: chain.ChainState) -> np.ndarray:
+        """Handle velocity vectors (m/s) of a chain state, shape (H, T, 2)."""
+        _, _, dx, dy = self.coil.path.frame_at(state.u)
+        scale = state.speed_mps / np.hypot(dx, dy)
+        return np.stack((dx * scale, dy * scale), axis=-1)
+
+    def whole(self, times: np.ndarray, step_s: np.ndarray | float, detection_m: np.ndarray | float,
+              stop_on_overlap: bool = False) -> list[_Whole]:
+        """Samples of the whole dragon at ``times`` (sorted).
+
+        Each sample's detection distance is at least ``detection_m`` and large
+        enough that the pairs beyond it are covered over intervals of
+        ``step_s`` (per sample or one for all). With ``stop_on_overlap`` the
+        samples end at the first one that shows an overlap, and the moments
+        with the head near the spiral centre (where the chain solver's fast
+        path gives way to its slow, safe one for a whole call) are solved
+        separately, only if nothing overlaps before them.
+        """
+        times = np.atleast_1d(np.asarray(times, dtype=float))
+        step_s = np.broadcast_to(np.asarray(step_s, dtype=float), times.shape)
+        detection_m = np.broadcast_to(np.asarray(detection_m, dtype=float), times.shape)
+        if stop_on_overlap and times.size > 1:
+            radius = self.coil.path.b * np.abs(self.coil.path.param(self.coil.head_s(times)))
+            split = int(np.searchsorted(-radius, -0.5 * float(self.geometry.handle_distance_m[0])))
+            if 0 < split < times.size:
+                out = self.whole(times[:split], step_s[:split], detection_m[:split], True)
+                if out[-1].value < 0:
+                    return out
+                return out + self.whole(times[split:], step_s[split:], detection_m[split:], True)
+        state = self._chain(times)
+        poses = self.sim.bench_poses(state.xy_m, self._velocities(state))
+        step = np.broadcast_to(np.asarray(step_s, dtype=float), state.times_s.shape)
+        rates = rate_bound(self.geometry, state.xy_m, poses, np.maximum(step, MIN_RATE_HORIZON_S))
+        padded = np.concatenate((rates[:1], rates, rates[-1:]))
+        widened = np.maximum(np.maximum(padded[:-2], padded[1:-1]), padded[2:])
+        detection = np.maximum(detection_m, 0.55 * (1.0 + RATE_ALLOWANCE) * widened * step)
+        out = []
+        for k, t in enumerate(state.times_s):
+            self.sim.set_pose(poses, k)
+            self.sim.set_detection_distance(float(detection[k]))
+            self.sim.collide()
+            found = self.sim.contacts()
+            out.append(_Whole(float(t), float(rates[k]), found.detection_m, found.benches, found.distance_m))
+            if found.distance_m.size:
+                self._note(float(found.distance_m[0]), float(t), found.benches[0])
+            if stop_on_overlap and out[-1].value < 0:
+                break
+        self.whole_samples += len(out)
+        return out
+
+    def pair_values(self, pairs: np.ndarray, times: np.ndarray) -> np.ndarray:
+        """Signed distances (m) of ``pairs`` (0-based, shape (P, 2)) at ``times``, shape (T, P)."""
+        return self._pair_groups([(np.asarray(pairs, dtype=int).reshape(-1, 2), np.atleast_1d(times))])[0]
+
+    def _pair_groups(self, groups: list[tuple[np.ndarray, np.ndarray]]) -> list[np.ndarray]:
+        """Signed distances of each group's pairs at its times, on one chain solve for all."""
+        times = np.concatenate([np.asarray(t, dtype=float) for _, t in groups])
+        benches = max(int(p.max()) for p, _ in groups) + 1
+        state = self._chain(times, benches)
+        poses = self.sim.bench_poses(state.xy_m)
+        out, k = [], 0
+        for pairs, group_times in groups:
+            values = np.empty((len(group_times), len(pairs)))
+            for row in range(len(group_times)):
+                self.sim.set_pose(poses, k)
+                k += 1
+                for p, (i, j) in enumerate(pairs):
+                    values[row, p] = self.sim.pair_distance(i, j, PAIR_DISTMAX_M)
+            best = np.unravel_index(np.argmin(values), values.shape)
+            self._note(float(values[best]), float(group_times[best[0]]), pairs[best[1]])
+            out.append(values)
+        self.pair_samples += times.size
+        return out
+
+    def _note(self, value: float, time_s: float, pair) -> None:
+        """Keep the smallest clearance seen (with its pair) as the closest approach."""
+        if self._closest is None or value < self._closest.distance_m:
+            self._closest = Event(time_s, (int(pair[0]), int(pair[1])), value)
+
+    # -- the scan ---------------------------------------------------------------------
+
+    def scan(self, start_s: float, end_s: float, need_root: bool = True) -> ScanResult:
+        """Find the first contact in [start_s, end_s], or certify there is none.
+
+        Args:
+          start_s, end_s: the time range (s).
+          need_root: locate the first contact's time to ``ROOT_TOL_S``; if False
+            the contact reported is the first sample found overlapping.
+
+        Raises:
+          chain.ChainError: when ``end_s`` is at or past the head's arrival at the centre.
+          ScanError: when a safeguard count is exceeded.
+        """
+        self._closest = None
+        pilot_times = np.linspace(start_s, end_s, max(2, PILOT_SAMPLES))
+        # The pilot's rate bounds (and detection) cover intervals of the longest main step.
+        detection = 1.5 * float(np.max(self.geometry.half_width_m))
+        pilot = self.whole(pilot_times, MAX_STEP_S, detection, stop_on_overlap=True)
+        if pilot[0].value < 0:
+            i, j = pilot[0].pairs[0]
+            return self._result(Event(start_s, (int(i), int(j)), float(pilot[0].value)))
+        times, steps, detection = self._plan(pilot)
+        samples = pilot + (self.whole(times, steps, detection, stop_on_overlap=True) if times.size else [])
+        samples.sort(key=lambda w: w.time_s)
+        tasks = self._classify(_until_overlap(samples))
+        return self._result(self._run_tasks(tasks, need_root))
+
+    @staticmethod
+    def _plan(pilot: list[_Whole]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Times (s) of whole samples between the pilot samples, with their steps (s) and detection distances (m).
+
+        Between two pilot samples the detection distance (their
+        ``LISTED_TARGET``-th pair distances) and the rate bound (widened by
+        ``PLAN_MARGIN``) are interpolated linearly; each step is the longest
+        for which the pairs beyond the detection distance stay covered. A plan
+        only: where it is too long, the classification adds samples.
+        """
+        times, steps, detection = [], [], []
+        for a, b in zip(pilot[:-1], pilot[1:]):
+            span = b.time_s - a.time_s
+            d_a, d_b = a.bulk(LISTED_TARGET), b.bulk(LISTED_TARGET)
+            r_a, r_b = a.rate * (1.0 + PLAN_MARGIN), b.rate * (1.0 + PLAN_MARGIN)
+            t, inner, h, dd = a.time_s, [], [], []
+            for _ in range(100000):
+                w = (t - a.time_s) / span
+                d = (1 - w) * d_a + w * d_b
+                step = float(np.clip(1.8 * d / ((1.0 + RATE_ALLOWANCE) * ((1 - w) * r_a + w * r_b)),
+                                     MIN_STEP_S, MAX_STEP_S))
+                # Aim at the step's far end too (the rate grows and the distance shrinks along it).
+                w2 = min(1.0, (t + step - a.time_s) / span)
+                d2 = (1 - w2) * d_a + w2 * d_b
+                step = float(np.clip(min(step, 1.8 * min(d, d2) / ((1.0 + RATE_ALLOWANCE)
+                                                                  * max((1 - w) * r_a + w * r_b,
+                                                                        (1 - w2) * r_a + w2 * r_b))),
+                                     MIN_STEP_S, MAX_STEP_S))
+                if t + step >= b.time_s - 0.25 * step:
+                    break
+                t += step
+                inner.append(t)
+                h.append(step)
+                dd.append(min(d, d2))
+            times.append(inner)
+            steps.append(h)
+            detection.append(dd)
+        flat = [np.array(sum(x, []), dtype=float) for x in (times, steps, detection)]
+        return flat[0], flat[1], flat[2]
+
+    def _classify(self, samples: list[_Whole]) -> list[_Task]:
+        """Tasks for the intervals between consecutive samples; whole samples are added where needed.
+
+        Returns:
+          the tasks in time order, up to the first sample that overlaps.
+        """
+        for _ in range(60):
+            tasks, bad = [], []
+            for k in range(len(samples) - 1):
+                verdict = self._interval(samples[k], samples[k + 1])
+                if verdict is None:
+                    bad.append(k)
+                elif isinstance(verdict, _Task):
+                    tasks.append(verdict)
+            if not bad:
+                return tasks
+            new_t, new_h, new_d = [], [], []
+            for k in bad:
+                a, b = samples[k], samples[k + 1]
+                new_t.append(0.5 * (a.time_s + b.time_s))
+                new_h.append(0.5 * (b.time_s - a.time_s))
+                new_d.append(min(a.detection_m, b.detection_m))
+            added = self.whole(np.array(new_t), np.array(new_h), np.array(new_d))
+            samples = _until_overlap(sorted(samples + added, key=lambda w: w.time_s))
+        raise ScanError("whole samples could not be spaced closely enough")
+
+    def _result(self, contact: Event | None) -> ScanResult:
+        closest = contact if contact is not None else self._closest
+        return ScanResult(contact, closest, self.whole_samples, self.pair_samples)
+
+    @staticmethod
+    def _interval(a: _Whole, b: _Whole):
+        """Check [a, b]: True when free, a _Task for its failing pairs, None when it needs whole samples."""
+        h = b.time_s - a.time_s
+        rate = (1.0 + RATE_ALLOWANCE) * max(a.rate, b.rate)
+        budget = rate * h
+        if a.detection_m + b.detection_m <= budget:
+            return None
+        if b.value >= 0 and a.value + b.value > budget:
+            return True
+        keys = np.union1d(a.pairs[:, 0] * _KEY + a.pairs[:, 1], b.pairs[:, 0] * _KEY + b.pairs[:, 1])
+        pairs = np.column_stack(np.divmod(keys, _KEY))
+        va, vb = a.lookup(pairs), b.lookup(pairs)
+        failing = (va + vb <= budget) | (vb < 0)
+        if not np.any(failing):
+            return True
+        if np.count_nonzero(failing) > MAX_FAILING_PAIRS:
+            return None
+        return _Task(pairs[failing], a.time_s, b.time_s, va[failing], vb[failing], rate)
+
+    def _run_tasks(self, tasks: list[_Task], need_root: bool) -> Event | None:
+        """Resolve the tasks (in time order) together; the first contact among them, or None."""
+        for _ in range(100000):
+            live, groups = [], []
+            for task in tasks:
+                times = task.request()
+                if task.outcome == "bracket":
+                    break              # tasks after a sign change no longer matter
+                if times is not None:
+                    live.append(task)
+                    groups.append((task.pairs, times))
+            if not live:
+                first = next((t for t in tasks if t.outcome == "bracket"), None)
+                if first is None:
+                    return None
+                lo, hi = first.bracket
+                if not need_root:
+                    return first.event(hi)
+                found = self._root(first, lo, hi)
+                if found is not None:
+                    return found
+                continue                # the cover found something earlier: scan on
+            for task, values in zip(live, self._pair_groups(groups)):
+                task.receive(values)
+        raise ScanError("the pair level did not finish")
+
+    def _root(self, task: _Task, lo: int, hi: int) -> Event | None:
+        """The first contact in the task's bracket: the root, to ``ROOT_TOL_S``, and the cover of its left side.
+
+        Returns the contact, or None after merging cover samples that show
+        something earlier into the task (it is then scanned again).
+        """
+        pairs, rate = task.pairs, task.rate
+        t_lo, f_lo = float(task.times[lo]), float(task.values[lo].min())
+
+        def f(t: float) -> float:
+            return float(self.pair_values(pairs, np.array([t])).min())
+
+        root = _brent(f, t_lo, float(task.times[hi]), f_lo, float(task.values[hi].min()), ROOT_TOL_S)
+        gap = root - t_lo
+        if gap > COVER_TOL_S:
+            s = min(0.8 * f_lo / gap, 0.9 * rate)
+            q = (rate - s) / (rate + s)
+            count = math.ceil(math.log(COVER_TOL_S / gap) / math.log(q))
+            if count > MAX_COVER:
+                raise ScanError(f"the contact at {root} s is too tangential to cover its left side")
+            cover = root - gap * q ** np.arange(1, count + 1)
+            values = self.pair_values(pairs, cover)
+            fc = values.min(axis=1)
+            ts, fs = np.concatenate(([t_lo], cover)), np.concatenate(([f_lo], fc))
+            if not (np.all(fc > 0) and np.all(fs[:-1] + fs[1:] > rate * np.diff(ts))):
+                task.merge(cover, values)
+                return None
+        at_root = self.pair_values(pairs, np.array([root]))[0]
+        p = int(np.argmin(at_root))
+        return Event(float(root), (int(pairs[p][0]), int(pairs[p][1])), float(at_root[p]))
+
+    def local_min(self, pairs: np.ndarray, lo: float, hi: float, tol_s: float = ZOOM_TOL_S) -> Event:
+        """Minimise the smallest distance of ``pairs`` over [lo, hi] by zooming grids.
+
+        A local search (for following a known close approach as a parameter
+        changes); the scan itself never relies on it.
+
+        Returns:
+          the smallest value found, its time and pair.
+        """
+        pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
+        best = None
+        for _ in range(100):
+            grid = np.linspace(lo, hi, ZOOM_POINTS)
+            values = self.pair_values(pairs, grid)
+            f = values.min(axis=1)
+            m = int(np.argmin(f))
+            if best is None or f[m] < best.distance_m:
+                p = int(np.argmin(values[m]))
+                best = Event(float(grid[m]), (int(pairs[p][0]), int(pairs[p][1])), float(f[m]))
+            lo, hi = grid[max(m - 1, 0)], grid[min(m + 1, ZOOM_POINTS - 1)]
+            if hi - lo <= tol_s:
+                break
+        return best
+
+
+def _until_overlap(samples: list[_Whole]) -> list[_Whole]:
+    """The samples up to and including the first one that shows an overlap."""
+    for k, sample in enumerate(samples):
+        if sample.value < 0:
+            return samples[:k + 1]
+    return samples
+
+
+def _brent(f, a: float, b: float, fa: float, fb: float, tol: float) -> float:
+    """Root of f in [a, b] with f(a) > 0 > f(b) by Brent's method, to ``tol`` (s)."""
+    if fa == 0:
+        return a
+    if fb == 0:
+        return b
+    c, fc = a, fa
+    d = e = b - a
+    for _ in range(200):
+        if (fb > 0) == (fc > 0):
+            c, fc = a, fa
+            d = e = b - a
+        if abs(fc) < abs(fb):
+            a, b, c = b, c, b
+            fa, fb, fc = fb, fc, fb
+        tol1 = 2e-16 * abs(b) + 0.5 * tol
+        xm = 0.5 * (c - b)
+        if abs(xm) <= tol1 or fb == 0:
+            return b
+        if abs(e) >= tol1 and abs(fa) > abs(fb):
+            s = fb / fa
+            if a == c:
+                p, q = 2 * xm * s, 1 - s
+            else:
+                q, r = fa / fc, fb / fc
+                p = s * (2 * xm * q * (q - r) - (b - a) * (r - 1))
+                q = (q - 1) * (r - 1) * (s - 1)
+            if p > 0:
+                q = -q
+            p = abs(p)
+            if 2 * p < min(3 * xm * q - abs(tol1 * q), abs(e * q)):
+                e, d = d, p / q
+            else:
+                d = e = xm
+        else:
+            d = e = xm
+        a, fa = b, fb
+        b += d if abs(d) > tol1 else math.copysign(tol1, xm)
+        fb = f(b)
+    return b
