@@ -35,7 +35,8 @@ _FAST_ITER = 8
 # Polynomial extrapolation of the next handle's parameter from the k+1 before
 # it (newest first), k gaps of equal benches: the k-th finite difference of
 # the gaps taken as zero.
-_EXTRAPOLATE = {2: (3.0, -3.0, 1.0), 3: (4.0, -6.0, 4.0, -1.0), 4: (5.0, -10.0, 10.0, -5.0, 1.0)}
+_EXTRAPOLATE = {2: (3.0, -3.0, 1.0), 3: (4.0, -6.0, 4.0, -1.0), 4: (5.0, -10.0, 10.0, -5.0, 1.0),
+                5: (6.0, -15.0, 20.0, -15.0, 6.0, -1.0), 6: (7.0, -21.0, 35.0, -35.0, 21.0, -7.0, 1.0)}
 _EXTRAPOLATE_OLDEST_FIRST = {k: np.array(c[::-1]) for k, c in _EXTRAPOLATE.items()}
 # Largest accepted error of a chord (m) before falling back to the safe solver.
 _CHORD_TOL = 1e-10
@@ -295,13 +296,16 @@ def speed_ratios(x: np.ndarray, y: np.ndarray, dx: np.ndarray, dy: np.ndarray) -
     Rigid bench i: v_i (t_i . e_i) = v_{i+1} (t_{i+1} . e_i), e_i the bench
     direction, t the unit tangents.
     """
-    norm = np.hypot(dx, dy)
-    tx, ty = dx / norm, dy / norm
-    ex, ey = x[:-1] - x[1:], y[:-1] - y[1:]
-    ratio = (tx[:-1] * ex + ty[:-1] * ey) / (tx[1:] * ex + ty[1:] * ey)
-    out = np.ones(x.shape)
-    np.cumprod(ratio, axis=0, out=out[1:])
-    return np.abs(out)
+    out = np.empty(np.shape(x))
+    out[0] = 1.0
+    for rows in _row_blocks(out.shape[0] - 1, out[0].size):  # small temporaries: see _frame_in_blocks
+        pair, behind = slice(rows.start, rows.stop + 1), slice(rows.start + 1, rows.stop + 1)
+        norm = np.hypot(dx[pair], dy[pair])
+        tx, ty = dx[pair] / norm, dy[pair] / norm
+        ex, ey = x[rows] - x[behind], y[rows] - y[behind]
+        out[behind] = (tx[:-1] * ex + ty[:-1] * ey) / (tx[1:] * ex + ty[1:] * ey)
+    np.cumprod(out, axis=0, out=out)
+    return np.abs(out, out=out)
 
 
 def handle_speeds(path: Path, u: np.ndarray, head_speed_mps: float) -> np.ndarray:
