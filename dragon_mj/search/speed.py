@@ -6,8 +6,10 @@ the answer is ``speed_limit / peak ratio``, the peak taken over every handle
 and every head position from before the head enters the turn until the
 tail's rear handle has left it. Before the entry every handle is on the
 coil-in spiral and after the window every handle is on the coil-out spiral,
-where the ratios stay near 1; the peaks sit where a bench straddles a joint
-of the path, where the ratio has a kink in time.
+where the ratios stay near 1. A bench whose two handles lie on one arc
+passes its front handle's speed on unchanged; the ratio changes where benches
+straddle the joints of the path, and has a kink in time whenever a handle
+crosses a joint, so the peaks sit at such kinks or between them.
 
 Method, in the head's arc length s (m; at 1 m/s it is the time in seconds):
 a vectorized scan of every handle over the whole window, a quarter of the
