@@ -425,16 +425,22 @@ def scene_motion(scene: str, geometry, scenario: Scenario):
 
 
 def find_first_contact(model_path: Path, scenario: Scenario) -> Termination | None:
-    """The coil-in's termination (question 2), or None while ``dragon_mj.search.termination`` is absent.
+    """The coil-in's termination (question 2), or None when there is none or the search is absent.
 
-    Runs on the bare dragon model (not the staged one), as the search expects.
+    Runs ``dragon_mj.search.termination.find_termination`` on the bare dragon
+    model (not the staged one), as the search expects; its
+    ``NoTerminationError`` (the head reaches the centre first) gives None.
     """
     if missing_scene_module("coil"):
         return None
-    from .search.termination import find_termination
+    from .search import termination as search
     from .sim import DragonSim
 
-    found = find_termination(DragonSim.from_xml_path(model_path), scenario)
+    no_termination = getattr(search, "NoTerminationError", ())
+    try:
+        found = search.find_termination(DragonSim.from_xml_path(model_path), scenario)
+    except no_termination:
+        return None
     if found is None:
         return None
     first, second = (int(b) for b in found.benches)
@@ -455,8 +461,9 @@ def default_end(scene: str, scenario: Scenario, termination: Termination | None)
     if scene == "turn":
         return scenario.q4_end_s
     if termination is None:
-        raise RenderError("the coil clip ends at the termination time by default, and "
-                          "dragon_mj.search.termination is not in this checkout yet; pass --end S")
+        why = ("dragon_mj.search.termination is not in this checkout yet" if missing_scene_module("coil")
+               else "no two benches touch before the head reaches the spiral centre")
+        raise RenderError(f"the coil clip ends at the termination time by default, and {why}; pass --end S")
     return termination.time_s
 
 
