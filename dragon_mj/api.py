@@ -70,6 +70,36 @@ def question1(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     )
 
 
+def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
+    """Termination: the first moment two benches touch while coiling in, and every handle then."""
+    from .search.termination import find_termination
+
+    term = find_termination(dragon, scenario)
+    names = tables.handle_names(term.state.u.shape[0])
+    i, j = term.benches
+    lines = (f"termination at {term.time_s:.6f} s: bench {i} ({_bench_name(i, len(names) - 1)}) touches "
+             f"bench {j} ({_bench_name(j, len(names) - 1)})")
+    return Answer(
+        question=2,
+        summary=term.summary(),
+        tables={tables.SNAPSHOT_SHEET: tables.snapshot_table(term.state)},
+        workbook="result2.xlsx",
+        report=[("Question 2: termination", lines),
+                (f"Question 2: positions (m) and speeds (m/s) at {term.time_s:.6f} s",
+                 tables.snapshot_table(term.state).iloc[tables.report_handles(len(names))])],
+        detail=term,
+    )
+
+
+def _bench_name(number: int, benches: int) -> str:
+    """The problem's name of bench ``number`` (1-based, head = 1)."""
+    if number == 1:
+        return "the head"
+    if number == benches:
+        return "the tail"
+    return f"body bench {number - 1}"
+
+
 def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Turning around: the S-curve, whether it can be shortened, and the motion from -100 s to 100 s."""
     from .turn import TurnMotion
@@ -117,4 +147,5 @@ def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
                   report=[("Question 5: speed limit", lines)], detail=limit)
 
 
-QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {1: question1, 4: question4, 5: question5}
+QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {1: question1, 2: question2, 4: question4,
+                                                                  5: question5}

@@ -18,6 +18,7 @@ import dataclasses
 
 import numpy as np
 
+from .errors import DragonError
 from .paths import Path
 
 _MAX_ITER = 40
@@ -42,7 +43,7 @@ _EXTRAPOLATE_OLDEST_FIRST = {k: np.array(c[::-1]) for k, c in _EXTRAPOLATE.items
 _CHORD_TOL = 1e-10
 
 
-class ChainError(RuntimeError):
+class ChainError(DragonError, RuntimeError):
     """The dragon cannot be placed on the path (no handle position behind one ahead)."""
 
 

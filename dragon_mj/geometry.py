@@ -13,10 +13,12 @@ import re
 import mujoco
 import numpy as np
 
+from .errors import DragonError
+
 BODY_NAME = re.compile(r"^body_(\d+)$")
 
 
-class ModelError(ValueError):
+class ModelError(DragonError, ValueError):
     """The model is not a valid bench dragon; the message names the bench and the fix."""
 
 

@@ -17,14 +17,14 @@ import pandas as pd
 
 from . import api
 from .cli import EXIT_BAD_INPUT, OneLineParser
-from .chain import ChainError
-from .geometry import ModelError
+from .errors import DragonError
 from .files import write_text_atomic
 from .model import default_model_path
-from .scenario import Scenario, ScenarioError
+from .scenario import Scenario
 from .xlsx import write_workbook
 
-class UsageError(ValueError):
+
+class UsageError(DragonError, ValueError):
     """Bad command-line input."""
 
 
@@ -128,7 +128,7 @@ def main(argv: list[str] | None = None) -> int:
         dragon = api.load(model_path)
         answers = answer_all(dragon, scenario, questions)
         written = write_results(args.out, model_path, dragon.geometry.benches, answers)
-    except (UsageError, ScenarioError, ModelError, ChainError, OSError) as err:
+    except (DragonError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
     print(f"model: {model_path} ({dragon.geometry.benches} benches)")

@@ -12,8 +12,10 @@ import math
 
 import numpy as np
 
+from .errors import DragonError
 
-class ScenarioError(ValueError):
+
+class ScenarioError(DragonError, ValueError):
     """A scenario parameter is out of range; the message names it."""
 
 

@@ -36,6 +36,7 @@ import dataclasses
 import numpy as np
 
 from . import chain
+from .errors import DragonError
 from .geometry import DragonGeometry
 from .paths import ArchimedeanSpiral, CircularArc, CompositePath, ScaledPath
 from .scenario import Scenario
@@ -49,7 +50,7 @@ _SAME_LENGTH_TOL_M = 1e-9
 _PARALLEL_TOL = 1e-12
 
 
-class TurnError(ValueError):
+class TurnError(DragonError, ValueError):
     """The turn-around curve cannot be built from these parameters; the message says why."""
 
 

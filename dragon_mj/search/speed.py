@@ -29,6 +29,7 @@ import math
 import numpy as np
 
 from .. import chain, tables
+from ..errors import DragonError
 from ..geometry import DragonGeometry
 from ..scenario import Scenario
 from ..turn import PIECE_NAMES, TurnGeometry, TurnMotion
@@ -52,7 +53,7 @@ _MAX_GOLDEN = 200
 _MAX_EXTEND = 8
 
 
-class SpeedLimitError(RuntimeError):
+class SpeedLimitError(DragonError, RuntimeError):
     """The speed-limit search could not bound or resolve the peak; the message says why."""
 
 
