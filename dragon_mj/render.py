@@ -41,7 +41,8 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from .cli import OneLineParser
-from .scenario import Scenario, ScenarioError
+from .errors import DragonError
+from .scenario import Scenario
 
 if TYPE_CHECKING:  # imported lazily: MuJoCo must not be imported before the GL backend is chosen
     import mujoco
@@ -113,7 +114,7 @@ DISC_SIDES = 128
 COLLISION_TEXT_RGB = (90, 255, 110)
 
 
-class RenderError(ValueError):
+class RenderError(DragonError, ValueError):
     """Bad input to a render (a flag, a file, a time range); the message says which and how to fix it."""
 
 
@@ -836,16 +837,13 @@ def prepare_clip(spec: ClipSpec = ClipSpec(), model_path: Path | None = None,
       scenario: the parameters (default: the problem's).
 
     Raises:
-      RenderError: bad input (the message names it).
+      RenderError, ScenarioError, ModelError: bad input (all DragonError; the message names it).
       GLUnavailable: no off-screen OpenGL on this machine.
       ChainError: the dragon cannot be placed at a requested time.
     """
     spec.validate()
     scenario = scenario or Scenario()
-    try:
-        scenario.validate()
-    except ScenarioError as err:
-        raise RenderError(str(err)) from None
+    scenario.validate()
     backend = choose_gl()  # before the first mujoco import of this process
 
     from .model import default_model_path
@@ -1114,12 +1112,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("\nerror: interrupted; no file written", file=sys.stderr)
         return EXIT_INTERRUPTED
-    except Exception as err:  # noqa: BLE001 - narrowed below; these imports load mujoco, so only now
-        from .chain import ChainError
-        from .geometry import ModelError
-
-        if not isinstance(err, (RenderError, ScenarioError, ModelError, ChainError, OSError)):
-            raise
+    except (DragonError, OSError) as err:  # bad input: the model, the scenario, the flags, the times
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
     print(_summary(result))
