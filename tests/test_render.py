@@ -135,6 +135,7 @@ def test_gl_error_names_the_missing_packages(monkeypatch):
     (["--fps", "ten"], "ten"),
     (["--out", "clip.avi"], ".mp4"),
     (["--model", "no/such/model.xml"], "no/such/model.xml"),
+    (["--pitch", "-1"], "--pitch"),
 ])
 def test_bad_input_is_one_line_exit_2_and_no_file(tmp_path, args, words):
     out = tmp_path / "clip.mp4"
