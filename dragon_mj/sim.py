@@ -21,6 +21,7 @@ contacts take no part in the dynamics, which this driver never steps).
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 from pathlib import Path
 
@@ -183,7 +184,16 @@ class DragonSim:
         self._bench_of_geom = np.full(model.ngeom, -1, dtype=int)
         self._bench_of_geom[self.board_geoms] = np.arange(len(names))
         self._margin_m = model.geom_margin[self.board_geoms].copy()
+        self._bench_bodies = model.geom_bodyid[self.board_geoms].copy()
+        # Largest margin + gap of each bench body's other collision geoms (none in the generated model).
+        self._other_margin = np.zeros(len(names))
+        for k, body in enumerate(self._bench_bodies):
+            for g in range(model.body_geomadr[body], model.body_geomadr[body] + model.body_geomnum[body]):
+                if g != self.board_geoms[k] and (model.geom_contype[g] or model.geom_conaffinity[g]):
+                    self._other_margin[k] = max(self._other_margin[k], model.geom_margin[g] + model.geom_gap[g])
         self._distance_buf = np.zeros(6)
+        self._contacts: Contacts | None = None
+        self._probe, self._probe_data = self._make_probe()
         # mj_geomDistance runs MuJoCo's native GJK for two boxes; with the default
         # ccd_tolerance (1e-6) it reads 0 for gaps of a few 1e-9 m. Tightened, it
         # agrees with the box-box collision of the contact buffer to rounding.
@@ -336,10 +346,11 @@ class DragonSim:
         return float(part[0] + part[1])
 
     def set_detection_distance(self, distance_m: float) -> None:
-        """Make the contact buffer list every non-neighbour pair closer than ``distance_m`` (m).
+        """Make the contact buffers list every non-neighbour pair closer than ``distance_m`` (m).
 
-        Sets each board's ``gap`` so that margin plus gap, added over two
-        boards, is ``distance_m``; the margins are left as in the model.
+        Sets each board's ``gap`` (in the model and in the probe, see
+        :meth:`collide`) so that margin plus gap, added over two boards, is
+        ``distance_m``; the margins are left as in the model.
 
         Raises:
           ValueError: when ``distance_m`` is below the boards' summed margins.
@@ -347,38 +358,108 @@ class DragonSim:
         gap = distance_m / 2.0 - self._margin_m
         if np.any(gap < 0):
             raise ValueError(f"detection distance {distance_m} m is below the boards' summed margins")
-        self.model.geom_gap[self.board_geoms] = gap
+        for m in (self.model, self._probe):
+            m.geom_gap[self.board_geoms] = gap
+            # The midphase bounds each body by its body_margin, which the compiler
+            # set from the geoms' margin + gap: keep it in step.
+            m.body_margin[self._bench_bodies] = np.maximum(self._other_margin, self._margin_m + gap)
+
+    def _make_probe(self) -> tuple[mujoco.MjModel, mujoco.MjData]:
+        """A copy of the model whose boards are capsules enclosing them (their stadiums in the plane).
+
+        A board of half length a and half width w lies inside the capsule of
+        radius w around its axis segment of half length a, so two boards are
+        at least as far apart as their capsules: every pair closer than the
+        detection distance has its capsules in the probe's contact buffer.
+        """
+        probe = copy.deepcopy(self.model)
+        g = self.board_geoms
+        half_length, half_width = self.model.geom_size[g, 0].copy(), self.model.geom_size[g, 1].copy()
+        probe.geom_type[g] = mujoco.mjtGeom.mjGEOM_CAPSULE
+        probe.geom_size[g] = np.column_stack((half_width, half_length, np.zeros(len(g))))
+        # The capsule's axis is its local z: turn it onto the board's x (+90 degrees about y).
+        turn = np.array([np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0])
+        for k, geom in enumerate(g):
+            quat = np.zeros(4)
+            mujoco.mju_mulQuat(quat, self.model.geom_quat[geom], turn)
+            probe.geom_quat[geom] = quat
+        probe.geom_sameframe[g] = 0        # the capsule's frame is no longer the body's
+        probe.geom_rbound[g] = half_length + half_width
+        probe.geom_aabb[g] = np.column_stack((np.zeros((len(g), 3)), half_width, half_width,
+                                              half_length + half_width))
+        return probe, mujoco.MjData(probe)
 
     def collide(self) -> None:
-        """Run MuJoCo's collision detection on the current pose (fills ``data.contact``)."""
-        mujoco.mj_collision(self.model, self.data)
+        """Find every non-neighbour pair closer than the detection distance, with its signed distance.
+
+        MuJoCo's box-box collider lists two boards whose closest features
+        are a corner of each (in the plane) late or not at all, and then with
+        too large a distance (see :meth:`box_contacts`). So the pairs come
+        from the contact buffer of a probe copy of the model whose boards are
+        their enclosing capsules (capsule-capsule is exact), and each listed
+        pair's distance from ``mj_geomDistance`` on the boards themselves.
+        Call after posing; read the result with :meth:`contacts`.
+        """
+        probe, pdata = self._probe, self._probe_data
+        pdata.qpos[:] = self.data.qpos
+        pdata.mocap_pos[:] = self.data.mocap_pos
+        pdata.mocap_quat[:] = self.data.mocap_quat
+        mujoco.mj_kinematics(probe, pdata)
+        mujoco.mj_collision(probe, pdata)
+        detection = self.detection_m
+        pairs = self._buffer_pairs(pdata)
+        dist = np.empty(len(pairs))
+        for k, (i, j) in enumerate(pairs):
+            dist[k] = mujoco.mj_geomDistance(self.model, self.data, int(self.board_geoms[i]),
+                                             int(self.board_geoms[j]), detection, self._distance_buf)
+        keep = dist < detection
+        order = np.argsort(dist[keep], kind="stable")
+        self._contacts = Contacts(pairs[keep][order], dist[keep][order], detection)
+
+    def _buffer_pairs(self, data: mujoco.MjData) -> np.ndarray:
+        """The distinct non-neighbour bench pairs (i < j) in a contact buffer, shape (n, 2)."""
+        if data.ncon == 0:
+            return np.empty((0, 2), dtype=int)
+        bench = self._bench_of_geom[data.contact.geom]
+        lo, hi = np.minimum(bench[:, 0], bench[:, 1]), np.maximum(bench[:, 0], bench[:, 1])
+        keep = (lo >= 0) & (hi - lo >= 2)
+        key = np.unique(lo[keep] * self.geometry.benches + hi[keep])
+        return np.column_stack(np.divmod(key, self.geometry.benches))
 
     def contacts(self) -> Contacts:
-        """Non-neighbour bench pairs in the contact buffer, with their signed distances.
+        """Non-neighbour bench pairs closer than the detection distance, sorted by signed distance.
 
-        Reads ``data.contact`` as left by :meth:`collide`; a pair with several
-        contact points gets the smallest distance.
+        As found by the last :meth:`collide`.
         """
+        if self._contacts is None:
+            raise RuntimeError("call collide() after posing the dragon, then contacts()")
+        return self._contacts
+
+    def box_contacts(self) -> Contacts:
+        """MuJoCo's own contact buffer for the boxes (``mj_collision``), one row per pair, smallest distance.
+
+        Exact for a pair whose closest features are a corner and a side; a
+        pair whose closest features are two corners is missing or listed
+        with too large a distance (MuJoCo's box-box collider), which is why
+        the searches use :meth:`collide` and :meth:`contacts`.
+        """
+        mujoco.mj_collision(self.model, self.data)
         n = self.data.ncon
         detection = self.detection_m
         if n == 0:
             return Contacts(np.empty((0, 2), dtype=int), np.empty(0), detection)
-        geom = self.data.contact.geom
-        bench = self._bench_of_geom[geom]
+        bench = self._bench_of_geom[self.data.contact.geom]
         dist = self.data.contact.dist
         lo, hi = np.minimum(bench[:, 0], bench[:, 1]), np.maximum(bench[:, 0], bench[:, 1])
         keep = (lo >= 0) & (hi - lo >= 2)
         lo, hi, dist = lo[keep], hi[keep], dist[keep]
-        if lo.size == 0:
-            return Contacts(np.empty((0, 2), dtype=int), np.empty(0), detection)
         key = lo * self.geometry.benches + hi
         order = np.lexsort((dist, key))
         key, first = np.unique(key[order], return_index=True)
         dist = dist[order][first]
         by_distance = np.argsort(dist, kind="stable")
-        key, dist = key[by_distance], dist[by_distance]
-        pairs = np.column_stack(np.divmod(key, self.geometry.benches))
-        return Contacts(pairs, dist, detection)
+        pairs = np.column_stack(np.divmod(key[by_distance], self.geometry.benches))
+        return Contacts(pairs, dist[by_distance], detection)
 
     def clearance(self) -> Clearance:
         """The signed clearance: smallest distance over listed non-neighbour pairs, and the pair.
