@@ -40,7 +40,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from .cli import OneLineParser
+from .cli import EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_argv, scenario_from_args
 from .errors import DragonError
 from .scenario import Scenario
 
@@ -56,7 +56,6 @@ DEFAULT_OUT_DIR = REPO / "render"
 
 EXIT_OK = 0
 EXIT_CANNOT_RENDER = 1
-EXIT_BAD_INPUT = 2  # as dragon_mj.cli's
 EXIT_INTERRUPTED = 130
 
 SCENES = ("coil", "turn")
@@ -1042,21 +1041,13 @@ def clip_argv(spec: ClipSpec, model_path: Path | None, scenario: Scenario) -> li
     for flag, value in (("--start", spec.start_s), ("--end", spec.end_s)):
         if value is not None:
             argv += [flag, repr(value)]
-    for flag, name in _SCENARIO_FLAGS:
-        argv += [flag, repr(getattr(scenario, name))]
-    return argv
+    return argv + scenario_argv(scenario)
 
 
 # ---------------------------------------------------------------------------
 # Command line
 
-_SCENARIO_FLAGS = (("--pitch", "pitch_m"), ("--head-speed", "head_speed_mps"), ("--start-turn", "start_turn"),
-                   ("--turn-pitch", "turn_pitch_m"), ("--turn-diameter", "turn_diameter_m"),
-                   ("--radius-ratio", "radius_ratio"))
-
-
 def _parser() -> argparse.ArgumentParser:
-    d = Scenario()
     p = OneLineParser(prog="python -m dragon_mj.render",
                 description="Render the bench dragon's coil-in or turn-around to an MP4, off-screen "
                             "(EGL, else OSMesa).")
@@ -1075,17 +1066,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, default=None, help="output MP4 (default: render/<scene>_<camera>.mp4)")
     p.add_argument("--hold", type=float, default=0.0, help="seconds of video to hold the last frame (%(default)g)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument("--pitch", type=float, default=d.pitch_m, help="coil-in spiral pitch, m (%(default)s)")
-    p.add_argument("--head-speed", type=float, default=d.head_speed_mps,
-                   help="head's front handle speed, m/s (%(default)s)")
-    p.add_argument("--start-turn", type=float, default=d.start_turn,
-                   help="the head starts on this turn of the spiral, on the +x axis (%(default)s)")
-    p.add_argument("--turn-pitch", type=float, default=d.turn_pitch_m,
-                   help="spiral pitch of the turn-around, m (%(default)s)")
-    p.add_argument("--turn-diameter", type=float, default=d.turn_diameter_m,
-                   help="diameter of the turn-around disc, m (%(default)s)")
-    p.add_argument("--radius-ratio", type=float, default=d.radius_ratio,
-                   help="first turn-around arc's radius over the second's (%(default)s)")
+    add_scenario_flags(p)
     return p
 
 
@@ -1101,10 +1082,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     spec = ClipSpec(scene=args.scene, start_s=args.start, end_s=args.end, fps=args.fps, speedup=args.speedup,
                     width=args.width, height=args.height, camera=args.camera, out=args.out, hold_s=args.hold)
-    scenario = Scenario(pitch_m=args.pitch, head_speed_mps=args.head_speed, start_turn=args.start_turn,
-                        turn_pitch_m=args.turn_pitch, turn_diameter_m=args.turn_diameter,
-                        radius_ratio=args.radius_ratio)
     try:
+        scenario = scenario_from_args(args)
         result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
     except (GLUnavailable, EncodeError) as err:
         print(f"error: {err}", file=sys.stderr)

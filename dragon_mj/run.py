@@ -16,7 +16,7 @@ from pathlib import Path
 import pandas as pd
 
 from . import api
-from .cli import EXIT_BAD_INPUT, OneLineParser
+from .cli import EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args
 from .errors import DragonError
 from .files import write_text_atomic
 from .model import default_model_path
@@ -29,7 +29,6 @@ class UsageError(DragonError, ValueError):
 
 
 def _parser() -> argparse.ArgumentParser:
-    d = Scenario()
     p = OneLineParser(
         prog="python -m dragon_mj.run",
         description="Answer the bench dragon questions (CUMCM 2024 A) on a MuJoCo dragon model and "
@@ -40,19 +39,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--questions", default=None,
                    help="comma-separated question numbers (default: all: "
                         f"{','.join(str(q) for q in sorted(api.QUESTIONS))})")
-    p.add_argument("--pitch", type=float, default=d.pitch_m, help="coil-in spiral pitch, m (%(default)s)")
-    p.add_argument("--head-speed", type=float, default=d.head_speed_mps,
-                   help="head's front handle speed, m/s (%(default)s)")
-    p.add_argument("--start-turn", type=float, default=d.start_turn,
-                   help="the head starts on this turn of the spiral, on the +x axis (%(default)s)")
-    p.add_argument("--turn-pitch", type=float, default=d.turn_pitch_m,
-                   help="spiral pitch of the turn-around questions 4 and 5, m (%(default)s)")
-    p.add_argument("--turn-diameter", type=float, default=d.turn_diameter_m,
-                   help="diameter of the turn-around disc, m (%(default)s)")
-    p.add_argument("--radius-ratio", type=float, default=d.radius_ratio,
-                   help="first turn-around arc's radius over the second's (%(default)s)")
-    p.add_argument("--speed-limit", type=float, default=d.speed_limit_mps,
-                   help="largest allowed handle speed in question 5, m/s (%(default)s)")
+    p.add_argument("--render", action="store_true",
+                   help="also render the default clips (coil-in to termination, turn-around) as MP4s in render/")
+    add_scenario_flags(p)
     return p
 
 
@@ -73,15 +62,6 @@ def parse_questions(text: str | None) -> list[int]:
     if not out:
         raise UsageError("--questions is empty")
     return sorted(out)
-
-
-def scenario_from_args(args: argparse.Namespace) -> Scenario:
-    """The Scenario the flags describe, validated."""
-    scenario = Scenario(pitch_m=args.pitch, head_speed_mps=args.head_speed, start_turn=args.start_turn,
-                        turn_pitch_m=args.turn_pitch, turn_diameter_m=args.turn_diameter,
-                        radius_ratio=args.radius_ratio, speed_limit_mps=args.speed_limit)
-    scenario.validate()
-    return scenario
 
 
 def print_report(answer: api.Answer) -> None:
@@ -135,6 +115,24 @@ def main(argv: list[str] | None = None) -> int:
     for answer in answers:
         print_report(answer)
     print("\nwrote " + ", ".join(str(p) for p in written))
+    if args.render:
+        return render_default_clips(model_path, scenario)
+    return 0
+
+
+def render_default_clips(model_path: Path, scenario: Scenario) -> int:
+    """Render the default clips (``--render``); the exit status of the run."""
+    from . import render
+
+    try:
+        clips = render.default_clips(model_path, None, scenario)
+    except render.GLUnavailable as err:
+        print(f"error: {err}", file=sys.stderr)
+        return render.EXIT_CANNOT_RENDER
+    except (DragonError, OSError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print("rendered " + ", ".join(str(p) for p in clips))
     return 0
 
 

@@ -104,7 +104,7 @@ def test_clip_argv_round_trips_through_the_parser(tmp_path):
     args = render._parser().parse_args(render.clip_argv(spec, None, scenario))
     assert (args.scene, args.start, args.end, args.fps, args.speedup, args.width, args.height, args.camera,
             args.out, args.hold) == ("turn", -5.0, 5.0, 12.0, 2.5, 320, 180, "chase", tmp_path / "a.mp4", 1.0)
-    assert (args.pitch, args.turn_pitch) == (0.6, 1.8)
+    assert (args.pitch_m, args.turn_pitch_m) == (0.6, 1.8)
 
 
 def test_gl_error_names_the_missing_packages(monkeypatch):
