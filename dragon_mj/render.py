@@ -51,8 +51,11 @@ if TYPE_CHECKING:  # imported lazily: MuJoCo must not be imported before the GL 
     from .sim import DragonSim
 
 REPO = Path(__file__).resolve().parents[1]
-STAGE_PATH = REPO / "render" / "stage.xml"
-DEFAULT_OUT_DIR = REPO / "render"
+# The stage: the checkout's render/stage.xml, else the copy packaged with an installed dragon_mj.
+_REPO_STAGE = REPO / "render" / "stage.xml"
+STAGE_PATH = _REPO_STAGE if _REPO_STAGE.is_file() else Path(__file__).resolve().parent / "data" / "stage.xml"
+# Renders go to the checkout's render/ folder, else to ./render.
+DEFAULT_OUT_DIR = REPO / "render" if (REPO / "render").is_dir() else Path("render")
 
 EXIT_OK = 0
 EXIT_CANNOT_RENDER = 1
