@@ -99,12 +99,16 @@ class Contacts:
     Attributes:
       benches: 0-based bench indices (i, j), i < j - 1, shape (n, 2), sorted by distance.
       distance_m: signed distance of each pair (m), negative for overlap, shape (n,).
-      detection_m: the detection distance in force (m): every pair not listed is at least this far apart.
+      detection_m: the detection distance in force (m): every pair not listed is at least this far
+        apart (the smallest over pairs when the boards' gaps differ, see :meth:`DragonSim.set_board_gaps`).
+      exact: per pair, whether ``distance_m`` is its distance (True) or a lower bound of it (False,
+        see :meth:`DragonSim.collide`); None when all are exact.
     """
 
     benches: np.ndarray
     distance_m: np.ndarray
     detection_m: float
+    exact: np.ndarray | None = None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -193,6 +197,9 @@ class DragonSim:
                     self._other_margin[k] = max(self._other_margin[k], model.geom_margin[g] + model.geom_gap[g])
         self._distance_buf = np.zeros(6)
         self._contacts: Contacts | None = None
+        self._detection_m: float | None = None
+        self._reach_m = self._margin_m + model.geom_gap[self.board_geoms]
+        self._posed = True
         self._probe, self._probe_data = self._make_probe()
         # mj_geomDistance runs MuJoCo's native GJK for two boxes; with the default
         # ccd_tolerance (1e-6) it reads 0 for gaps of a few 1e-9 m. Tightened, it
@@ -250,7 +257,7 @@ class DragonSim:
         qvel[..., 5] = omega.T
         return BenchPoses(origin, angle, lin, omega, xy[0], qpos, qvel)
 
-    def set_pose(self, poses: BenchPoses, column: int = 0) -> None:
+    def set_pose(self, poses: BenchPoses, column: int = 0, kinematics: bool = True) -> None:
         """Write one moment of ``poses`` into MuJoCo and run its kinematics.
 
         Benches beyond ``poses.benches`` keep their previous state; the head
@@ -259,6 +266,7 @@ class DragonSim:
         Args:
           poses: from :meth:`bench_poses`.
           column: which of its T moments.
+          kinematics: run ``mj_kinematics`` (else only the state is written; :meth:`collide` needs no more).
         """
         k = poses.benches
         self.data.qpos[self._qpos_index[:7 * k]] = poses.qpos[column].reshape(-1)
@@ -269,7 +277,9 @@ class DragonSim:
             hx, hy = poses.head_front_m[column]
             self.data.mocap_pos[self._mocap] = (hx, hy, 0.0)
             self.data.mocap_quat[self._mocap] = (np.cos(head_angle / 2), 0.0, 0.0, np.sin(head_angle / 2))
-        mujoco.mj_kinematics(self.model, self.data)
+        self._posed = kinematics
+        if kinematics:
+            mujoco.mj_kinematics(self.model, self.data)
 
     def set_handles(self, xy_m: np.ndarray, velocity_mps: np.ndarray | None = None) -> None:
         """Pose every bench from its handle positions and run MuJoCo's kinematics.
@@ -340,10 +350,11 @@ class DragonSim:
 
     @property
     def detection_m(self) -> float:
-        """Detection distance of the contact buffer (m): summed margins and gaps of two boards (smallest)."""
-        total = self._margin_m + self.model.geom_gap[self.board_geoms]
-        part = np.sort(total)
-        return float(part[0] + part[1])
+        """Detection distance of the contact buffers (m): summed margins and gaps of two boards (smallest)."""
+        if self._detection_m is None:
+            part = np.sort(self._margin_m + self.model.geom_gap[self.board_geoms])
+            self._detection_m = float(part[0] + part[1])
+        return self._detection_m
 
     def set_detection_distance(self, distance_m: float) -> None:
         """Make the contact buffers list every non-neighbour pair closer than ``distance_m`` (m).
@@ -355,14 +366,38 @@ class DragonSim:
         Raises:
           ValueError: when ``distance_m`` is below the boards' summed margins.
         """
-        gap = distance_m / 2.0 - self._margin_m
+        if distance_m == self._detection_m:
+            return
+        self.set_board_gaps(distance_m / 2.0 - self._margin_m)
+        self._detection_m = float(distance_m)
+
+    def set_board_gaps(self, gap_m) -> None:
+        """Set every board's ``gap`` (m; one for all, or one per bench): pair (i, j) is then listed
+        when closer than margin_i + gap_i + margin_j + gap_j.
+
+        Raises:
+          ValueError: when a gap is negative.
+        """
+        gap = np.broadcast_to(np.asarray(gap_m, dtype=float), self._margin_m.shape)
         if np.any(gap < 0):
-            raise ValueError(f"detection distance {distance_m} m is below the boards' summed margins")
+            raise ValueError("board gaps must be >= 0: the detection distance is below the boards' summed margins")
+        self._detection_m = None
+        self._reach_m = self._margin_m + gap
         for m in (self.model, self._probe):
             m.geom_gap[self.board_geoms] = gap
             # The midphase bounds each body by its body_margin, which the compiler
             # set from the geoms' margin + gap: keep it in step.
-            m.body_margin[self._bench_bodies] = np.maximum(self._other_margin, self._margin_m + gap)
+            m.body_margin[self._bench_bodies] = np.maximum(self._other_margin, self._reach_m)
+
+    @property
+    def board_reach_m(self) -> np.ndarray:
+        """Each board's margin + gap (m), shape (N,): pair (i, j) is listed when closer than reach_i + reach_j."""
+        return self._reach_m.copy()
+
+    def pair_detection_m(self, pairs: np.ndarray) -> np.ndarray:
+        """Detection distance of each pair (m): summed margins and gaps of its two boards, shape (P,)."""
+        pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
+        return self._reach_m[pairs[:, 0]] + self._reach_m[pairs[:, 1]]
 
     def _make_probe(self) -> tuple[mujoco.MjModel, mujoco.MjData]:
         """A copy of the model whose boards are capsules enclosing them (their stadiums in the plane).
@@ -389,42 +424,60 @@ class DragonSim:
                                               half_length + half_width))
         return probe, mujoco.MjData(probe)
 
-    def collide(self) -> None:
+    def collide(self, exact_below_m: float = np.inf) -> None:
         """Find every non-neighbour pair closer than the detection distance, with its signed distance.
 
         MuJoCo's box-box collider lists two boards whose closest features
         are a corner of each (in the plane) late or not at all, and then with
         too large a distance (see :meth:`box_contacts`). So the pairs come
         from the contact buffer of a probe copy of the model whose boards are
-        their enclosing capsules (capsule-capsule is exact), and each listed
+        their enclosing capsules (capsule-capsule is exact), and a listed
         pair's distance from ``mj_geomDistance`` on the boards themselves.
         Call after posing; read the result with :meth:`contacts`.
+
+        Args:
+          exact_below_m: only pairs whose capsules are closer than this (m)
+            get ``mj_geomDistance``; the others keep their capsules' distance,
+            a lower bound of theirs (``Contacts.exact`` tells which).
         """
         probe, pdata = self._probe, self._probe_data
         pdata.qpos[:] = self.data.qpos
-        pdata.mocap_pos[:] = self.data.mocap_pos
-        pdata.mocap_quat[:] = self.data.mocap_quat
         mujoco.mj_kinematics(probe, pdata)
         mujoco.mj_collision(probe, pdata)
         detection = self.detection_m
-        pairs = self._buffer_pairs(pdata)
-        dist = np.empty(len(pairs))
-        for k, (i, j) in enumerate(pairs):
-            dist[k] = mujoco.mj_geomDistance(self.model, self.data, int(self.board_geoms[i]),
-                                             int(self.board_geoms[j]), detection, self._distance_buf)
-        keep = dist < detection
+        pairs, dist = self._buffer_pairs(pdata)
+        pair_detection = self._reach_m[pairs[:, 0]] + self._reach_m[pairs[:, 1]]
+        exact = dist < exact_below_m
+        if np.any(exact) and not self._posed:
+            mujoco.mj_kinematics(self.model, self.data)
+            self._posed = True
+        for k in np.flatnonzero(exact):
+            dist[k] = mujoco.mj_geomDistance(self.model, self.data, int(self.board_geoms[pairs[k, 0]]),
+                                             int(self.board_geoms[pairs[k, 1]]), float(pair_detection[k]),
+                                             self._distance_buf)
+        keep = dist < pair_detection
         order = np.argsort(dist[keep], kind="stable")
-        self._contacts = Contacts(pairs[keep][order], dist[keep][order], detection)
+        self._contacts = Contacts(pairs[keep][order], dist[keep][order], detection,
+                                  None if np.all(exact) else exact[keep][order])
 
-    def _buffer_pairs(self, data: mujoco.MjData) -> np.ndarray:
-        """The distinct non-neighbour bench pairs (i < j) in a contact buffer, shape (n, 2)."""
-        if data.ncon == 0:
-            return np.empty((0, 2), dtype=int)
-        bench = self._bench_of_geom[data.contact.geom]
+    def _buffer_pairs(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """The distinct non-neighbour bench pairs (i < j) of a contact buffer and their smallest distances."""
+        n = data.ncon
+        if n == 0:
+            return np.empty((0, 2), dtype=int), np.empty(0)
+        contact = data.contact
+        bench = self._bench_of_geom[contact.geom]
+        dist = contact.dist
         lo, hi = np.minimum(bench[:, 0], bench[:, 1]), np.maximum(bench[:, 0], bench[:, 1])
         keep = (lo >= 0) & (hi - lo >= 2)
-        key = np.unique(lo[keep] * self.geometry.benches + hi[keep])
-        return np.column_stack(np.divmod(key, self.geometry.benches))
+        if not np.any(keep):
+            return np.empty((0, 2), dtype=int), np.empty(0)
+        key = lo[keep] * self.geometry.benches + hi[keep]
+        dist = dist[keep]
+        order = np.argsort(key, kind="stable")
+        key, dist = key[order], dist[order]
+        start = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
+        return np.column_stack(np.divmod(key[start], self.geometry.benches)), np.minimum.reduceat(dist, start)
 
     def contacts(self) -> Contacts:
         """Non-neighbour bench pairs closer than the detection distance, sorted by signed distance.

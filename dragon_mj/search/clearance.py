@@ -100,6 +100,22 @@ class Event:
 
 
 @dataclasses.dataclass(frozen=True)
+class Dip:
+    """A close approach of one pair, proved free over a window by local minimisation.
+
+    Attributes:
+      benches: the 0-based pair (i, j).
+      lo_s, hi_s: the window (s).
+      distance_m: the pair's smallest distance found in it (m), positive.
+    """
+
+    benches: tuple[int, int]
+    lo_s: float
+    hi_s: float
+    distance_m: float
+
+
+@dataclasses.dataclass(frozen=True)
 class ScanResult:
     """What a scan of [start, end] found.
 
@@ -251,33 +267,56 @@ class _Task:
       rate: bound on the rate of change of every pair distance on [a, b] (m/s).
     """
 
-    def __init__(self, pairs, a, b, va, vb, rate):
+    def __init__(self, pairs, a, b, va, vb, rate, dips=()):
+        # va, vb may be lower bounds: the first request evaluates both ends exactly.
+        self._ends_exact = False
         self.pairs = pairs
         self.times = np.array([a, b], dtype=float)
         self.values = np.vstack((va, vb)).astype(float)
         self.done = np.zeros(1, dtype=bool)
         self.rate = rate
+        self.dips = [d for d in dips if d.lo_s < b and d.hi_s > a]
         self.outcome: str | None = None      # "free" or "bracket"
         self.bracket: tuple[int, int] | None = None
         self._pending = None
+
+    def _passed(self) -> np.ndarray:
+        """Per interval and pair, whether the pair is certified there, shape (T-1, P)."""
+        h = np.diff(self.times)[:, None]
+        passed = self.done[:, None] | (self.values[:-1] + self.values[1:] > self.rate * h) | (h <= RESOLUTION_S)
+        for dip in self.dips:
+            col = np.flatnonzero((self.pairs[:, 0] == dip.benches[0]) & (self.pairs[:, 1] == dip.benches[1]))
+            if col.size:
+                inside = (self.times[:-1] >= dip.lo_s) & (self.times[1:] <= dip.hi_s)
+                passed[inside, col[0]] = True
+        return passed
 
     def request(self) -> np.ndarray | None:
         """Times (s) to evaluate next, or None once the outcome is known."""
         if self.outcome is not None:
             return None
-        self._drop_certified_pairs()
-        f = self.values.min(axis=1)
-        negative = np.flatnonzero(f < 0)
+        if not self._ends_exact:
+            self._pending = self.times.copy()
+            return self._pending
+        passed = self._passed()
+        keep = ~np.all(passed, axis=0)           # a pair certified everywhere stays so on any part
+        if not np.any(keep):
+            self.outcome = "free"
+            return None
+        if not np.all(keep):
+            self.pairs, self.values, passed = self.pairs[keep], self.values[:, keep], passed[:, keep]
+        negative = np.flatnonzero((self.values < 0).any(axis=1))
         # Intervals before the first negative sample must be certified; the one ending there is the bracket.
         upto = int(negative[0]) - 1 if negative.size else len(self.times) - 1
-        h = np.diff(self.times[:upto + 1])
-        ok = self.done[:upto] | (f[:upto] + f[1:upto + 1] > self.rate * h) | (h <= RESOLUTION_S)
-        self.done[:upto] = ok
+        ok = passed[:upto].all(axis=1)
+        self.done[:upto] |= ok
         todo = np.flatnonzero(~ok)
         if todo.size:
+            h = np.diff(self.times)
             new = []
             for i in todo:
-                low = max(min(f[i], f[i + 1]), 1e-15)
+                failing = ~passed[i]
+                low = max(float(np.minimum(self.values[i, failing], self.values[i + 1, failing]).min()), 1e-15)
                 m = int(np.clip(math.ceil(self.rate * h[i] / (1.5 * low)), 2, SUBDIVIDE_MAX))
                 new.append(np.linspace(self.times[i], self.times[i + 1], m + 1)[1:-1])
             self._pending = np.concatenate(new)
@@ -288,21 +327,12 @@ class _Task:
             self.outcome = "free"
         return None
 
-    def _drop_certified_pairs(self) -> None:
-        """Forget the pairs that pass the test on every interval (they stay certified on any part of one)."""
-        if len(self.pairs) < 2:
-            return
-        h = np.diff(self.times)[:, None]
-        passed = self.done[:, None] | (self.values[:-1] + self.values[1:] > self.rate * h) | (h <= RESOLUTION_S)
-        keep = ~np.all(passed, axis=0)
-        if not np.any(keep):
-            keep[int(np.argmin(self.values.min(axis=0)))] = True
-        if not np.all(keep):
-            self.pairs, self.values = self.pairs[keep], self.values[:, keep]
-
     def receive(self, values: np.ndarray) -> None:
         """Take the pair distances (m) at the requested times, shape (T, P)."""
-        self.merge(self._pending, values)
+        if not self._ends_exact:
+            self.values, self._ends_exact = np.asarray(values, dtype=float).copy(), True
+        else:
+            self.merge(self._pending, values)
         self._pending = None
 
     def event(self, index: int) -> Event:
@@ -343,6 +373,7 @@ class CoilScan:
         self.whole_samples = 0
         self.pair_samples = 0
         self._closest: Event | None = None
+        self._dips: tuple[Dip, ...] = ()
 
     # -- evaluations ----------------------------------------------------------------
 
@@ -393,9 +424,10 @@ class CoilScan:
         detection = np.maximum(detection_m, 0.55 * (1.0 + RATE_ALLOWANCE) * widened * step)
         out = []
         for k, t in enumerate(state.times_s):
-            self.sim.set_pose(poses, k)
+            self.sim.set_pose(poses, k, kinematics=False)
             self.sim.set_detection_distance(float(detection[k]))
-            self.sim.collide()
+            # Capsule distances (lower bounds) will do, except to tell an overlap.
+            self.sim.collide(exact_below_m=0.0)
             found = self.sim.contacts()
             out.append(_Whole(float(t), float(rates[k]), found.detection_m, found.benches, found.distance_m))
             if found.distance_m.size:
@@ -436,19 +468,22 @@ class CoilScan:
 
     # -- the scan ---------------------------------------------------------------------
 
-    def scan(self, start_s: float, end_s: float, need_root: bool = True) -> ScanResult:
+    def scan(self, start_s: float, end_s: float, need_root: bool = True, dips: tuple["Dip", ...] = ()) -> ScanResult:
         """Find the first contact in [start_s, end_s], or certify there is none.
 
         Args:
           start_s, end_s: the time range (s).
           need_root: locate the first contact's time to ``ROOT_TOL_S``; if False
             the contact reported is the first sample found overlapping.
+          dips: close approaches already proved free by :meth:`local_min`; a
+            pair is not scanned inside its dip's window.
 
         Raises:
           chain.ChainError: when ``end_s`` is at or past the head's arrival at the centre.
           ScanError: when a safeguard count is exceeded.
         """
         self._closest = None
+        self._dips = tuple(dips)
         pilot_times = np.linspace(start_s, end_s, max(2, PILOT_SAMPLES))
         # The pilot's rate bounds (and detection) cover intervals of the longest main step.
         detection = 1.5 * float(np.max(self.geometry.half_width_m))
@@ -532,8 +567,7 @@ class CoilScan:
         closest = contact if contact is not None else self._closest
         return ScanResult(contact, closest, self.whole_samples, self.pair_samples)
 
-    @staticmethod
-    def _interval(a: _Whole, b: _Whole):
+    def _interval(self, a: _Whole, b: _Whole):
         """Check [a, b]: True when free, a _Task for its failing pairs, None when it needs whole samples."""
         h = b.time_s - a.time_s
         rate = (1.0 + RATE_ALLOWANCE) * max(a.rate, b.rate)
@@ -550,7 +584,7 @@ class CoilScan:
             return True
         if np.count_nonzero(failing) > MAX_FAILING_PAIRS:
             return None
-        return _Task(pairs[failing], a.time_s, b.time_s, va[failing], vb[failing], rate)
+        return _Task(pairs[failing], a.time_s, b.time_s, va[failing], vb[failing], rate, self._dips)
 
     def _run_tasks(self, tasks: list[_Task], need_root: bool) -> Event | None:
         """Resolve the tasks (in time order) together; the first contact among them, or None."""
