@@ -1,0 +1,78 @@
+"""Question 3: the minimum pitch, against the published answer and independent checks."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from dragon_mj.coil import CoilIn
+from dragon_mj.model import DragonDesign, generate
+from dragon_mj.scenario import Scenario
+from dragon_mj.search.clearance import CoilScan
+from dragon_mj.search.pitch import MinPitchError, find_min_pitch
+from dragon_mj.sim import DragonSim
+
+PUBLISHED_MIN_PITCH_M = 0.450337
+
+
+@pytest.fixture(scope="module")
+def min_pitch(dragon):
+    return find_min_pitch(dragon, Scenario())
+
+
+def _scan(dragon, pitch_m: float, scenario: Scenario = Scenario()):
+    coil = CoilIn(dragon.geometry, scenario, pitch_m=pitch_m)
+    end = coil.time_at_head_radius(scenario.turn_radius_m)
+    return coil, end, CoilScan(dragon, coil).scan(0.0, end, need_root=False)
+
+
+def test_minimum_pitch(min_pitch):
+    assert abs(min_pitch.pitch_m - PUBLISHED_MIN_PITCH_M) <= 5e-7
+    assert min_pitch.summary() == {"min_pitch_m": min_pitch.pitch_m}
+    assert 0 < min_pitch.clearance_m < 1e-8
+
+
+def test_the_critical_moment_is_on_the_way_not_at_the_end(min_pitch):
+    assert min_pitch.time_s < min_pitch.end_time_s - 1.0
+    assert min_pitch.head_radius_m > Scenario().turn_radius_m
+    assert min_pitch.benches[0] == 1
+    assert min_pitch.head_radius_m == pytest.approx(min_pitch.pitch_m / (2 * np.pi) * min_pitch.head_theta_rad)
+
+
+def test_just_below_touches_and_just_above_does_not(dragon, min_pitch):
+    below = _scan(dragon, min_pitch.pitch_m - 1e-6)[2]
+    above = _scan(dragon, min_pitch.pitch_m + 1e-6)[2]
+    assert below.contact is not None and below.contact.distance_m < 0
+    assert above.contact is None
+
+
+def test_checking_only_the_final_position_is_not_enough(dragon, min_pitch):
+    """At 0.43 m the dragon is apart when the head reaches the circle, yet benches touched on the way."""
+    coil, end, result = _scan(dragon, 0.43)
+    assert result.contact is not None and result.contact.time_s < end
+    final = coil.states(np.array([end]))
+    dragon.set_handles(final.xy_m[:, 0])
+    dragon.set_detection_distance(0.05)
+    dragon.collide()
+    assert dragon.clearance().distance_m > 0
+
+
+def test_the_pitch_scan_is_recorded_top_down(min_pitch):
+    pitches = [p for p, _ in min_pitch.scanned]
+    assert pitches == sorted(pitches, reverse=True)
+    assert all(feasible for _, feasible in min_pitch.scanned[:-1])
+    assert not min_pitch.scanned[-1][1]
+    assert min_pitch.scanned[-1][0] < min_pitch.pitch_m <= min_pitch.scanned[-2][0]
+
+
+def test_narrower_boards_need_a_smaller_pitch(tmp_path, min_pitch):
+    narrow = generate(DragonDesign(width_m=0.28), tmp_path / "narrow.xml")
+    smaller = find_min_pitch(DragonSim.from_xml_path(narrow), Scenario())
+    assert smaller.pitch_m < min_pitch.pitch_m - 0.005
+
+
+def test_a_range_with_no_sign_change_is_refused(dragon):
+    with pytest.raises(MinPitchError, match="below the range"):
+        find_min_pitch(dragon, Scenario(min_pitch_bounds_m=(0.47, 0.55)))
+    with pytest.raises(MinPitchError, match="not feasible"):
+        find_min_pitch(dragon, Scenario(min_pitch_bounds_m=(0.35, 0.44)))
