@@ -43,8 +43,10 @@ def load_model(path: str | Path) -> mujoco.MjModel:
     try:
         return mujoco.MjModel.from_xml_path(str(path))
     except ValueError as err:
-        first = str(err).strip().splitlines()[0] if str(err).strip() else "cannot be compiled"
-        raise ModelError(f"model {path}: {first}") from None
+        # MuJoCo's message spans lines ("XML parse error 14:" then the details): keep it on one.
+        detail = " ".join(line.strip() for line in str(err).strip().splitlines() if line.strip())
+        raise ModelError(f"model {path} cannot be loaded: {detail or 'MuJoCo gave no reason'}; "
+                         "check the file is a complete MJCF model") from None
 
 
 class _Prefix:
