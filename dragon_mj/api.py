@@ -91,6 +91,22 @@ def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     )
 
 
+def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
+    """Minimum pitch: the smallest pitch at which the head coils in to the turn-around circle with no contact."""
+    from .search.pitch import find_min_pitch
+
+    found = find_min_pitch(dragon, scenario)
+    i, j = found.benches
+    benches = dragon.geometry.benches
+    lines = (f"minimum pitch {found.pitch_m:.6f} m: the head's front handle reaches r = {scenario.turn_radius_m:g} m "
+             f"with no contact on the way; at that pitch the closest approach is {found.clearance_m:.2e} m, "
+             f"bench {i} ({_bench_name(i, benches)}) against bench {j} ({_bench_name(j, benches)}), "
+             f"at {found.time_s:.6f} s with the head at r = {found.head_radius_m:.6f} m "
+             f"(theta = {found.head_theta_rad:.6f} rad), before the end at {found.end_time_s:.6f} s")
+    return Answer(question=3, summary=found.summary(), tables={}, workbook=None,
+                  report=[("Question 3: minimum pitch", lines)], detail=found)
+
+
 def _bench_name(number: int, benches: int) -> str:
     """The problem's name of bench ``number`` (1-based, head = 1)."""
     if number == 1:
@@ -147,5 +163,5 @@ def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
                   report=[("Question 5: speed limit", lines)], detail=limit)
 
 
-QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {1: question1, 2: question2, 4: question4,
-                                                                  5: question5}
+QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {
+    1: question1, 2: question2, 3: question3, 4: question4, 5: question5}
