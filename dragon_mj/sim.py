@@ -21,7 +21,6 @@ contacts take no part in the dynamics, which this driver never steps).
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 from pathlib import Path
 
@@ -202,11 +201,12 @@ class DragonSim:
         self._detection_m: float | None = None
         self._reach_m = self._margin_m + model.geom_gap[self.board_geoms]
         self._posed = True
-        self._probe, self._probe_data = self._make_probe()
         # mj_geomDistance runs MuJoCo's native GJK for two boxes; with the default
         # ccd_tolerance (1e-6) it reads 0 for gaps of a few 1e-9 m. Tightened, it
         # agrees with the box-box collision of the contact buffer to rounding.
         model.opt.ccd_tolerance = min(float(model.opt.ccd_tolerance), CCD_TOLERANCE)
+        self._probe, self._probe_data = self._make_probe()
+        self._boards_model, self._boards_data = self._make_boards()
         self._velocity_buf = np.zeros(6)
 
     @classmethod
@@ -385,11 +385,12 @@ class DragonSim:
             raise ValueError("board gaps must be >= 0: the detection distance is below the boards' summed margins")
         self._detection_m = None
         self._reach_m = self._margin_m + gap
-        for m in (self.model, self._probe):
-            m.geom_gap[self.board_geoms] = gap
-            # The midphase bounds each body by its body_margin, which the compiler
-            # set from the geoms' margin + gap: keep it in step.
-            m.body_margin[self._bench_bodies] = np.maximum(self._other_margin, self._reach_m)
+        # The midphase bounds each body by its body_margin, which the compiler
+        # set from the geoms' margin + gap: keep it in step.
+        self.model.geom_gap[self.board_geoms] = gap
+        self.model.body_margin[self._bench_bodies] = np.maximum(self._other_margin, self._reach_m)
+        self._probe.geom_gap[self._probe_boards] = gap
+        self._probe.body_margin[self._probe_bodies] = self._reach_m
 
     @property
     def board_reach_m(self) -> np.ndarray:
@@ -401,29 +402,73 @@ class DragonSim:
         pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
         return self._reach_m[pairs[:, 0]] + self._reach_m[pairs[:, 1]]
 
+    def _make_boards(self) -> tuple[mujoco.MjModel, mujoco.MjData]:
+        """A model of the boards alone, as in the model (boxes), one free body per bench in the same order.
+
+        ``mj_kinematics`` on it is a third of the full model's, for posing many
+        moments when only board distances are wanted (:meth:`board_distance`).
+        """
+        m = self.model
+        spec = mujoco.MjSpec()
+        spec.modelname = "bench_dragon_boards"
+        spec.option.gravity = [0.0, 0.0, 0.0]
+        spec.option.ccd_tolerance = float(m.opt.ccd_tolerance)
+        names = self.geometry.names
+        for k, name in enumerate(names):
+            g = int(self.board_geoms[k])
+            body = spec.worldbody.add_body(name=name)
+            body.add_freejoint()
+            body.add_geom(name=f"{name}_board", type=mujoco.mjtGeom.mjGEOM_BOX, size=m.geom_size[g].copy(),
+                          pos=m.geom_pos[g].copy(), quat=m.geom_quat[g].copy(), contype=0, conaffinity=0)
+        boards = spec.compile()
+        self._boards_geoms = np.array([boards.geom(f"{n}_board").id for n in names])
+        return boards, mujoco.MjData(boards)
+
+    def set_board_pose(self, poses: BenchPoses, column: int = 0) -> None:
+        """Pose the boards-only model (see :meth:`board_distance`) at one moment of ``poses``."""
+        k = poses.benches
+        self._boards_data.qpos[:7 * k] = poses.qpos[column].reshape(-1)
+        mujoco.mj_kinematics(self._boards_model, self._boards_data)
+
+    def board_distance(self, i: int, j: int, distmax_m: float = 1.0) -> float:
+        """Like :meth:`pair_distance`, on the boards-only model posed by :meth:`set_board_pose` (m)."""
+        return float(mujoco.mj_geomDistance(self._boards_model, self._boards_data, int(self._boards_geoms[i]),
+                                            int(self._boards_geoms[j]), distmax_m, self._distance_buf))
+
     def _make_probe(self) -> tuple[mujoco.MjModel, mujoco.MjData]:
-        """A copy of the model whose boards are capsules enclosing them (their stadiums in the plane).
+        """A model of the boards alone, each as the capsule that encloses it (its stadium in the plane).
 
         A board of half length a and half width w lies inside the capsule of
         radius w around its axis segment of half length a, so two boards are
         at least as far apart as their capsules: every pair closer than the
         detection distance has its capsules in the probe's contact buffer.
+        One free body per bench, in the same order (so its qpos is the
+        benches' qpos), neighbours excluded, nothing else: MuJoCo collides it
+        faster than the full model.
         """
-        probe = copy.deepcopy(self.model)
-        g = self.board_geoms
-        half_length, half_width = self.model.geom_size[g, 0].copy(), self.model.geom_size[g, 1].copy()
-        probe.geom_type[g] = mujoco.mjtGeom.mjGEOM_CAPSULE
-        probe.geom_size[g] = np.column_stack((half_width, half_length, np.zeros(len(g))))
-        # The capsule's axis is its local z: turn it onto the board's x (+90 degrees about y).
-        turn = np.array([np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0])
-        for k, geom in enumerate(g):
-            quat = np.zeros(4)
-            mujoco.mju_mulQuat(quat, self.model.geom_quat[geom], turn)
-            probe.geom_quat[geom] = quat
-        probe.geom_sameframe[g] = 0        # the capsule's frame is no longer the body's
-        probe.geom_rbound[g] = half_length + half_width
-        probe.geom_aabb[g] = np.column_stack((np.zeros((len(g), 3)), half_width, half_width,
-                                              half_length + half_width))
+        m = self.model
+        spec = mujoco.MjSpec()
+        spec.modelname = "bench_dragon_probe"
+        spec.option.gravity = [0.0, 0.0, 0.0]
+        names = self.geometry.names
+        for k, name in enumerate(names):
+            g = int(self.board_geoms[k])
+            half_length, half_width = float(m.geom_size[g, 0]), float(m.geom_size[g, 1])
+            rot = np.zeros(9)
+            mujoco.mju_quat2Mat(rot, m.geom_quat[g])
+            axis = rot.reshape(3, 3)[:, 0] * half_length
+            body = spec.worldbody.add_body(name=name)
+            body.add_freejoint()
+            capsule = body.add_geom(name=f"{name}_probe", type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                                    size=[half_width, 0.0, 0.0], margin=float(m.geom_margin[g]))
+            capsule.fromto = np.concatenate((m.geom_pos[g] - axis, m.geom_pos[g] + axis))
+        for front, rear in zip(names[:-1], names[1:]):
+            spec.add_exclude(bodyname1=front, bodyname2=rear)
+        probe = spec.compile()
+        self._probe_boards = np.array([probe.geom(f"{n}_probe").id for n in names])
+        self._probe_bodies = probe.geom_bodyid[self._probe_boards].copy()
+        self._bench_of_probe_geom = np.full(probe.ngeom, -1, dtype=int)
+        self._bench_of_probe_geom[self._probe_boards] = np.arange(len(names))
         return probe, mujoco.MjData(probe)
 
     def collide(self, exact_below_m: float = np.inf) -> None:
@@ -443,11 +488,11 @@ class DragonSim:
             a lower bound of theirs (``Contacts.exact`` tells which).
         """
         probe, pdata = self._probe, self._probe_data
-        pdata.qpos[:] = self.data.qpos
+        pdata.qpos[:] = self.data.qpos[self._qpos_index[:pdata.qpos.size]]
         mujoco.mj_kinematics(probe, pdata)
         mujoco.mj_collision(probe, pdata)
         detection = self.detection_m
-        pairs, dist = self._buffer_pairs(pdata)
+        pairs, dist = self._buffer_pairs(pdata, self._bench_of_probe_geom)
         pair_detection = self._reach_m[pairs[:, 0]] + self._reach_m[pairs[:, 1]]
         exact = dist < exact_below_m
         if np.any(exact) and not self._posed:
@@ -462,13 +507,13 @@ class DragonSim:
         self._contacts = Contacts(pairs[keep][order], dist[keep][order], detection,
                                   None if np.all(exact) else exact[keep][order])
 
-    def _buffer_pairs(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+    def _buffer_pairs(self, data: mujoco.MjData, bench_of_geom: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The distinct non-neighbour bench pairs (i < j) of a contact buffer and their smallest distances."""
         n = data.ncon
         if n == 0:
             return np.empty((0, 2), dtype=int), np.empty(0)
         contact = data.contact
-        bench = self._bench_of_geom[contact.geom]
+        bench = bench_of_geom[contact.geom]
         dist = contact.dist
         lo, hi = np.minimum(bench[:, 0], bench[:, 1]), np.maximum(bench[:, 0], bench[:, 1])
         keep = (lo >= 0) & (hi - lo >= 2)

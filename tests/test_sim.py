@@ -163,3 +163,14 @@ def test_equality_residuals_see_a_broken_link(dragon):
     assert np.abs(residuals.connect_m[4]).max() == pytest.approx(0.01, abs=1e-12)
     assert np.abs(residuals.connect_m[5]).max() == pytest.approx(0.01, abs=1e-12)
     assert np.abs(np.delete(residuals.connect_m, [4, 5], axis=0)).max() < 1e-12
+
+
+def test_boards_model_distances_equal_the_full_model(dragon):
+    coil = CoilIn(dragon.geometry, Scenario())
+    state = coil.states(np.array([300.0, 412.4]))
+    poses = dragon.bench_poses(state.xy_m)
+    for k in range(2):
+        dragon.set_pose(poses, k)
+        dragon.set_board_pose(poses, k)
+        for i, j in ((0, 8), (0, 11), (5, 20), (30, 60), (1, 222)):
+            assert dragon.board_distance(i, j) == pytest.approx(dragon.pair_distance(i, j), abs=1e-12)

@@ -59,6 +59,11 @@ MIN_RATE_HORIZON_S = 0.05
 PILOT_SAMPLES = 16
 LISTED_TARGET = 24
 PLAN_MARGIN = 0.1
+# Whole samples take mj_geomDistance for the pairs whose capsules are closer than this
+# share of the detection distance; the others keep their capsules' distance (a lower bound).
+EXACT_SHARE = 0.6
+# A planned step uses this share of the longest step the detection distance allows.
+STEP_SHARE = 0.9
 # An interval with more failing pairs than this gets a whole sample in its middle.
 MAX_FAILING_PAIRS = 64
 # Pair level: the most points put in one interval per round.
@@ -225,6 +230,7 @@ class _Whole:
     detection_m: float
     pairs: np.ndarray           # (n, 2) 0-based, sorted by distance
     distance_m: np.ndarray      # (n,)
+    exact: np.ndarray           # (n,): whether distance_m is the distance (else a lower bound)
 
     @property
     def value(self) -> float:
@@ -235,9 +241,11 @@ class _Whole:
         """The rank-th smallest pair distance, or the detection distance (m)."""
         return float(self.distance_m[rank - 1]) if self.distance_m.size >= rank else self.detection_m
 
-    def lookup(self, pairs: np.ndarray) -> np.ndarray:
-        """Each pair's listed distance, or the detection distance (a lower bound) when not listed (m)."""
+    def lookup(self, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Each pair's listed distance, or the detection distance (a lower bound) when not listed (m),
+        and whether that is its distance."""
         out = np.full(len(pairs), self.detection_m)
+        exact = np.zeros(len(pairs), dtype=bool)
         if self.pairs.size and len(pairs):
             key = self.pairs[:, 0] * _KEY + self.pairs[:, 1]
             want = pairs[:, 0] * _KEY + pairs[:, 1]
@@ -245,7 +253,8 @@ class _Whole:
             pos = np.clip(np.searchsorted(key[order], want), 0, len(key) - 1)
             hit = key[order][pos] == want
             out[hit] = self.distance_m[order][pos[hit]]
-        return out
+            exact[hit] = self.exact[order][pos[hit]]
+        return out, exact
 
 
 _KEY = 1 << 20
@@ -267,9 +276,9 @@ class _Task:
       rate: bound on the rate of change of every pair distance on [a, b] (m/s).
     """
 
-    def __init__(self, pairs, a, b, va, vb, rate, dips=()):
-        # va, vb may be lower bounds: the first request evaluates both ends exactly.
-        self._ends_exact = False
+    def __init__(self, pairs, a, b, va, vb, rate, dips=(), ends_exact=False):
+        # va, vb may be lower bounds: then the first request evaluates both ends exactly.
+        self._ends_exact = ends_exact
         self.pairs = pairs
         self.times = np.array([a, b], dtype=float)
         self.values = np.vstack((va, vb)).astype(float)
@@ -426,10 +435,11 @@ class CoilScan:
         for k, t in enumerate(state.times_s):
             self.sim.set_pose(poses, k, kinematics=False)
             self.sim.set_detection_distance(float(detection[k]))
-            # Capsule distances (lower bounds) will do, except to tell an overlap.
-            self.sim.collide(exact_below_m=0.0)
+            # Capsule distances (lower bounds) will do for the farther pairs.
+            self.sim.collide(exact_below_m=EXACT_SHARE * float(detection[k]))
             found = self.sim.contacts()
-            out.append(_Whole(float(t), float(rates[k]), found.detection_m, found.benches, found.distance_m))
+            exact = np.ones(len(found.benches), dtype=bool) if found.exact is None else found.exact
+            out.append(_Whole(float(t), float(rates[k]), found.detection_m, found.benches, found.distance_m, exact))
             if found.distance_m.size:
                 self._note(float(found.distance_m[0]), float(t), found.benches[0])
             if stop_on_overlap and out[-1].value < 0:
@@ -442,23 +452,34 @@ class CoilScan:
         return self._pair_groups([(np.asarray(pairs, dtype=int).reshape(-1, 2), np.atleast_1d(times))])[0]
 
     def _pair_groups(self, groups: list[tuple[np.ndarray, np.ndarray]]) -> list[np.ndarray]:
-        """Signed distances of each group's pairs at its times, on one chain solve for all."""
+        """Signed distances of each group's pairs at its times, on one chain solve for all.
+
+        A moment asked for by several groups (neighbouring intervals share
+        their ends) is solved and posed once.
+        """
         times = np.concatenate([np.asarray(t, dtype=float) for _, t in groups])
+        unique, where = np.unique(times, return_inverse=True)
         benches = max(int(p.max()) for p, _ in groups) + 1
-        state = self._chain(times, benches)
+        state = self._chain(unique, benches)
         poses = self.sim.bench_poses(state.xy_m)
-        out, k = [], 0
+        out, rows = [], []
         for pairs, group_times in groups:
-            values = np.empty((len(group_times), len(pairs)))
-            for row in range(len(group_times)):
-                self.sim.set_pose(poses, k)
-                k += 1
-                for p, (i, j) in enumerate(pairs):
-                    values[row, p] = self.sim.pair_distance(i, j, PAIR_DISTMAX_M)
+            out.append(np.empty((len(group_times), len(pairs))))
+            rows.extend((len(out) - 1, r) for r in range(len(group_times)))
+        by_moment = np.argsort(where, kind="stable")
+        posed = -1
+        for k in by_moment:
+            if where[k] != posed:
+                posed = where[k]
+                self.sim.set_board_pose(poses, int(posed))
+            g, r = rows[k]
+            pairs = groups[g][0]
+            for p, (i, j) in enumerate(pairs):
+                out[g][r, p] = self.sim.board_distance(i, j, PAIR_DISTMAX_M)
+        for (pairs, group_times), values in zip(groups, out):
             best = np.unravel_index(np.argmin(values), values.shape)
             self._note(float(values[best]), float(group_times[best[0]]), pairs[best[1]])
-            out.append(values)
-        self.pair_samples += times.size
+        self.pair_samples += unique.size
         return out
 
     def _note(self, value: float, time_s: float, pair) -> None:
@@ -516,12 +537,12 @@ class CoilScan:
             for _ in range(100000):
                 w = (t - a.time_s) / span
                 d = (1 - w) * d_a + w * d_b
-                step = float(np.clip(1.8 * d / ((1.0 + RATE_ALLOWANCE) * ((1 - w) * r_a + w * r_b)),
+                step = float(np.clip(2.0 * STEP_SHARE * d / ((1.0 + RATE_ALLOWANCE) * ((1 - w) * r_a + w * r_b)),
                                      MIN_STEP_S, MAX_STEP_S))
                 # Aim at the step's far end too (the rate grows and the distance shrinks along it).
                 w2 = min(1.0, (t + step - a.time_s) / span)
                 d2 = (1 - w2) * d_a + w2 * d_b
-                step = float(np.clip(min(step, 1.8 * min(d, d2) / ((1.0 + RATE_ALLOWANCE)
+                step = float(np.clip(min(step, 2.0 * STEP_SHARE * min(d, d2) / ((1.0 + RATE_ALLOWANCE)
                                                                   * max((1 - w) * r_a + w * r_b,
                                                                         (1 - w2) * r_a + w2 * r_b))),
                                      MIN_STEP_S, MAX_STEP_S))
@@ -578,13 +599,14 @@ class CoilScan:
             return True
         keys = np.union1d(a.pairs[:, 0] * _KEY + a.pairs[:, 1], b.pairs[:, 0] * _KEY + b.pairs[:, 1])
         pairs = np.column_stack(np.divmod(keys, _KEY))
-        va, vb = a.lookup(pairs), b.lookup(pairs)
+        (va, ea), (vb, eb) = a.lookup(pairs), b.lookup(pairs)
         failing = (va + vb <= budget) | (vb < 0)
         if not np.any(failing):
             return True
         if np.count_nonzero(failing) > MAX_FAILING_PAIRS:
             return None
-        return _Task(pairs[failing], a.time_s, b.time_s, va[failing], vb[failing], rate, self._dips)
+        return _Task(pairs[failing], a.time_s, b.time_s, va[failing], vb[failing], rate, self._dips,
+                     bool(np.all(ea[failing] & eb[failing])))
 
     def _run_tasks(self, tasks: list[_Task], need_root: bool) -> Event | None:
         """Resolve the tasks (in time order) together; the first contact among them, or None."""
