@@ -495,13 +495,16 @@ class DragonSim:
         pairs, dist = self._buffer_pairs(pdata, self._bench_of_probe_geom)
         pair_detection = self._reach_m[pairs[:, 0]] + self._reach_m[pairs[:, 1]]
         exact = dist < exact_below_m
-        if np.any(exact) and not self._posed:
-            mujoco.mj_kinematics(self.model, self.data)
-            self._posed = True
-        for k in np.flatnonzero(exact):
-            dist[k] = mujoco.mj_geomDistance(self.model, self.data, int(self.board_geoms[pairs[k, 0]]),
-                                             int(self.board_geoms[pairs[k, 1]]), float(pair_detection[k]),
-                                             self._distance_buf)
+        if np.any(exact):
+            # The boards, posed like the probe, on the boards-only model (its kinematics is lighter).
+            bdata = self._boards_data
+            bdata.qpos[:] = pdata.qpos
+            mujoco.mj_kinematics(self._boards_model, bdata)
+            geoms = self._boards_geoms
+            for k in np.flatnonzero(exact):
+                dist[k] = mujoco.mj_geomDistance(self._boards_model, bdata, int(geoms[pairs[k, 0]]),
+                                                 int(geoms[pairs[k, 1]]), float(pair_detection[k]),
+                                                 self._distance_buf)
         keep = dist < pair_detection
         order = np.argsort(dist[keep], kind="stable")
         self._contacts = Contacts(pairs[keep][order], dist[keep][order], detection,
