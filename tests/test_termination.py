@@ -132,3 +132,19 @@ def test_termination_follows_the_head_speed(dragon, termination):
     fast = find_termination(dragon, Scenario(head_speed_mps=2.0))
     assert fast.benches == termination.benches
     assert math.isclose(fast.time_s, termination.time_s / 2.0, abs_tol=1e-8)
+
+
+def test_rate_bound_varies_slowly_within_a_step(dragon):
+    """Between two samples the scan takes the larger bound widened by RATE_ALLOWANCE: check that
+    covers the bound anywhere in between, for the longest step, all along the coil."""
+    coil = CoilIn(dragon.geometry, Scenario())
+    step = clearance.MAX_STEP_S
+    starts = np.arange(0.0, 412.0 - step, 7.0)
+    inner = np.linspace(0.0, step, 11)
+    times = (starts[:, None] + inner[None, :]).ravel()
+    scan = clearance.CoilScan(dragon, coil)
+    state = coil.states(times)
+    poses = dragon.bench_poses(state.xy_m, scan._velocities(state))
+    rates = clearance.rate_bound(dragon.geometry, state.xy_m, poses, step).reshape(starts.size, inner.size)
+    ends = np.maximum(rates[:, 0], rates[:, -1])
+    assert np.all(rates.max(axis=1) <= (1.0 + clearance.RATE_ALLOWANCE) * ends)

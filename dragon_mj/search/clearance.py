@@ -21,14 +21,24 @@ contact can hide between two samples:
   c(a) + c(b) > L (b - a). Every pair beyond the detection distance D at a
   and b is covered the same way with D in place of its distance, and each
   sample's D is set (as the boards' ``gap``) large enough for that.
-* **Two levels.** Samples of the whole dragon (MuJoCo's contact buffer) are
-  spaced by the bulk of the pairs; the few pairs that fail the test in an
-  interval are resolved there alone (``mj_geomDistance`` on a chain truncated
-  behind the pair's rear bench): subdivided, then, where a pair passes close
-  to zero without crossing it, its distance is minimised on the remaining
-  short interval (a unimodality step: the only part of the scan that is not
-  a Lipschitz argument), and a sign change is refined to a root whose left
-  side is then covered by geometric samples up to ``ROOT_TOL_S`` before it.
+* **Whole samples.** ``PILOT_SAMPLES`` evenly spaced samples of the whole
+  dragon first, then samples between them as far apart as the pairs beyond
+  the detection distance allow. Each lists every non-neighbour pair closer
+  than D (:meth:`DragonSim.collide`: MuJoCo's contact buffer on enclosing
+  capsules, then ``mj_geomDistance`` on the boards for the closest pairs; the
+  farther ones keep their capsules' distance, a lower bound).
+* **Pair level.** The few listed pairs that fail the test in an interval are
+  resolved there alone, on the chain truncated behind the pair's rear bench:
+  the interval is subdivided until every part passes, down to
+  ``RESOLUTION_S`` (a contact hidden in a shorter part would be shallower
+  than L * RESOLUTION_S / 2 and last less than RESOLUTION_S). The first
+  sign change is refined to a root (``ROOT_TOL_S``) whose left side is then
+  covered by geometric samples up to ``COVER_TOL_S`` before it.
+* A caller may also hand in *dips*: a pair's close approach over a window,
+  proved free by minimising its distance there (:meth:`CoilScan.local_min`).
+  That is a unimodality argument, not a Lipschitz one; question 3 needs it
+  only at the minimum pitch, where one approach grazes zero and no finite
+  subdivision could prove it free.
 """
 
 from __future__ import annotations
