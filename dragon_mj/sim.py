@@ -16,7 +16,23 @@ MuJoCo semantics used here (3.9 and later): a geom's ``margin`` and ``gap``
 add over the two geoms of a pair, and a pair enters ``mjData.contact`` when
 its distance is below the summed margin plus gap. The boards have margin 0,
 so a contact closer than the summed gap is listed, marked excluded (``gap``
-contacts take no part in the dynamics, which this driver never steps).
+contacts take no part in the dynamics, which this driver never steps). The
+compiler also folds margin + gap into each body's ``body_margin`` (the
+midphase's bound), so a gap changed at run time must change it too.
+
+Three things measured on MuJoCo 4.0.1 shape this module:
+
+* The box-box collider of the contact buffer is exact when the closest
+  features of two boards are a corner and a side, but a pair whose closest
+  features are a corner of each is missing or listed too far. The pairs are
+  therefore found on a probe model of capsules enclosing the boards
+  (capsule-capsule is exact), and measured on the boards by ``mj_geomDistance``.
+* ``mj_geomDistance`` runs the native GJK for two boxes; at MuJoCo's default
+  ``ccd_tolerance`` (1e-6) it reads 0 for gaps of a few 1e-9 m. The model's
+  tolerance is tightened to ``CCD_TOLERANCE``.
+* Box-box penetration deeper than the thinner box reads as that thickness
+  along z; the generated boards are 2 m tall, so in-plane depths are true
+  far beyond any overlap a search meets.
 """
 
 from __future__ import annotations
