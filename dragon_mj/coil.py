@@ -53,7 +53,7 @@ class CoilIn:
         times_s = np.atleast_1d(np.asarray(times_s, dtype=float))
         if np.any(times_s >= self.centre_time_s):
             raise chain.ChainError(
-                f"the head reaches the spiral centre at {self.centre_time_s:.6f} s; "
-                "ask for earlier times")
+                f"the head reaches the spiral centre at {self.centre_time_s:.6f} s, before "
+                f"{float(np.max(times_s)):.6g} s: use a larger --pitch or --start-turn")
         return chain.solve(self.path, self.head_s(times_s), self.geometry.handle_distance_m,
                            self.head_speed_mps, times_s)

@@ -83,3 +83,14 @@ def test_model_command_bad_input(tmp_path):
 def test_help_works():
     proc = run_cli("--help")
     assert proc.returncode == 0 and "--turn-diameter" in proc.stdout
+
+
+def test_benches_colliding_at_the_start(tmp_path):
+    proc = run_cli("--questions", "2", "--pitch", "0.3", "--out", str(tmp_path / "o"))
+    assert_one_line_error(proc, "already overlap", "--pitch")
+    assert not (tmp_path / "o").exists()
+
+
+def test_head_reaching_the_centre_is_a_clear_error(tmp_path):
+    proc = run_cli("--questions", "1", "--start-turn", "1", "--out", str(tmp_path / "o"))
+    assert_one_line_error(proc, "centre")

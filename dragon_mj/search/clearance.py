@@ -50,6 +50,7 @@ import numpy as np
 
 from .. import chain
 from ..coil import CoilIn
+from ..errors import DragonError
 from ..sim import BenchPoses, DragonSim
 
 # Relative allowance for the change of the rate bound within one interval
@@ -95,7 +96,7 @@ ZOOM_TOL_S = 1e-6
 PAIR_DISTMAX_M = 1.0
 
 
-class ScanError(RuntimeError):
+class ScanError(DragonError, RuntimeError):
     """The scan could not certify an interval (a safeguard count was exceeded)."""
 
 

@@ -26,6 +26,7 @@ import math
 import numpy as np
 
 from ..coil import CoilIn
+from ..errors import DragonError
 from ..scenario import Scenario
 from ..sim import DragonSim
 from .clearance import CoilScan, Dip, Event, ScanResult, _brent
@@ -40,7 +41,7 @@ APPROACH_HALF_WINDOW_S = 2.0
 MAX_REFINEMENTS = 8
 
 
-class MinPitchError(RuntimeError):
+class MinPitchError(DragonError, RuntimeError):
     """No minimum pitch in the scanned range: every pitch fails, or every pitch is feasible."""
 
 

@@ -14,13 +14,18 @@ import numpy as np
 
 from ..chain import ChainState
 from ..coil import CoilIn
+from ..errors import DragonError
 from ..scenario import Scenario
 from ..sim import DragonSim
 from .clearance import CoilScan
 
 
-class NoTerminationError(RuntimeError):
+class NoTerminationError(DragonError, RuntimeError):
     """The head reaches the spiral centre before any two benches touch."""
+
+
+class CollidingAtStartError(DragonError, ValueError):
+    """Two benches already overlap at time 0: the pitch is too small for this dragon."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -57,11 +62,18 @@ def find_termination(sim: DragonSim, scenario: Scenario) -> Termination:
       the termination time, the pair and the state of every handle then.
 
     Raises:
+      CollidingAtStartError: when two benches already overlap at time 0.
       NoTerminationError: when the head would reach the spiral centre first.
       ScenarioError: when a scenario parameter is out of range.
     """
     scenario.validate()
     coil = CoilIn(sim.geometry, scenario)
+    at_start = start_clearance(sim, coil)
+    if at_start.distance_m < 0:
+        i, j = at_start.benches
+        raise CollidingAtStartError(
+            f"benches {i + 1} and {j + 1} already overlap by {-at_start.distance_m:.6f} m at the start "
+            f"(pitch {scenario.pitch_m} m): use a larger --pitch or narrower benches")
     end = float(np.nextafter(coil.centre_time_s, 0.0))
     found = CoilScan(sim, coil).scan(0.0, end)
     if found.contact is None:
@@ -72,3 +84,11 @@ def find_termination(sim: DragonSim, scenario: Scenario) -> Termination:
     state = coil.states(np.array([contact.time_s]))
     i, j = contact.benches
     return Termination(contact.time_s, (i + 1, j + 1), state, found.whole_samples, found.pair_samples)
+
+
+def start_clearance(sim: DragonSim, coil: CoilIn):
+    """MuJoCo's signed clearance (:class:`dragon_mj.sim.Clearance`) of the dragon at time 0."""
+    state = coil.states(np.array([0.0]))
+    sim.set_handles(state.xy_m[:, 0])
+    sim.collide()
+    return sim.clearance()
