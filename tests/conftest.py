@@ -24,6 +24,12 @@ def dragon():
 
 
 @pytest.fixture(scope="session")
+def geometry(default_model):
+    from dragon_mj.geometry import read_geometry
+    return read_geometry(default_model)
+
+
+@pytest.fixture(scope="session")
 def templates() -> Path:
     if not TEMPLATES.is_dir():
         pytest.skip("../shared/templates is not beside this checkout")

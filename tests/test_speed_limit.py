@@ -3,25 +3,16 @@
 from __future__ import annotations
 
 import dataclasses
-from pathlib import Path
 
-import mujoco
 import numpy as np
 import pytest
 
 from dragon_mj import chain
-from dragon_mj.geometry import read_geometry
 from dragon_mj.scenario import Scenario
 from dragon_mj.search.speed import find_speed_limit, scan_window_m
 from dragon_mj.turn import TurnMotion
 
-MODEL = Path(__file__).resolve().parents[1] / "models" / "bench_dragon.xml"
 SCENARIO = Scenario()
-
-
-@pytest.fixture(scope="module")
-def geometry():
-    return read_geometry(mujoco.MjModel.from_xml_path(str(MODEL)))
 
 
 @pytest.fixture(scope="module")

@@ -3,24 +3,15 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
-import mujoco
 import numpy as np
 import pytest
 
 from dragon_mj import chain
-from dragon_mj.geometry import read_geometry
 from dragon_mj.scenario import Scenario
 from dragon_mj.turn import TurnError, TurnMotion, build_turn, lengths_by_ratio, turn_path
 
-MODEL = Path(__file__).resolve().parents[1] / "models" / "bench_dragon.xml"
 SCENARIO = Scenario()
-
-
-@pytest.fixture(scope="module")
-def geometry():
-    return read_geometry(mujoco.MjModel.from_xml_path(str(MODEL)))
 
 
 @pytest.fixture(scope="module")
