@@ -72,3 +72,24 @@ def test_unknown_question_is_a_one_line_error(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1].startswith("error: unknown question '9'")
     assert not (tmp_path / "r").exists()
+
+
+def test_result4_has_the_templates_layout(dragon, templates, tmp_path):
+    from dragon_mj.xlsx import write_workbook
+
+    q4 = api.question4(dragon)
+    path = write_workbook(tmp_path / "result4.xlsx", q4.tables)
+    for sheet in (tables.POSITION_SHEET, tables.SPEED_SHEET):
+        ours = _sheet_rows(path, sheet)
+        theirs = _sheet_rows(templates / "result4_template.xlsx", sheet)
+        assert ours[0] == theirs[0]
+        assert [r[0] for r in ours] == [r[0] for r in theirs]
+        assert all(isinstance(v, (int, float)) for r in ours[1:] for v in r[1:])
+    positions = _sheet_rows(path, tables.POSITION_SHEET)
+    assert positions[1][1] == 7.778034 and positions[2][1] == 3.717164  # head at -100 s, PROBLEM.md
+
+
+def test_a_failed_run_writes_nothing(tmp_path, capsys):
+    out = tmp_path / "r"
+    assert run.main(["--questions", "1,2", "--pitch", "0.3", "--out", str(out)]) == 2
+    assert not out.exists() or not any(out.iterdir())
