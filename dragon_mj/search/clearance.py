@@ -75,6 +75,10 @@ PLAN_MARGIN = 0.1
 EXACT_SHARE = 0.6
 # A planned step uses this share of the longest step the detection distance allows.
 STEP_SHARE = 0.9
+# A sample's detection distance D covers its neighbouring intervals when 2 D
+# exceeds the rate bound times the step: D >= this share of rate * step
+# (half of it, and 10 % more).
+DETECTION_SHARE = 0.55
 # An interval with more failing pairs than this gets a whole sample in its middle.
 MAX_FAILING_PAIRS = 64
 # Pair level: the most points put in one interval per round.
@@ -441,7 +445,7 @@ class CoilScan:
         rates = rate_bound(self.geometry, state.xy_m, poses, np.maximum(step, MIN_RATE_HORIZON_S))
         padded = np.concatenate((rates[:1], rates, rates[-1:]))
         widened = np.maximum(np.maximum(padded[:-2], padded[1:-1]), padded[2:])
-        detection = np.maximum(detection_m, 0.55 * (1.0 + RATE_ALLOWANCE) * widened * step)
+        detection = np.maximum(detection_m, DETECTION_SHARE * (1.0 + RATE_ALLOWANCE) * widened * step)
         out = []
         for k, t in enumerate(state.times_s):
             self.sim.set_pose(poses, k, kinematics=False)
