@@ -76,7 +76,7 @@ def test_colour_map_is_neutral_at_the_head_speed_and_diverges():
     t = render.speed_ratio_to_unit(ratios)
     assert t[3] == 0.0 and t[0] == -1.0 and t[-1] == 1.0
     assert np.all(np.diff(t) > 0)
-    np.testing.assert_allclose(render._unit_to_speed_ratio(t), ratios, atol=1e-12)
+    np.testing.assert_allclose(render.unit_to_speed_ratio(t), ratios, atol=1e-12)
     rgba = render.speed_colors(ratios)
     assert rgba.shape == (7, 4)
     assert rgba[0, 2] > rgba[0, 0]  # slower: blue
@@ -101,16 +101,16 @@ def test_clip_argv_round_trips_through_the_parser(tmp_path):
     spec = render.ClipSpec(scene="turn", start_s=-5.0, end_s=5.0, fps=12.0, speedup=2.5, width=320, height=180,
                            camera="chase", out=tmp_path / "a.mp4", hold_s=1.0)
     scenario = render.Scenario(pitch_m=0.6, turn_pitch_m=1.8)
-    args = render._parser().parse_args(render.clip_argv(spec, None, scenario))
+    args = render.build_parser().parse_args(render.clip_argv(spec, None, scenario))
     assert (args.scene, args.start, args.end, args.fps, args.speedup, args.width, args.height, args.camera,
             args.out, args.hold) == ("turn", -5.0, 5.0, 12.0, 2.5, 320, 180, "chase", tmp_path / "a.mp4", 1.0)
     assert (args.pitch_m, args.turn_pitch_m) == (0.6, 1.8)
 
 
 def test_gl_error_names_the_missing_packages(monkeypatch):
-    monkeypatch.setattr(render, "_GL_CHOSEN", None)
-    monkeypatch.setattr(render, "probe_gl", lambda backend: (False, f"{backend} cannot start"))
-    monkeypatch.setattr(render, "missing_gl_packages", lambda: ["libegl-mesa0", "libosmesa6"])
+    monkeypatch.setattr(render.gl, "_GL_CHOSEN", None)
+    monkeypatch.setattr(render.gl, "probe_gl", lambda backend: (False, f"{backend} cannot start"))
+    monkeypatch.setattr(render.gl, "missing_gl_packages", lambda: ["libegl-mesa0", "libosmesa6"])
     monkeypatch.setenv("MUJOCO_GL", "egl")
     with pytest.raises(render.GLUnavailable) as err:
         render.choose_gl()
@@ -233,7 +233,7 @@ def test_first_contact_is_highlighted_in_green(tmp_path):
         from pathlib import Path
         import numpy as np
         from dragon_mj import render
-        render.find_first_contact = lambda model_path, scenario: render.Termination(101.25, (1, 9))
+        render.clip.find_first_contact = lambda model_path, scenario: render.Termination(101.25, (1, 9), None)
         clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=100.0, end_s=102.0, fps=2, speedup=1,
                                                    width=320, height=180))
         import mujoco
@@ -254,7 +254,6 @@ def test_first_contact_is_highlighted_in_green(tmp_path):
 
 
 def test_turn_scene_renders(tmp_path):
-    pytest.importorskip("dragon_mj.turn")
     out = tmp_path / "turn.mp4"
     done = run_render("--scene", "turn", "--start", "-1", "--end", "1", "--fps", "1", "--speedup", "1",
                       "--width", "160", "--height", "90", "--camera", "chase", "--out", str(out))
@@ -262,10 +261,10 @@ def test_turn_scene_renders(tmp_path):
     assert read_video(out).shape == (2, 90, 160, 3)
 
 
-def test_default_clips_render_what_this_checkout_has(tmp_path):
-    """The batch command's entry point: each clip whose module is present renders and decodes."""
+def test_default_clips_render_both_scenes(tmp_path):
+    """The batch command's entry point: each default clip renders and decodes."""
     written = render.default_clips(out_dir=tmp_path, progress=False, fps=1.0, speedup=100.0, width=160, height=90)
-    expected = [scene for scene in render.SCENES if render.missing_scene_module(scene) is None]
+    expected = render.SCENES
     assert [p.name for p in written] == [f"{scene}_top.mp4" for scene in expected]
     for path in written:
         frames = read_video(path)

@@ -1,0 +1,64 @@
+"""The scenes' motion: the coil-in (questions 1-2) with its first contact, and the turn-around (question 4).
+
+MuJoCo must not be imported before the GL backend is chosen, and the motion
+modules import it (through ``dragon_mj.geometry``), so they are imported
+inside the functions here.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from ..scenario import Scenario
+from .errors import RenderError
+
+if TYPE_CHECKING:
+    from ..search.termination import Termination
+
+SCENES = ("coil", "turn")
+
+
+def scene_motion(scene: str, geometry, scenario: Scenario):
+    """The motion of ``scene``: an object with ``states(times_s) -> ChainState`` and ``.path``."""
+    if scene == "coil":
+        from ..coil import CoilIn
+        return CoilIn(geometry, scenario)
+    from ..turn import TurnMotion
+
+    return TurnMotion(geometry, scenario)
+
+
+def find_first_contact(model_path: Path, scenario: Scenario) -> Termination | None:
+    """The coil-in's termination (question 2): its time (s) and 1-based bench pair, or None when there is none.
+
+    Runs :func:`dragon_mj.search.termination.find_termination` on the bare
+    dragon model (not the staged one), as the search expects; its
+    ``NoTerminationError`` (the head reaches the centre first) gives None.
+    """
+    from ..search.termination import NoTerminationError, find_termination
+    from ..sim import DragonSim
+
+    try:
+        return find_termination(DragonSim.from_xml_path(model_path), scenario)
+    except NoTerminationError:
+        return None
+
+
+def default_start(scene: str, scenario: Scenario) -> float:
+    """The scene's default first frame time (s): coil 0 s, turn the start of the question-4 range."""
+    return 0.0 if scene == "coil" else scenario.q4_start_s
+
+
+def default_end(scene: str, scenario: Scenario, termination: Termination | None) -> float:
+    """The scene's default end (s): coil the termination time, turn the end of the question-4 range.
+
+    Raises:
+      RenderError: the coil's default end when the coil-in has no termination.
+    """
+    if scene == "turn":
+        return scenario.q4_end_s
+    if termination is None:
+        raise RenderError("the coil clip ends at the termination time by default, and no two benches touch "
+                          "before the head reaches the spiral centre; pass --end S")
+    return termination.time_s
