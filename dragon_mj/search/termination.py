@@ -68,12 +68,6 @@ def find_termination(sim: DragonSim, scenario: Scenario) -> Termination:
     """
     scenario.validate()
     coil = CoilIn(sim.geometry, scenario)
-    at_start = start_clearance(sim, coil)
-    if at_start.distance_m < 0:
-        i, j = at_start.benches
-        raise CollidingAtStartError(
-            f"benches {i + 1} and {j + 1} already overlap by {-at_start.distance_m:.6f} m at the start "
-            f"(pitch {scenario.pitch_m} m): use a larger --pitch or narrower benches")
     end = float(np.nextafter(coil.centre_time_s, 0.0))
     found = CoilScan(sim, coil).scan(0.0, end)
     if found.contact is None:
@@ -81,6 +75,13 @@ def find_termination(sim: DragonSim, scenario: Scenario) -> Termination:
             f"no two benches touch before the head reaches the spiral centre at {coil.centre_time_s:.6f} s "
             f"(pitch {scenario.pitch_m} m): the coil-in has no termination")
     contact = found.contact
+    if contact.time_s <= 0.0:
+        at_start = start_clearance(sim, coil)
+        if at_start.distance_m < 0:
+            i, j = at_start.benches
+            raise CollidingAtStartError(
+                f"benches {i + 1} and {j + 1} already overlap by {-at_start.distance_m:.6f} m at the start "
+                f"(pitch {scenario.pitch_m} m): use a larger --pitch or narrower benches")
     state = coil.states(np.array([contact.time_s]))
     i, j = contact.benches
     return Termination(contact.time_s, (i + 1, j + 1), state, found.whole_samples, found.pair_samples)
