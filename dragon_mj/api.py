@@ -159,7 +159,7 @@ def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     limit = find_speed_limit(dragon.geometry, scenario)
     lines = (f"largest head speed {limit.max_head_speed_mps:.6f} m/s (no handle above "
              f"{limit.speed_limit_mps:g} m/s); peak speed ratio {limit.peak_speed_ratio:.6f} at handle "
-             f"{limit.peak_handle_label}, on the {limit.where}, {limit.peak_time_unit_speed_s:.6f} s into the "
+             f"{limit.peak_handle_label}, on {limit.where}, {limit.peak_time_unit_speed_s:.6f} s into the "
              f"turn at 1 m/s ({limit.peak_time_s:.6f} s at the largest speed)")
     return Answer(question=5, summary=limit.summary(), tables={}, workbook=None,
                   report=[("Question 5: speed limit", lines)], detail=limit)
