@@ -128,19 +128,6 @@ def next_handle(path: Path, ahead_u: np.ndarray, distance_m: float) -> np.ndarra
     raise ChainError(f"the handle {distance_m:.6g} m behind did not converge on this path")
 
 
-def _next_handle_fast(path: Path, ahead_u: np.ndarray, ax: np.ndarray, ay: np.ndarray, d2: float,
-                      guess_u: np.ndarray, iterations: int = 6):
-    """Plain Newton from a close guess.
-
-    Stops once every step is below ``_POLISH_TOL`` (quadratic convergence: the
-    step applied then leaves an error of order its square) and moves the point
-    by the same step to first order. Returns (u, x, y), or None when it has
-    not converged.
-    """
-    x, px, py, ok = _polish(path, ahead_u, ax, ay, d2, guess_u, iterations)
-    return (x, px, py) if np.all(ok) else None
-
-
 def _polish(path: Path, ahead_u: np.ndarray, ax: np.ndarray, ay: np.ndarray, d2: float,
             guess_u: np.ndarray, iterations: int):
     """Newton from a close guess, time by time.
