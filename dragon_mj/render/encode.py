@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from ..files import atomic_path
 from .progress import Progress
 
 if TYPE_CHECKING:
@@ -38,34 +37,28 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold: int, make_frame, 
     import mujoco
 
     mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(dir=out.parent, prefix=f".{out.stem}.", suffix=".part.mp4")
-    os.close(fd)
-    tmp = Path(tmp_name)
     bar = Progress(count, f"{spec.scene}/{spec.camera}", enabled=progress)
     render_s = encode_s = 0.0
     try:
-        start = time.perf_counter()
-        with mujoco.Renderer(model, spec.height, spec.width) as renderer, \
-                mediapy.VideoWriter(tmp, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
-                                     ffmpeg_args=["-preset", VIDEO_PRESET]) as writer:
-            frame = None
-            for k in range(count):
-                frame, seconds = make_frame(renderer, k)
-                render_s += seconds
-                t0 = time.perf_counter()
-                writer.add_image(frame)
-                encode_s += time.perf_counter() - t0
-                bar.update(k + 1)
-            for _ in range(hold):
-                writer.add_image(frame)
-        wall_s = time.perf_counter() - start
-        bar.close()
-        _chmod_as_new_file(tmp)
-        os.replace(tmp, out)
+        with atomic_path(out) as tmp:
+            start = time.perf_counter()
+            with mujoco.Renderer(model, spec.height, spec.width) as renderer, \
+                    mediapy.VideoWriter(tmp, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
+                                         ffmpeg_args=["-preset", VIDEO_PRESET]) as writer:
+                frame = None
+                for k in range(count):
+                    frame, seconds = make_frame(renderer, k)
+                    render_s += seconds
+                    t0 = time.perf_counter()
+                    writer.add_image(frame)
+                    encode_s += time.perf_counter() - t0
+                    bar.update(k + 1)
+                for _ in range(hold):
+                    writer.add_image(frame)
+            wall_s = time.perf_counter() - start
+            bar.close()
     except BaseException as err:
         bar.close()
-        tmp.unlink(missing_ok=True)
         if isinstance(err.__context__, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):
             raise KeyboardInterrupt from None  # Ctrl-C stopped ffmpeg too, whose close then failed
         if isinstance(err, RuntimeError) and str(err).startswith("Error writing"):
@@ -73,10 +66,3 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold: int, make_frame, 
                               ) from None
         raise
     return wall_s, render_s, encode_s
-
-
-def _chmod_as_new_file(path: Path) -> None:
-    """Give ``path`` the mode a newly created file gets (mkstemp makes it 0600)."""
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(path, 0o666 & ~umask)
