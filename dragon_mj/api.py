@@ -63,11 +63,16 @@ def question1(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
         question=1,
         summary={"pitch_m": scenario.pitch_m, "head_speed_mps": scenario.head_speed_mps,
                  "times_s": [float(state.times_s[0]), float(state.times_s[-1])]},
-        tables={tables.POSITION_SHEET: tables.position_table(state), tables.SPEED_SHEET: tables.speed_table(state)},
+        tables=_motion_tables(state),
         workbook="result1.xlsx",
         report=[("Question 1: coiling in (positions m, speeds m/s)", tables.report_table(state, report_times))],
         detail=state,
     )
+
+
+def _motion_tables(state) -> dict[str, pd.DataFrame]:
+    """The position and speed sheets of a motion table (questions 1 and 4)."""
+    return {tables.POSITION_SHEET: tables.position_table(state), tables.SPEED_SHEET: tables.speed_table(state)}
 
 
 def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
@@ -75,18 +80,19 @@ def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     from .search.termination import find_termination
 
     term = find_termination(dragon, scenario)
-    names = tables.handle_names(term.state.u.shape[0])
+    benches = dragon.geometry.benches
     i, j = term.benches
-    lines = (f"termination at {term.time_s:.6f} s: bench {i} ({_bench_name(i, len(names) - 1)}) touches "
-             f"bench {j} ({_bench_name(j, len(names) - 1)})")
+    lines = (f"termination at {term.time_s:.6f} s: bench {i} ({_bench_name(i, benches)}) touches "
+             f"bench {j} ({_bench_name(j, benches)})")
+    snapshot = tables.snapshot_table(term.state)
     return Answer(
         question=2,
         summary=term.summary(),
-        tables={tables.SNAPSHOT_SHEET: tables.snapshot_table(term.state)},
+        tables={tables.SNAPSHOT_SHEET: snapshot},
         workbook="result2.xlsx",
         report=[("Question 2: termination", lines),
                 (f"Question 2: positions (m) and speeds (m/s) at {term.time_s:.6f} s",
-                 tables.snapshot_table(term.state).iloc[tables.report_handles(len(names))])],
+                 snapshot.iloc[tables.report_handles(dragon.geometry.handles)])],
         detail=term,
     )
 
@@ -142,7 +148,7 @@ def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     return Answer(
         question=4,
         summary=summary,
-        tables={tables.POSITION_SHEET: tables.position_table(state), tables.SPEED_SHEET: tables.speed_table(state)},
+        tables=_motion_tables(state),
         workbook="result4.xlsx",
         report=[("Question 4: turning around", lines),
                 ("Question 4: positions (m) and speeds (m/s), time 0 at the start of the turn",
