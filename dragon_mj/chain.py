@@ -296,11 +296,6 @@ def speed_ratios(x: np.ndarray, y: np.ndarray, dx: np.ndarray, dy: np.ndarray) -
     return np.abs(out, out=out)
 
 
-def handle_speeds(path: Path, u: np.ndarray, head_speed_mps: float) -> np.ndarray:
-    """Speeds (m/s) of all handles from the rigid-bench condition, shape of ``u``."""
-    return head_speed_mps * speed_ratios(*path.frame_at(u))
-
-
 def solve(path: Path, head_s_m: np.ndarray, distances_m: np.ndarray, head_speed_mps: float,
           times_s: np.ndarray | None = None) -> ChainState:
     """Place every handle and its speed at each head arc length ``head_s_m`` (m)."""

@@ -408,16 +408,6 @@ class DragonSim:
         self._probe.geom_gap[self._probe_boards] = gap
         self._probe.body_margin[self._probe_bodies] = self._reach_m
 
-    @property
-    def board_reach_m(self) -> np.ndarray:
-        """Each board's margin + gap (m), shape (N,): pair (i, j) is listed when closer than reach_i + reach_j."""
-        return self._reach_m.copy()
-
-    def pair_detection_m(self, pairs: np.ndarray) -> np.ndarray:
-        """Detection distance of each pair (m): summed margins and gaps of its two boards, shape (P,)."""
-        pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
-        return self._reach_m[pairs[:, 0]] + self._reach_m[pairs[:, 1]]
-
     def _make_boards(self) -> tuple[mujoco.MjModel, mujoco.MjData]:
         """A model of the boards alone, as in the model (boxes), one free body per bench in the same order.
 
