@@ -66,6 +66,49 @@ def bench_order(model: mujoco.MjModel) -> list[str]:
     return ["head"] + [f"body_{k:03d}" for k in numbers] + ["tail"]
 
 
+# Compiled-model numbers checked to be finite: (MuJoCo object, array prefix, attributes).
+_FINITE = (
+    (mujoco.mjtObj.mjOBJ_BODY, "body", ("pos", "quat", "ipos", "iquat", "mass", "inertia")),
+    (mujoco.mjtObj.mjOBJ_GEOM, "geom", ("size", "pos", "quat", "gap", "margin", "friction")),
+    (mujoco.mjtObj.mjOBJ_SITE, "site", ("size", "pos", "quat")),
+    (mujoco.mjtObj.mjOBJ_JOINT, "jnt", ("pos", "axis")),
+    (mujoco.mjtObj.mjOBJ_EQUALITY, "eq", ("data",)),
+)
+
+
+def check_finite(model: mujoco.MjModel) -> None:
+    """Raise ModelError naming the first element and attribute with a NaN or infinite number."""
+    for obj, prefix, attributes in _FINITE:
+        for attribute in attributes:
+            values = np.asarray(getattr(model, f"{prefix}_{attribute}"))
+            bad = np.flatnonzero(~np.all(np.isfinite(values.reshape(len(values), -1)), axis=1))
+            if bad.size:
+                i = int(bad[0])
+                name = mujoco.mj_id2name(model, obj, i) or f"#{i}"
+                kind = "joint" if prefix == "jnt" else "equality" if prefix == "eq" else prefix
+                raise ModelError(f"{kind} {name}: {attribute} is {values[i].tolist()}; every number in the model "
+                                 "must be finite")
+
+
+def ignored_collision_geoms(model: mujoco.MjModel, geometry: DragonGeometry) -> str | None:
+    """One line naming the benches' collision geoms other than their boards (the clearance ignores them), or None."""
+    boards = {model.geom(f"{name}_board").id for name in geometry.names}
+    benches = {int(b): name for b, name in zip(geometry.body_ids, geometry.names)}
+    extra = [g for g in range(model.ngeom) if int(model.geom_bodyid[g]) in benches and g not in boards
+             and (model.geom_contype[g] or model.geom_conaffinity[g])]
+    if not extra:
+        return None
+    shown = []
+    for g in extra[:3]:
+        kind = mujoco.mjtGeom(int(model.geom_type[g])).name.removeprefix("mjGEOM_").lower()
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}"
+        shown.append(f"{kind} {name} on {benches[int(model.geom_bodyid[g])]}")
+    more = f" and {len(extra) - 3} more" if len(extra) > 3 else ""
+    return (f"{len(extra)} collision geom{'s' if len(extra) > 1 else ''} besides the boards ({', '.join(shown)}{more}) "
+            "ignored: the clearance is measured between the benches' boards only (set contype=\"0\" "
+            "conaffinity=\"0\" to silence this)")
+
+
 def _named_id(model: mujoco.MjModel, obj: mujoco.mjtObj, name: str, bench: str, what: str) -> int:
     ident = mujoco.mj_name2id(model, obj, name)
     if ident < 0:
@@ -77,9 +120,11 @@ def read_geometry(model: mujoco.MjModel) -> DragonGeometry:
     """Read and validate every bench's handle distance, board reach and width.
 
     Raises:
-      ModelError: naming the bench, when a site or board is missing, a board
-        has a non-positive size, is not a box, or does not contain its handles.
+      ModelError: naming the element, when a number is NaN or infinite; naming
+        the bench, when a site or board is missing, a board has a non-positive
+        size, is not a box, or does not contain its handles.
     """
+    check_finite(model)
     names = bench_order(model)
     ids, dist, front_reach, rear_reach, half_width = [], [], [], [], []
     for name in names:

@@ -44,24 +44,11 @@ import mujoco
 import numpy as np
 
 from .geometry import DragonGeometry, ModelError, read_geometry
+from .loading import load_model
 
 
 # Tolerance of MuJoCo's convex collision (GJK) used by mj_geomDistance (dimensionless, as MuJoCo's).
 CCD_TOLERANCE = 1e-12
-
-
-def load_model(path: str | Path) -> mujoco.MjModel:
-    """Compile an MJCF file, turning MuJoCo's errors into a ModelError that names the file."""
-    path = Path(path)
-    if not path.is_file():
-        raise ModelError(f"model file not found: {path}")
-    try:
-        return mujoco.MjModel.from_xml_path(str(path))
-    except ValueError as err:
-        # MuJoCo's message spans lines ("XML parse error 14:" then the details): keep it on one.
-        detail = " ".join(line.strip() for line in str(err).strip().splitlines() if line.strip())
-        raise ModelError(f"model {path} cannot be loaded: {detail or 'MuJoCo gave no reason'}; "
-                         "check the file is a complete MJCF model") from None
 
 
 class _Prefix:

@@ -1,0 +1,98 @@
+"""Loading a dragon MJCF file: every problem with the file is a one-line ModelError that names it.
+
+The file is checked before MuJoCo sees it: it must be a readable, non-empty
+regular file, and every number in it finite (a NaN or infinite number is
+reported with its element and attribute; MuJoCo would accept some and write
+``MUJOCO_LOG.TXT`` into the working folder later). The compiled model's
+numbers are checked again by :func:`dragon_mj.geometry.read_geometry`.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import stat
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import mujoco
+
+from .geometry import ModelError
+
+# Attributes that hold names, file paths or keywords, never numbers.
+_WORD_ATTRIBUTES = frozenset({"name", "class", "childclass", "file", "prefix", "model", "content_type", "type",
+                              "mode", "material", "mesh", "texture", "hfield", "target", "joint", "body", "site",
+                              "geom", "body1", "body2", "geom1", "geom2", "site1", "site2", "joint1", "joint2",
+                              "tendon", "actuator", "objname", "objtype", "meshdir", "texturedir", "assetdir",
+                              "fileright", "fileleft", "fileup", "filedown", "filefront", "fileback", "builtin"})
+
+
+def load_model(path: str | Path) -> mujoco.MjModel:
+    """Check and compile an MJCF file, turning every problem into a ModelError that names the file."""
+    path = Path(path)
+    text = _read(path)
+    _check_numbers(path, text)
+    try:
+        return mujoco.MjModel.from_xml_path(str(path))
+    except ValueError as err:
+        # MuJoCo's message spans lines ("XML parse error 14:" then the details): keep it on one.
+        detail = " ".join(line.strip() for line in str(err).strip().splitlines() if line.strip())
+        raise ModelError(f"model {path} cannot be loaded: {detail or 'MuJoCo gave no reason'}; "
+                         "check the file is a complete MJCF model") from None
+
+
+def _read(path: Path) -> bytes:
+    """The file's bytes; a ModelError saying what the path is when it is not a readable model file."""
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        raise ModelError(f"model file not found: {path}") from None
+    except OSError as err:
+        raise ModelError(f"model file {path} cannot be read: {err.strerror}") from None
+    if stat.S_ISDIR(mode):
+        raise ModelError(f"model {path} is a folder; give an MJCF file (e.g. models/bench_dragon.xml)")
+    if not stat.S_ISREG(mode):
+        raise ModelError(f"model {path} is not a regular file (a device, pipe or socket); give an MJCF file")
+    try:
+        data = path.read_bytes()
+    except PermissionError:
+        raise ModelError(f"model file {path} cannot be read: permission denied (check its mode, chmod u+r)") from None
+    except OSError as err:
+        raise ModelError(f"model file {path} cannot be read: {err.strerror}") from None
+    if not data.strip():
+        raise ModelError(f"model file {path} is empty")
+    return data
+
+
+def _check_numbers(path: Path, data: bytes) -> None:
+    """Raise ModelError at the first attribute that is all numbers with one of them NaN or infinite."""
+    try:
+        root = ET.fromstring(data)
+    except ET.ParseError:
+        return  # MuJoCo's parser reports it, with its line
+    stack = [(root, "")]
+    while stack:
+        element, where = stack.pop()
+        name = element.get("name") or element.get("class")
+        label = f"<{element.tag} {'name' if element.get('name') else 'class'}=\"{name}\">" if name \
+            else f"<{element.tag}>{where}"
+        for attribute, value in element.attrib.items():
+            if attribute in _WORD_ATTRIBUTES:
+                continue
+            numbers = _numbers(value)
+            if numbers and not all(math.isfinite(v) for v in numbers):
+                raise ModelError(f"model {path}: {label} has {attribute}=\"{value.strip()}\"; every number in "
+                                 "the model must be finite")
+        inside = f" in {label}" if name else where
+        stack.extend((child, inside) for child in reversed(list(element)))
+
+
+def _numbers(value: str) -> list[float] | None:
+    """The numbers of an attribute value (``"0 0 1"``), or None when it is not a list of numbers."""
+    out = []
+    for token in value.split():
+        try:
+            out.append(float(token))
+        except ValueError:
+            return None
+    return out
