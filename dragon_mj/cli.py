@@ -1,11 +1,25 @@
-"""Shared command-line plumbing: an argument parser whose errors are one line and exit status 2."""
+"""Shared command-line plumbing: one-line errors (exit 2), the scenario flags, signals as exceptions.
+
+The scenario flags are generated from the metadata of :class:`~dragon_mj.scenario.Scenario`'s
+fields (flag, unit, range, help); a command offers the subset it uses.
+"""
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import re
+import signal
 import sys
+from typing import Iterable, Iterator
+
+from .scenario import Scenario, flag_fields
 
 EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130  # 128 + SIGINT
+EXIT_TERMINATED = 143  # 128 + SIGTERM
+
+_DECIMAL = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -16,41 +30,62 @@ class OneLineParser(argparse.ArgumentParser):
         raise SystemExit(EXIT_BAD_INPUT)
 
 
-# Scenario fields that have a command-line flag: (flag, Scenario field, help text with its unit).
-SCENARIO_FLAGS = (
-    ("--pitch", "pitch_m", "coil-in spiral pitch, m"),
-    ("--head-speed", "head_speed_mps", "speed of the head's front handle, m/s"),
-    ("--start-turn", "start_turn", "the head starts on this turn of the spiral, on the +x axis"),
-    ("--turn-pitch", "turn_pitch_m", "spiral pitch of the turn-around (questions 4 and 5), m"),
-    ("--turn-diameter", "turn_diameter_m", "diameter of the turn-around disc, m"),
-    ("--radius-ratio", "radius_ratio", "first turn-around arc's radius over the second's"),
-    ("--speed-limit", "speed_limit_mps", "largest allowed handle speed (question 5), m/s"),
-)
+def decimal(text: str) -> float:
+    """A flag's number: ASCII decimal notation only (``0.55``, ``1e-3``; not ``١``, ``nan``, ``1_0``)."""
+    if not _DECIMAL.fullmatch(text):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a decimal number")
+    return float(text)
 
 
-def add_scenario_flags(parser: argparse.ArgumentParser) -> None:
-    """Add one flag per scenario parameter, with the Scenario defaults."""
-    from .scenario import Scenario
+# (flag, Scenario field, help text with its unit) of every scenario flag, from the Scenario's metadata.
+SCENARIO_FLAGS = tuple(
+    (f.metadata["flag"], f.name, f.metadata["help"] + (f", {f.metadata['unit']}" if f.metadata["unit"] else ""))
+    for f in flag_fields())
 
+
+def add_scenario_flags(parser: argparse.ArgumentParser, fields: Iterable[str] | None = None) -> None:
+    """Add one flag per scenario parameter (only the Scenario ``fields`` named, if given), with its default,
+    unit and range in the help."""
     defaults = Scenario()
     group = parser.add_argument_group("scenario (defaults: the problem's)")
-    for flag, field, text in SCENARIO_FLAGS:
-        group.add_argument(flag, dest=field, type=float, default=getattr(defaults, field),
-                           metavar=flag[2:].upper().replace("-", "_"), help=f"{text} (%(default)s)")
+    for field in flag_fields(None if fields is None else list(fields)):
+        flag, unit = field.metadata["flag"], field.metadata["unit"]
+        low, high = field.metadata["range"]
+        group.add_argument(flag, dest=field.name, type=decimal, default=getattr(defaults, field.name),
+                           metavar=flag[2:].upper().replace("-", "_"),
+                           help=f"{field.metadata['help']}{', ' + unit if unit else ''}, "
+                                f"{low:g} .. {high:g} (%(default)s)")
 
 
-def scenario_from_args(args: argparse.Namespace):
-    """The validated Scenario that the scenario flags in ``args`` describe."""
-    from .scenario import Scenario
-
-    scenario = Scenario(**{field: getattr(args, field) for _, field, _ in SCENARIO_FLAGS})
+def scenario_from_args(args: argparse.Namespace) -> Scenario:
+    """The validated Scenario that the scenario flags in ``args`` describe (absent flags keep their defaults)."""
+    values = {f.name: getattr(args, f.name) for f in flag_fields() if hasattr(args, f.name)}
+    scenario = Scenario(**values)
     scenario.validate()
     return scenario
 
 
-def scenario_argv(scenario) -> list[str]:
-    """The scenario flags that reproduce ``scenario`` on another command line."""
+def scenario_argv(scenario: Scenario, fields: Iterable[str] | None = None) -> list[str]:
+    """The scenario flags (only those of ``fields``, if given) that reproduce ``scenario`` on another command line."""
     argv = []
-    for flag, field, _ in SCENARIO_FLAGS:
-        argv += [flag, repr(getattr(scenario, field))]
+    for field in flag_fields(None if fields is None else list(fields)):
+        argv += [field.metadata["flag"], repr(getattr(scenario, field.name))]
     return argv
+
+
+class Terminated(BaseException):
+    """SIGTERM arrived: raised in the main thread like KeyboardInterrupt is for SIGINT."""
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated()
+
+
+@contextlib.contextmanager
+def sigterm_as_exception() -> Iterator[None]:
+    """While inside, SIGTERM raises :class:`Terminated` (so ``finally`` blocks and cleanups run)."""
+    previous = signal.signal(signal.SIGTERM, _raise_terminated)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)

@@ -1,7 +1,8 @@
 """The scenario: every parameter of the five questions, in SI units.
 
-One dataclass holds them all; the CLI mirrors it and no other module
-declares its own copy of a number. Defaults are those of the problem
+One dataclass holds them all, each flagged field with its command-line flag,
+unit, allowed range and help text; the CLIs are generated from it and no other
+module declares its own copy of a number or a flag. Defaults are those of the problem
 (CUMCM 2024 A).
 """
 
@@ -19,9 +20,19 @@ class ScenarioError(DragonError, ValueError):
     """A scenario parameter is out of range; the message names it."""
 
 
+def _param(default: float, flag: str, unit: str, low: float, high: float, help: str):
+    """A scenario field with its command-line flag, unit, allowed range [low, high] and help text."""
+    return dataclasses.field(default=default, metadata={"flag": flag, "unit": unit, "range": (low, high),
+                                                        "help": help})
+
+
 @dataclasses.dataclass(frozen=True)
 class Scenario:
     """Parameters of the coil-in, the turn-around and the searches.
+
+    The fields with a flag carry it, with their unit, range and help text, in
+    their ``metadata`` (see :func:`flag_fields`); the CLI is generated from
+    them and :meth:`validate` checks the ranges before any numerics runs.
 
     Attributes:
       pitch_m: coil-in spiral pitch for questions 1 and 2 (m).
@@ -38,36 +49,43 @@ class Scenario:
       min_pitch_bounds_m: pitch range searched in question 3 (m).
     """
 
-    pitch_m: float = 0.55
-    head_speed_mps: float = 1.0
-    start_turn: float = 16.0
+    # Ranges: physically sensible bounds for a danced dragon (a pitch of a
+    # centimetre to a hundred metres, a walking head from 0.1 mm/s to 100 m/s),
+    # wide enough for every variant, narrow enough that no float overflows.
+    pitch_m: float = _param(0.55, "--pitch", "m", 0.01, 100.0, "coil-in spiral pitch")
+    head_speed_mps: float = _param(1.0, "--head-speed", "m/s", 1e-4, 100.0, "speed of the head's front handle")
+    start_turn: float = _param(16.0, "--start-turn", "turns", 0.01, 1000.0,
+                               "the head starts on this turn of the spiral, on the +x axis")
     q1_end_s: float = 300.0
-    turn_pitch_m: float = 1.7
-    turn_diameter_m: float = 9.0
-    radius_ratio: float = 2.0
+    turn_pitch_m: float = _param(1.7, "--turn-pitch", "m", 0.01, 100.0,
+                                 "spiral pitch of the turn-around (questions 4 and 5)")
+    turn_diameter_m: float = _param(9.0, "--turn-diameter", "m", 0.1, 1000.0, "diameter of the turn-around disc")
+    radius_ratio: float = _param(2.0, "--radius-ratio", "", 1e-3, 1e3,
+                                 "first turn-around arc's radius over the second's")
     q4_start_s: float = -100.0
     q4_end_s: float = 100.0
-    speed_limit_mps: float = 2.0
+    speed_limit_mps: float = _param(2.0, "--speed-limit", "m/s", 1e-4, 1000.0,
+                                    "largest allowed handle speed (question 5)")
     min_pitch_bounds_m: tuple[float, float] = (0.30, 0.55)
 
     def validate(self) -> None:
-        """Raise ScenarioError naming the first parameter out of range."""
-        positive = ("pitch_m", "head_speed_mps", "start_turn", "turn_pitch_m", "turn_diameter_m",
-                    "radius_ratio", "speed_limit_mps")
-        flags = {"pitch_m": "--pitch", "head_speed_mps": "--head-speed", "start_turn": "--start-turn",
-                 "turn_pitch_m": "--turn-pitch", "turn_diameter_m": "--turn-diameter",
-                 "radius_ratio": "--radius-ratio", "speed_limit_mps": "--speed-limit"}
-        for name in positive:
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ScenarioError(f"{flags[name]} must be a positive number, got {value}")
-        if not self.q1_end_s >= 0:
-            raise ScenarioError(f"the question-1 end time must be >= 0 s, got {self.q1_end_s}")
-        if not self.q4_start_s <= self.q4_end_s:
-            raise ScenarioError("the question-4 time range is empty")
+        """Raise ScenarioError naming the first parameter out of range (its flag and the range)."""
+        for field in flag_fields():
+            value = getattr(self, field.name)
+            low, high = field.metadata["range"]
+            if not (isinstance(value, (int, float)) and low <= value <= high):
+                raise ScenarioError(f"{field.metadata['flag']} must be between {low:g} and {high:g}"
+                                    f"{_unit(field)} ({field.metadata['help']}), got {value!r}")
+        if not (math.isfinite(self.q1_end_s) and 0 <= self.q1_end_s <= 1e5):
+            raise ScenarioError(f"the question-1 end time must be between 0 and 1e5 s, got {self.q1_end_s}")
+        if not (math.isfinite(self.q4_start_s) and math.isfinite(self.q4_end_s)
+                and -1e5 <= self.q4_start_s <= self.q4_end_s <= 1e5):
+            raise ScenarioError("the question-4 time range must be finite and not empty, within -1e5 .. 1e5 s")
         lo, hi = self.min_pitch_bounds_m
-        if not 0 < lo < hi:
-            raise ScenarioError(f"the question-3 pitch range must satisfy 0 < low < high, got {lo}, {hi}")
+        p_lo, p_hi = Scenario.__dataclass_fields__["pitch_m"].metadata["range"]
+        if not p_lo <= lo < hi <= p_hi:
+            raise ScenarioError(f"the question-3 pitch range must satisfy {p_lo:g} <= low < high <= {p_hi:g} m, "
+                                f"got {lo}, {hi}")
 
     @property
     def start_theta_rad(self) -> float:
@@ -86,3 +104,20 @@ class Scenario:
     def q4_times_s(self) -> np.ndarray:
         """Whole seconds q4_start_s .. q4_end_s."""
         return np.arange(math.ceil(self.q4_start_s), math.floor(self.q4_end_s) + 1.0)
+
+
+def flag_fields(names=None) -> list[dataclasses.Field]:
+    """The Scenario fields that have a command-line flag, in declaration order (only ``names`` if given)."""
+    fields = [f for f in dataclasses.fields(Scenario) if "flag" in f.metadata]
+    if names is None:
+        return fields
+    known = {f.name for f in fields}
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise ValueError(f"no scenario flag for {', '.join(unknown)}")
+    return [f for f in fields if f.name in names]
+
+
+def _unit(field: dataclasses.Field) -> str:
+    unit = field.metadata["unit"]
+    return f" {unit}" if unit else ""
