@@ -1,14 +1,20 @@
 """The batch command: ``python -m dragon_mj.run`` answers the questions and writes the results.
 
-Every answer is computed before anything is written; each file is then
-written through a temporary file and a rename, so a failed run leaves no
-partial file behind. Errors are one line on stderr and exit status 2.
+The results are one set (:func:`dragon_mj.files.publish_set`): every file
+carries the run's id (``run_id`` in summary.json, the workbooks' document
+properties), the set is built beside the output folder and swapped in whole,
+an earlier set that this run does not fully rewrite is moved into
+``previous/<its run id>/``, and a second run into the same folder while one
+is writing refuses in one line. Errors are one line on stderr and exit status
+2; SIGINT and SIGTERM leave the earlier results as they were and exit with
+130 and 143.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 import time
 from pathlib import Path
@@ -16,12 +22,16 @@ from pathlib import Path
 import pandas as pd
 
 from . import api
-from .cli import EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args
+from .cli import (EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_TERMINATED, OneLineParser, Terminated, add_scenario_flags,
+                  scenario_from_args, sigterm_as_exception)
 from .errors import DragonError
-from .files import write_text_atomic
+from .files import ResultSet, publish_set
+from .geometry import ignored_collision_geoms
 from .model import default_model_path
 from .scenario import Scenario
 from .xlsx import write_workbook
+
+_QUESTION_LIST = re.compile(r"[0-9]+(,[0-9]+)*")
 
 
 class UsageError(DragonError, ValueError):
@@ -33,9 +43,11 @@ def _parser() -> argparse.ArgumentParser:
         prog="python -m dragon_mj.run",
         description="Answer the bench dragon questions (CUMCM 2024 A) on a MuJoCo dragon model and "
                     "write result workbooks and summary.json.")
-    p.add_argument("--model", type=Path, default=None,
+    p.add_argument("--model", default=None,
                    help=f"dragon MJCF model (default: {default_model_path()})")
-    p.add_argument("--out", type=Path, default=Path("results"), help="output folder (default: %(default)s)")
+    p.add_argument("--out", default="results",
+                   help="output folder, written as one set; an earlier set it does not fully rewrite is moved "
+                        "into OUT/previous/ (default: %(default)s)")
     p.add_argument("--questions", default=None,
                    help="comma-separated question numbers (default: all: "
                         f"{','.join(str(q) for q in sorted(api.QUESTIONS))})")
@@ -46,78 +58,123 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def parse_questions(text: str | None) -> list[int]:
-    """Question numbers from ``"1,2,4"``; all known ones when None."""
+    """Question numbers from ``"1,2,4"`` (ASCII digits and single commas only); all known ones when None."""
+    known = ", ".join(str(q) for q in sorted(api.QUESTIONS))
     if text is None:
         return sorted(api.QUESTIONS)
-    out = []
+    if not _QUESTION_LIST.fullmatch(text):
+        raise UsageError(f"--questions takes question numbers separated by commas, like 1,2,4 (known: {known}); "
+                         f"got {text!r}")
+    out = set()
     for part in text.split(","):
-        part = part.strip()
-        if not part:
-            continue
-        if not part.isdigit() or int(part) not in api.QUESTIONS:
-            known = ", ".join(str(q) for q in sorted(api.QUESTIONS))
+        if int(part) not in api.QUESTIONS:
             raise UsageError(f"unknown question '{part}' in --questions (known: {known})")
-        if int(part) not in out:
-            out.append(int(part))
-    if not out:
-        raise UsageError("--questions is empty")
+        out.add(int(part))
     return sorted(out)
 
 
 def print_report(answer: api.Answer) -> None:
-    """Print an answer's report tables and lines to stdout."""
+    """Print an answer's report tables and lines to stdout (columns aligned for CJK labels)."""
     with pd.option_context("display.width", 200, "display.max_columns", 20, "display.float_format",
-                           "{:.6f}".format):
+                           "{:.6f}".format, "display.unicode.east_asian_width", True):
         for title, body in answer.report:
             print(f"\n{title}")
             print(body.to_string() if isinstance(body, pd.DataFrame) else body)
 
 
-def write_results(out: Path, model_path: Path, benches: int, answers: list[api.Answer]) -> list[Path]:
-    """Write every answer's workbook and summary.json (this run's answers only) into ``out``."""
-    written = [write_workbook(out / a.workbook, a.tables) for a in answers if a.workbook]
-    summary = {"model": str(model_path), "benches": benches}
+def workbook_properties(question: int, run_id: str) -> dict:
+    """The document properties of a result workbook: what it holds and the run that wrote it."""
+    return {"title": f"bench dragon, question {question}", "subject": "CUMCM 2024 A",
+            "keywords": f"run_id={run_id}", "comments": f"written by dragon_mj.run, run {run_id}"}
+
+
+def write_results(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer]) -> None:
+    """Write every answer's workbook and summary.json (this run's answers only) into the set."""
+    for a in answers:
+        if a.workbook:
+            write_workbook(results.path(a.workbook), a.tables, properties=workbook_properties(a.question,
+                                                                                               results.run_id))
+    summary = {"run_id": results.run_id, "model": str(model_path), "benches": benches}
     summary.update({f"q{a.question}": a.summary for a in answers})
-    written.append(write_text_atomic(out / "summary.json", json.dumps(summary, indent=2, ensure_ascii=False) + "\n"))
-    return written
+    results.write_text("summary.json", json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
 
 
-def answer_all(dragon, scenario: Scenario, questions: list[int]) -> list[api.Answer]:
-    """Compute the answers in order, showing progress on stderr."""
-    answers = []
+class QuestionFailed(DragonError):
+    """A question cannot be answered for this input; the message names the question."""
+
+
+def answer_all(dragon, scenario: Scenario, questions: list[int]) -> tuple[list[api.Answer], dict[int, float]]:
+    """Compute the answers in order; return them and each one's time (s).
+
+    Progress goes to stderr only on a terminal (and a failed question's line is erased there), so that
+    on error stderr holds only the one error line.
+    """
+    answers, seconds = [], {}
+    tty = sys.stderr.isatty()
     for q in questions:
         start = time.perf_counter()
-        print(f"question {q} ...", end="", file=sys.stderr, flush=True)
+        if tty:
+            print(f"question {q} ...", end="", file=sys.stderr, flush=True)
         try:
             answers.append(api.QUESTIONS[q](dragon, scenario))
-        except BaseException:
-            print(" failed", file=sys.stderr)
+        except BaseException as err:
+            if tty:
+                print("\r\033[K", end="", file=sys.stderr, flush=True)
+            if isinstance(err, DragonError):
+                raise QuestionFailed(f"question {q}: {err}") from err
             raise
-        print(f" done in {time.perf_counter() - start:.3f} s", file=sys.stderr)
-    return answers
+        seconds[q] = time.perf_counter() - start
+        if tty:
+            print(f" done in {seconds[q]:.3f} s", file=sys.stderr)
+    return answers, seconds
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    try:
-        questions = parse_questions(args.questions)
-        scenario = scenario_from_args(args)
-        if args.out.exists() and not args.out.is_dir():
-            raise UsageError(f"--out {args.out} is a file; give a folder")
-        model_path = (args.model or default_model_path()).resolve()
-        dragon = api.load(model_path)
-        answers = answer_all(dragon, scenario, questions)
-        written = write_results(args.out, model_path, dragon.geometry.benches, answers)
-    except (DragonError, OSError) as err:
-        print(f"error: {err}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    print(f"model: {model_path} ({dragon.geometry.benches} benches)")
-    for answer in answers:
-        print_report(answer)
-    print("\nwrote " + ", ".join(str(p) for p in written))
+    results = None
+    with sigterm_as_exception():
+        try:
+            questions = parse_questions(args.questions)
+            scenario = scenario_from_args(args)
+            if not args.out.strip():
+                raise UsageError("--out is empty; give a folder")
+            model_path = (Path(args.model) if args.model is not None else default_model_path()).resolve()
+            with publish_set(Path(args.out)) as results:
+                dragon = api.load(model_path)
+                ignored = ignored_collision_geoms(dragon.model, dragon.geometry)
+                if ignored:
+                    print(f"warning: {ignored}", file=sys.stderr)
+                answers, seconds = answer_all(dragon, scenario, questions)
+                write_results(results, model_path, dragon.geometry.benches, answers)
+            print(f"model: {model_path} ({dragon.geometry.benches} benches)")
+            for answer in answers:
+                print_report(answer)
+            print("\nanswered in " + ", ".join(f"question {q} {s:.3f} s" for q, s in seconds.items()))
+            print(f"wrote {', '.join(str(results.final(f)) for f in results.files)} (run {results.run_id})")
+            if results.moved_to is not None:
+                print(f"moved the earlier results into {results.moved_to}, since this run does not rewrite "
+                      f"{', '.join(results.moved)}")
+        except (DragonError, OSError) as err:
+            print(f"error: {err}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        except KeyboardInterrupt:
+            return _stopped("interrupted", results, EXIT_INTERRUPTED)
+        except Terminated:
+            return _stopped("terminated (SIGTERM)", results, EXIT_TERMINATED)
     if args.render:
         return render_default_clips(model_path, scenario)
     return 0
+
+
+def _stopped(how: str, results: ResultSet | None, status: int) -> int:
+    """Report a signal in one line; the exit status."""
+    if results is not None and results.published:
+        message = f"error: {how} after the results were written into {results.out}"
+    else:
+        message = f"error: {how}; no result written"
+    # On a terminal the line starts after the echoed ^C.
+    print(("\n" if sys.stderr.isatty() else "") + message, file=sys.stderr)
+    return status
 
 
 def render_default_clips(model_path: Path, scenario: Scenario) -> int:

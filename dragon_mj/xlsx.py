@@ -16,10 +16,15 @@ from .files import atomic_path
 NUMBER_FORMAT = "0.000000"
 
 
-def write_workbook(path: Path, sheets: dict[str, pd.DataFrame]) -> Path:
-    """Write ``sheets`` (sheet name -> table) to ``path`` through a temporary file and a rename."""
+def write_workbook(path: Path, sheets: dict[str, pd.DataFrame], properties: dict | None = None) -> Path:
+    """Write ``sheets`` (sheet name -> table) to ``path`` through a temporary file and a rename.
+
+    ``properties`` are document properties (xlsxwriter's ``set_properties`` keys: title, keywords, ...).
+    """
     with atomic_path(path) as tmp:
         workbook = xlsxwriter.Workbook(str(tmp), {"constant_memory": True})
+        if properties:
+            workbook.set_properties(properties)
         number = workbook.add_format({"num_format": NUMBER_FORMAT})
         for name, table in sheets.items():
             sheet = workbook.add_worksheet(name)
