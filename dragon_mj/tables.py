@@ -79,13 +79,14 @@ def report_handles(handles: int) -> list[int]:
 
 
 def report_table(state: ChainState, times_s: list[float]) -> pd.DataFrame:
-    """The report's excerpt: x, y and speed of the report handles at ``times_s``."""
+    """The report's excerpt: x, y and speed of the report handles at ``times_s``, labelled as in the workbooks."""
     cols = [int(np.argmin(np.abs(state.times_s - t))) for t in times_s]
-    names = handle_names(state.u.shape[0])
+    handles = state.u.shape[0]
+    positions, speeds = position_labels(handles), speed_labels(handles)
     rows, index = [], []
-    for h in report_handles(state.u.shape[0]):
-        for what, values in (("x (m)", state.xy_m[h, :, 0]), ("y (m)", state.xy_m[h, :, 1]),
-                             ("speed (m/s)", state.speed_mps[h])):
+    for h in report_handles(handles):
+        for label, values in ((positions[2 * h], state.xy_m[h, :, 0]), (positions[2 * h + 1], state.xy_m[h, :, 1]),
+                              (speeds[h], state.speed_mps[h])):
             rows.append(rounded(values[cols]))
-            index.append(f"{names[h]} {what}")
+            index.append(label)
     return pd.DataFrame(rows, index=index, columns=time_headers(np.asarray(times_s)))
