@@ -150,17 +150,20 @@ def publish_set(out: Path, run_id: str | None = None) -> Iterator[ResultSet]:
     try:
         with _Lock(out):
             earlier = _earlier_set(out)
-            _remove_dead_staging(out)
-            staging = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".staging"))
-            os.chmod(staging, (out.stat().st_mode & 0o7777) if out.is_dir() else 0o777 & ~_umask())
-            results = ResultSet(out, staging, run_id or new_run_id())
+            staging = None
             try:
+                with _signals_blocked():  # a signal cannot fall between creating it and owning it
+                    _remove_dead_staging(out)
+                    staging = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".staging"))
+                    os.chmod(staging, (out.stat().st_mode & 0o7777) if out.is_dir() else 0o777 & ~_umask())
+                results = ResultSet(out, staging, run_id or new_run_id())
                 yield results
                 with _signals_blocked():
                     _publish(results, earlier)
             finally:
                 with _signals_blocked():
-                    shutil.rmtree(staging, ignore_errors=True)
+                    if staging is not None:
+                        shutil.rmtree(staging, ignore_errors=True)
     except BaseException:
         for folder in reversed(created):
             with contextlib.suppress(OSError):
@@ -266,6 +269,16 @@ class _Lock:
         self.fd = -1
 
     def __enter__(self) -> "_Lock":
+        try:
+            with _signals_blocked():
+                self._acquire()
+        except BaseException:  # a signal delivered as the mask lifts: __exit__ will not run
+            if self.fd >= 0:
+                self.__exit__()
+            raise
+        return self
+
+    def _acquire(self) -> None:
         while True:
             fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
             try:
@@ -285,15 +298,15 @@ class _Lock:
                 break
             os.close(fd)
         os.ftruncate(fd, 0)
-        os.write(fd, f"{os.getpid()}\n".encode())
         self.fd = fd
-        return self
+        os.write(fd, f"{os.getpid()}\n".encode())
 
     def __exit__(self, *exc) -> None:
         with _signals_blocked():
             with contextlib.suppress(FileNotFoundError):
                 os.unlink(self.path)
             os.close(self.fd)
+            self.fd = -1
 
 
 @contextlib.contextmanager

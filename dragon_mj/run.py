@@ -139,11 +139,11 @@ def main(argv: list[str] | None = None) -> int:
             if not args.out.strip():
                 raise UsageError("--out is empty; give a folder")
             model_path = (Path(args.model) if args.model is not None else default_model_path()).resolve()
+            dragon = api.load(model_path)
+            ignored = ignored_collision_geoms(dragon.model, dragon.geometry)
+            if ignored:
+                print(f"warning: {ignored}", file=sys.stderr)
             with publish_set(Path(args.out)) as results:
-                dragon = api.load(model_path)
-                ignored = ignored_collision_geoms(dragon.model, dragon.geometry)
-                if ignored:
-                    print(f"warning: {ignored}", file=sys.stderr)
                 answers, seconds = answer_all(dragon, scenario, questions)
                 write_results(results, model_path, dragon.geometry.benches, answers)
             print(f"model: {model_path} ({dragon.geometry.benches} benches)")

@@ -1,0 +1,318 @@
+"""Nothing lost, nothing mixed, no hang: the batch command as a tester meets it.
+
+Every case runs ``python -m dragon_mj.run`` in a subprocess in a temporary folder, as a user would, and
+asserts the exit status and the single stderr line; the data-loss cases compare the files byte for byte.
+Each command gets 10 s at most.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import openpyxl
+import pytest
+
+from conftest import DEFAULT_MODEL
+from dragon_mj import cli, run
+from dragon_mj.files import MANIFEST, PREVIOUS
+from dragon_mj.scenario import Scenario, ScenarioError, flag_fields
+
+LIMIT_S = 10
+COMMAND = [sys.executable, "-m", "dragon_mj.run"]
+
+
+def dragon_run(*args: str, cwd: Path, **kwargs) -> subprocess.CompletedProcess:
+    return subprocess.run([*COMMAND, *args], cwd=cwd, capture_output=True, text=True, timeout=LIMIT_S, **kwargs)
+
+
+def one_line(proc: subprocess.CompletedProcess, status: int = 2) -> str:
+    """The single stderr line of a failed command (asserting there is exactly one, and the exit status)."""
+    assert proc.returncode == status, proc.stderr
+    lines = proc.stderr.splitlines()
+    assert len(lines) == 1, proc.stderr
+    assert lines[0].startswith("error: "), lines[0]
+    return lines[0]
+
+
+def snapshot(folder: Path) -> dict[str, bytes]:
+    """Every file under ``folder`` (hidden ones too), relative path -> bytes."""
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def run_id_of_workbook(path: Path) -> str:
+    keywords = openpyxl.load_workbook(path, read_only=True).properties.keywords
+    assert keywords.startswith("run_id=")
+    return keywords.removeprefix("run_id=")
+
+
+def assert_one_complete_set(out: Path) -> str:
+    """``out`` holds exactly the files of one run: every listed file matches the manifest, every run id agrees."""
+    manifest = json.loads((out / MANIFEST).read_text())
+    files = {str(p.relative_to(out)) for p in out.rglob("*")
+             if p.is_file() and p.name != MANIFEST and PREVIOUS not in p.relative_to(out).parts}
+    assert files == set(manifest["files"])
+    for name, described in manifest["files"].items():
+        data = (out / name).read_bytes()
+        assert len(data) == described["bytes"] and hashlib.sha256(data).hexdigest() == described["sha256"]
+    run_id = manifest["run_id"]
+    assert json.loads((out / "summary.json").read_text())["run_id"] == run_id
+    for workbook in out.glob("result*.xlsx"):
+        assert run_id_of_workbook(workbook) == run_id
+    return run_id
+
+
+def no_leftovers(parent: Path, out: Path) -> None:
+    """Nothing beside ``out`` (no staging folder, lock file) and no temporary file inside it."""
+    assert sorted(p.name for p in parent.iterdir()) == [out.name]
+    assert not [p for p in out.rglob("*") if ".tmp" in p.name or p.name.endswith(".staging")]
+
+
+# -- the scenario: ranges first, one line, no numerics ----------------------------------------------------
+
+
+@pytest.mark.parametrize("flag, value", [
+    ("--turn-pitch", "1e308"), ("--turn-pitch", "1e-300"), ("--turn-diameter", "1e-300"),
+    ("--radius-ratio", "1e-300"), ("--pitch", "1e308"), ("--head-speed", "1e308"), ("--speed-limit", "1e-300"),
+    ("--start-turn", "1e308"), ("--pitch", "-0.5"), ("--radius-ratio", "1e999")])
+def test_out_of_range_scenario_is_one_line_before_any_numerics(tmp_path, flag, value):
+    field = next(f for f in flag_fields() if f.metadata["flag"] == flag)
+    low, high = field.metadata["range"]
+    line = one_line(dragon_run(flag, value, "--out", "o", cwd=tmp_path))
+    assert flag in line and f"between {low:g} and {high:g}" in line, line
+    assert not (tmp_path / "o").exists() and not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "١", "1_0", "0x1"])
+def test_scenario_numbers_are_ascii_decimals(tmp_path, value):
+    line = one_line(dragon_run("--pitch", value, "--out", "o", cwd=tmp_path))
+    assert "--pitch" in line and repr(value) in line, line
+
+
+def test_every_flag_has_a_documented_range_holding_its_default_and_the_tested_variants():
+    defaults = Scenario()
+    for field in flag_fields():
+        low, high = field.metadata["range"]
+        assert field.metadata["flag"].startswith("--") and field.metadata["help"]
+        assert low < getattr(defaults, field.name) < high
+    for variant in (Scenario(pitch_m=0.6, head_speed_mps=1.5), Scenario(pitch_m=3.0), Scenario(head_speed_mps=2.0),
+                    Scenario(pitch_m=0.6, turn_pitch_m=1.8)):
+        variant.validate()
+    with pytest.raises(ScenarioError, match=r"--radius-ratio must be between 0\.001 and 1000"):
+        dataclasses.replace(defaults, radius_ratio=1e4).validate()
+
+
+def test_flags_come_from_the_scenario_and_a_command_can_offer_a_subset():
+    parser = cli.OneLineParser(prog="x")
+    cli.add_scenario_flags(parser, fields=["pitch_m", "turn_pitch_m"])
+    flags = {a.option_strings[0] for a in parser._actions if a.option_strings} - {"-h"}
+    assert flags == {"--pitch", "--turn-pitch"}
+    assert cli.scenario_from_args(parser.parse_args(["--pitch", "0.6"])) == Scenario(pitch_m=0.6)
+    assert [flag for flag, _, _ in cli.SCENARIO_FLAGS] == [f.metadata["flag"] for f in flag_fields()]
+    assert cli.scenario_argv(Scenario(pitch_m=0.6), fields=["pitch_m"]) == ["--pitch", "0.6"]
+    help_text = run._parser().format_help()
+    assert "0.001 .. 1000" in help_text and "--speed-limit" in help_text
+
+
+# -- the other flags ----------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("questions", ["١", "²", "1,,2", ",1", "1,", "1 2", ""])
+def test_questions_take_only_ascii_digits_and_commas(tmp_path, questions):
+    line = one_line(dragon_run("--questions", questions, "--out", "o", cwd=tmp_path))
+    assert "--questions" in line, line
+    assert not list(tmp_path.iterdir())
+
+
+def test_an_empty_out_is_refused(tmp_path):
+    line = one_line(dragon_run("--questions", "1", "--out", "", cwd=tmp_path))
+    assert "--out is empty" in line
+    assert not list(tmp_path.iterdir())
+
+
+def test_a_failed_question_is_one_line_naming_it(tmp_path):
+    # Question 1 is answered, question 2 has no answer: the wide coil never touches before the centre.
+    line = one_line(dragon_run("--questions", "1,2", "--pitch", "1", "--out", "o", cwd=tmp_path))
+    assert line.startswith("error: question 2: ") and "no termination" in line, line
+    assert not list(tmp_path.iterdir())
+
+
+def test_a_folder_holding_other_files_is_refused_and_left_alone(tmp_path):
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / "notes.txt").write_text("mine")
+    line = one_line(dragon_run("--questions", "1", "--out", "o", cwd=tmp_path))
+    assert "notes.txt" in line and "no run wrote" in line
+    assert snapshot(out) == {"notes.txt": b"mine"} and sorted(os.listdir(tmp_path)) == ["o"]
+
+
+# -- the model: every number finite, every problem named -----------------------------------------------
+
+
+def _edited_model(tmp_path: Path, old: str | re.Pattern, new: str) -> Path:
+    """The default model with ``old`` (text or a pattern, found once) replaced by ``new``."""
+    pattern = old if isinstance(old, re.Pattern) else re.compile(re.escape(old))
+    text, count = pattern.subn(new, DEFAULT_MODEL.read_text())
+    assert count == 1, pattern
+    path = tmp_path / "edited.xml"
+    path.write_text(text)
+    return path
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ('<geom name="body_100_board" class="body_board" />', '<geom name="body_100_board" class="body_board" gap="nan" />',
+     ('body_100_board', 'gap="nan"')),
+    (re.compile(r'(<body name="body_100"[^>]*) pos="[^"]*"'), r'\1 pos="nan 0 0"', ('body_100', 'pos="nan 0 0"')),
+    ('<geom name="body_050_board" class="body_board" />',
+     '<geom name="body_050_board" class="body_board" size="1.1 inf 1" />', ("body_050_board", "size")),
+    ('<site name="body_033_front" class="body_front" />',
+     '<site name="body_033_front" class="body_front" pos="NaN 0 0" />', ("body_033_front", "pos")),
+    ('<geom name="tail_board" class="tail_board" />', '<geom name="tail_board" class="tail_board" margin="1e999" />',
+     ("tail_board", "margin")),
+])
+def test_a_non_finite_number_in_the_model_is_one_line_naming_element_and_attribute(tmp_path, old, new, words):
+    model = _edited_model(tmp_path, old, new)
+    line = one_line(dragon_run("--model", str(model), "--questions", "1", "--out", "o", cwd=tmp_path))
+    for word in words:
+        assert word in line, line
+    assert "finite" in line and "coincide" not in line
+    assert sorted(os.listdir(tmp_path)) == ["edited.xml"]  # no MUJOCO_LOG.TXT, no results
+
+
+def test_an_extra_collision_geom_is_one_warning_line(tmp_path):
+    model = _edited_model(tmp_path, '<geom name="body_100_board" class="body_board" />',
+                          '<geom name="body_100_board" class="body_board" />'
+                          '<geom name="prop" type="sphere" size="2" contype="1" />')
+    proc = dragon_run("--model", str(model), "--questions", "1", "--out", "o", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    (line,) = proc.stderr.splitlines()
+    assert line.startswith("warning: ") and "sphere prop on body_100" in line and "ignored" in line
+    assert "boards only" in line
+
+
+@pytest.mark.parametrize("kind, words", [("folder", "is a folder"), ("device", "not a regular file"),
+                                         ("empty", "is empty"), ("missing", "not found")])
+def test_what_the_model_path_is_is_said(tmp_path, kind, words):
+    model = {"folder": tmp_path, "device": Path(os.devnull), "empty": tmp_path / "empty.xml",
+             "missing": tmp_path / "nope.xml"}[kind]
+    if kind == "empty":
+        model.touch()
+    line = one_line(dragon_run("--model", str(model), "--questions", "1", "--out", "o", cwd=tmp_path))
+    assert words in line, line
+    assert not (tmp_path / "o").exists()
+
+
+def test_an_unreadable_model_says_permission_denied(tmp_path):
+    model = tmp_path / "locked.xml"
+    shutil.copy(DEFAULT_MODEL, model)
+    os.chmod(model, 0)
+    prefix = []
+    if os.geteuid() == 0:  # root reads any file: run without the capabilities that let it
+        if not shutil.which("setpriv"):
+            pytest.skip("running as root, and setpriv (util-linux) is not there to drop CAP_DAC_OVERRIDE")
+        prefix = ["setpriv", "--bounding-set=-dac_override,-dac_read_search",
+                  "--inh-caps=-dac_override,-dac_read_search"]
+    proc = subprocess.run([*prefix, *COMMAND, "--model", str(model), "--questions", "1", "--out", "o"],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=LIMIT_S)
+    line = one_line(proc)
+    assert "permission denied" in line and "empty" not in line, line
+    assert sorted(os.listdir(tmp_path)) == ["locked.xml"]
+
+
+# -- results as one set ----------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def earlier_set(tmp_path_factory) -> Path:
+    """A results folder of an earlier run: questions 1, 2 and 4."""
+    out = tmp_path_factory.mktemp("earlier") / "results"
+    assert run.main(["--questions", "1,2,4", "--out", str(out)]) == 0
+    return out
+
+
+@pytest.fixture
+def results(earlier_set, tmp_path) -> Path:
+    """A copy of the earlier results, alone in a temporary folder."""
+    out = tmp_path / "results"
+    shutil.copytree(earlier_set, out)
+    return out
+
+
+def _start(out: Path) -> subprocess.Popen:
+    """Start a run of questions 1, 2 and 4 into ``out``; return once it holds the folder's lock and stages
+    its set (it is computing then)."""
+    proc = subprocess.Popen([*COMMAND, "--questions", "1,2,4", "--out", str(out)], cwd=out.parent,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + LIMIT_S
+    while not list(out.parent.glob(f".{out.name}.*.staging")):
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        time.sleep(0.002)
+    return proc
+
+
+@pytest.mark.parametrize("signum, status, words", [(signal.SIGINT, 130, "interrupted"),
+                                                   (signal.SIGTERM, 143, "terminated")])
+def test_a_signal_leaves_the_earlier_results_byte_for_byte(results, signum, status, words):
+    before = snapshot(results)
+    proc = _start(results)
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=LIMIT_S)
+    assert proc.returncode == status, err
+    assert err.splitlines() == [f"error: {words}{' (SIGTERM)' if signum == signal.SIGTERM else ''}; no result written"]
+    assert snapshot(results) == before
+    no_leftovers(results.parent, results)
+
+
+def test_a_second_run_into_a_held_folder_refuses_and_the_first_ends_one_complete_set(results):
+    before = snapshot(results)
+    first = _start(results)
+    first.send_signal(signal.SIGSTOP)
+    try:
+        line = one_line(dragon_run("--questions", "1", "--out", "results", cwd=results.parent))
+        assert f"another run (pid {first.pid}) is writing into {results}" in line, line
+        assert snapshot(results) == before
+    finally:
+        first.send_signal(signal.SIGCONT)
+    out, err = first.communicate(timeout=LIMIT_S)
+    assert first.returncode == 0, err
+    run_id = assert_one_complete_set(results)
+    assert f"(run {run_id})" in out and run_id != json.loads(before["summary.json"])["run_id"]
+    no_leftovers(results.parent, results)
+
+
+def test_a_run_that_rewrites_part_of_an_earlier_set_moves_that_set_aside_whole(results):
+    before = snapshot(results)
+    old_id = json.loads(before["summary.json"])["run_id"]
+    proc = dragon_run("--questions", "1", "--out", "results", cwd=results.parent)
+    assert proc.returncode == 0, proc.stderr
+    moved = results / PREVIOUS / old_id
+    assert f"moved the earlier results into {moved}" in proc.stdout and "result2.xlsx, result4.xlsx" in proc.stdout
+    assert snapshot(moved) == before
+    run_id = assert_one_complete_set(results)
+    assert sorted(os.listdir(results)) == [MANIFEST, PREVIOUS, "result1.xlsx", "summary.json"]
+    assert "q2" not in json.loads((results / "summary.json").read_text()) and run_id != old_id
+    # A full rewrite replaces the set and keeps what previous/ holds.
+    assert run.main(["--questions", "1", "--out", str(results)]) == 0
+    assert snapshot(moved) == before and os.listdir(results / PREVIOUS) == [old_id]
+
+
+def test_a_killed_run_leaves_the_earlier_set_and_the_next_run_clears_its_staging(results):
+    before = snapshot(results)
+    proc = _start(results)
+    proc.kill()
+    proc.communicate(timeout=LIMIT_S)
+    assert snapshot(results) == before
+    assert len(list(results.parent.glob(".results.*.staging"))) == 1
+    proc = dragon_run("--questions", "1", "--out", "results", cwd=results.parent)
+    assert proc.returncode == 0, proc.stderr
+    assert_one_complete_set(results)
+    no_leftovers(results.parent, results)
