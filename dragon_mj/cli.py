@@ -53,8 +53,8 @@ def add_scenario_flags(parser: argparse.ArgumentParser, fields: Iterable[str] | 
         low, high = field.metadata["range"]
         group.add_argument(flag, dest=field.name, type=decimal, default=getattr(defaults, field.name),
                            metavar=flag[2:].upper().replace("-", "_"),
-                           help=f"{field.metadata['help']}{', ' + unit if unit else ''}, "
-                                f"{low:g} .. {high:g} (%(default)s)")
+                           help=f"{field.metadata['help']} ({unit + ', ' if unit else ''}{low:g} .. {high:g}; "
+                                "default %(default)s)")
 
 
 def scenario_from_args(args: argparse.Namespace) -> Scenario:

@@ -58,14 +58,14 @@ class Scenario:
                                "the head starts on this turn of the spiral, on the +x axis")
     q1_end_s: float = 300.0
     turn_pitch_m: float = _param(1.7, "--turn-pitch", "m", 0.01, 100.0,
-                                 "spiral pitch of the turn-around (questions 4 and 5)")
+                                 "spiral pitch of the turn-around, questions 4 and 5")
     turn_diameter_m: float = _param(9.0, "--turn-diameter", "m", 0.1, 1000.0, "diameter of the turn-around disc")
     radius_ratio: float = _param(2.0, "--radius-ratio", "", 1e-3, 1e3,
                                  "first turn-around arc's radius over the second's")
     q4_start_s: float = -100.0
     q4_end_s: float = 100.0
     speed_limit_mps: float = _param(2.0, "--speed-limit", "m/s", 1e-4, 1000.0,
-                                    "largest allowed handle speed (question 5)")
+                                    "largest allowed handle speed, question 5")
     min_pitch_bounds_m: tuple[float, float] = (0.30, 0.55)
 
     def validate(self) -> None:
