@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import mujoco
@@ -9,7 +10,9 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 DEFAULT_MODEL = REPO / "models" / "bench_dragon.xml"
-TEMPLATES = REPO.parent / "shared" / "templates"
+# The official templates are not part of the repository: ../shared/templates beside the checkout, or
+# $DRAGON_MJ_TEMPLATES. docs/problem.md describes their layout.
+TEMPLATES = Path(os.environ.get("DRAGON_MJ_TEMPLATES", REPO.parent / "shared" / "templates"))
 
 
 @pytest.fixture(scope="session")
@@ -32,5 +35,6 @@ def geometry(default_model):
 @pytest.fixture(scope="session")
 def templates() -> Path:
     if not TEMPLATES.is_dir():
-        pytest.skip("../shared/templates is not beside this checkout")
+        pytest.skip(f"the official templates are absent ({TEMPLATES} does not exist; set DRAGON_MJ_TEMPLATES "
+                    "to the folder holding result1_template.xlsx): the template comparison is not run")
     return TEMPLATES
