@@ -1,4 +1,4 @@
-"""Question 1: the coil-in kinematics, against PROBLEM.md, a scalar reference and properties."""
+"""Question 1: the coil-in kinematics, against the reference values of docs/problem.md, a scalar reference and properties."""
 
 from __future__ import annotations
 

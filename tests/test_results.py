@@ -86,7 +86,7 @@ def test_result4_has_the_templates_layout(dragon, templates, tmp_path):
         assert [r[0] for r in ours] == [r[0] for r in theirs]
         assert all(isinstance(v, (int, float)) for r in ours[1:] for v in r[1:])
     positions = _sheet_rows(path, tables.POSITION_SHEET)
-    assert positions[1][1] == 7.778034 and positions[2][1] == 3.717164  # head at -100 s, PROBLEM.md
+    assert positions[1][1] == 7.778034 and positions[2][1] == 3.717164  # head at -100 s, docs/problem.md
 
 
 def test_a_failed_run_writes_nothing(tmp_path, capsys):

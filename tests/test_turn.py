@@ -1,4 +1,4 @@
-"""Question 4: the S-shaped turn-around path and the motion on it, against PROBLEM.md and properties."""
+"""Question 4: the S-shaped turn-around path and the motion on it, against the reference values of docs/problem.md and properties."""
 
 from __future__ import annotations
 
