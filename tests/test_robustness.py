@@ -316,3 +316,32 @@ def test_a_killed_run_leaves_the_earlier_set_and_the_next_run_clears_its_staging
     assert proc.returncode == 0, proc.stderr
     assert_one_complete_set(results)
     no_leftovers(results.parent, results)
+
+
+def test_other_outputs_join_the_set_through_publish_set(tmp_path):
+    """The API that figures and a report page use: a subfolder output is part of the set and moves with it."""
+    from dragon_mj.files import ResultSetError, publish_set
+
+    out = tmp_path / "o"
+    with publish_set(out) as first:
+        first.write_text("summary.json", "{}\n")
+        first.path("figures/q1.svg").write_text("<svg/>")
+        assert not out.exists()  # nothing is visible before the block ends
+    assert first.published and sorted(first.files) == ["figures/q1.svg", "summary.json"]
+    before = snapshot(out)
+    with pytest.raises(RuntimeError):
+        with publish_set(out) as failed:
+            failed.write_text("summary.json", "half")
+            raise RuntimeError("a writer failed")
+    assert snapshot(out) == before and sorted(os.listdir(tmp_path)) == ["o"]
+    with publish_set(out) as second:
+        second.write_text("summary.json", "{}\n")
+    assert second.moved == ["figures/q1.svg"] and second.moved_to == out / PREVIOUS / first.run_id
+    assert snapshot(second.moved_to) == before
+    with pytest.raises(ValueError):
+        with publish_set(out) as third:
+            third.path("../escape.txt")
+    (out / "mine.txt").write_text("x")
+    with pytest.raises(ResultSetError, match="mine.txt"):
+        with publish_set(out):
+            pass
