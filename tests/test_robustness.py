@@ -345,3 +345,34 @@ def test_other_outputs_join_the_set_through_publish_set(tmp_path):
     with pytest.raises(ResultSetError, match="mine.txt"):
         with publish_set(out):
             pass
+
+
+def test_the_report_reads_as_the_workbooks(dragon, capsys):
+    """The printed tables carry the workbooks' row labels, aligned by display width with CJK text."""
+    import unicodedata
+
+    from dragon_mj import api, tables
+
+    answer = api.question1(dragon)
+    run.print_report(answer)
+    printed = capsys.readouterr().out.splitlines()
+    table = answer.report[0][1]
+    workbook_labels = set(answer.tables[tables.POSITION_SHEET].index) | set(answer.tables[tables.SPEED_SHEET].index)
+    assert set(table.index) <= workbook_labels and "龙头x (m)" in table.index and "第1节龙身  (m/s)" in table.index
+
+    def width(text):
+        return sum(2 if unicodedata.east_asian_width(c) in "WF" else 1 for c in text)
+
+    rows = [line for line in printed if line.split(" ")[0] in {label.split(" ")[0] for label in table.index}]
+    assert len(rows) == len(table.index) and len({width(line) for line in rows}) == 1
+
+
+def test_summary_json_keeps_chinese_labels_readable(tmp_path, dragon):
+    from dragon_mj import api
+    from dragon_mj.files import publish_set
+
+    with publish_set(tmp_path / "o") as results:
+        run.write_results(results, DEFAULT_MODEL, dragon.geometry.benches, [api.question5(dragon)])
+    text = (tmp_path / "o" / "summary.json").read_text(encoding="utf-8")
+    assert '"peak_handle_label": "第3节龙身"' in text
+    assert json.loads(text)["run_id"] == results.run_id
