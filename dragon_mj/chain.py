@@ -56,12 +56,15 @@ class ChainState:
       u: path parameter of each handle, shape (H, T); row 0 is the head's front handle.
       xy_m: handle centres (m), shape (H, T, 2).
       speed_mps: handle speeds (m/s), shape (H, T).
+      velocity_mps: handle velocity vectors (m/s), shape (H, T, 2) (along the path's tangent; a handle
+        walking backward has it against the walking direction).
     """
 
     times_s: np.ndarray
     u: np.ndarray
     xy_m: np.ndarray
     speed_mps: np.ndarray
+    velocity_mps: np.ndarray | None = None
 
 
 def _residual(path: Path, u: np.ndarray, ax: np.ndarray, ay: np.ndarray, d2: float):
@@ -278,11 +281,12 @@ def _nearest_behind(path: Path, u: np.ndarray, fx: np.ndarray, fy: np.ndarray, d
     return ok
 
 
-def speed_ratios(x: np.ndarray, y: np.ndarray, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
+def speed_ratios(x: np.ndarray, y: np.ndarray, dx: np.ndarray, dy: np.ndarray, signed: bool = False) -> np.ndarray:
     """Each handle's speed over the head's, from positions and dP/du of all handles (rows).
 
     Rigid bench i: v_i (t_i . e_i) = v_{i+1} (t_{i+1} . e_i), e_i the bench
-    direction, t the unit tangents.
+    direction, t the unit tangents. With ``signed`` the ratio of the
+    handles' velocities along the path (negative: walking backward).
     """
     out = np.empty(np.shape(x))
     out[0] = 1.0
@@ -293,7 +297,7 @@ def speed_ratios(x: np.ndarray, y: np.ndarray, dx: np.ndarray, dy: np.ndarray) -
         ex, ey = x[rows] - x[behind], y[rows] - y[behind]
         out[behind] = (tx[:-1] * ex + ty[:-1] * ey) / (tx[1:] * ex + ty[1:] * ey)
     np.cumprod(out, axis=0, out=out)
-    return np.abs(out, out=out)
+    return out if signed else np.abs(out, out=out)
 
 
 def solve(path: Path, head_s_m: np.ndarray, distances_m: np.ndarray, head_speed_mps: float,
@@ -301,6 +305,8 @@ def solve(path: Path, head_s_m: np.ndarray, distances_m: np.ndarray, head_speed_
     """Place every handle and its speed at each head arc length ``head_s_m`` (m)."""
     head_s_m = np.atleast_1d(np.asarray(head_s_m, dtype=float))
     u, (x, y, dx, dy) = _place_with_frame(path, path.param(head_s_m), np.asarray(distances_m, dtype=float))
-    speeds = head_speed_mps * speed_ratios(x, y, dx, dy)
+    along = head_speed_mps * speed_ratios(x, y, dx, dy, signed=True)   # velocity along the path (m/s)
+    scale = along / np.hypot(dx, dy)
     times = head_s_m / head_speed_mps if times_s is None else np.asarray(times_s, dtype=float)
-    return ChainState(times, u, np.stack((x, y), axis=-1), speeds)
+    return ChainState(times, u, np.stack((x, y), axis=-1), np.abs(along),
+                      np.stack((dx * scale, dy * scale), axis=-1))

@@ -23,14 +23,13 @@ class CoilIn:
 
     Args:
       geometry: the dragon, read from its model.
-      scenario: the parameters (pitch, head speed, start turn).
-      pitch_m: override of ``scenario.pitch_m`` (question 3 varies it).
+      scenario: the parameters (pitch, head speed, start turn); vary one with ``dataclasses.replace``.
     """
 
-    def __init__(self, geometry: DragonGeometry, scenario: Scenario, pitch_m: float | None = None):
+    def __init__(self, geometry: DragonGeometry, scenario: Scenario):
         self.geometry = geometry
         self.scenario = scenario
-        self.path = ArchimedeanSpiral(scenario.pitch_m if pitch_m is None else pitch_m)
+        self.path = ArchimedeanSpiral(scenario.pitch_m)
         self.start_s_m = float(self.path.arclength(self.path.u_at_theta(scenario.start_theta_rad)))
         self.head_speed_mps = scenario.head_speed_mps
 
@@ -48,12 +47,17 @@ class CoilIn:
         """Time (s) at which the head would reach the spiral centre."""
         return -self.start_s_m / self.head_speed_mps
 
-    def states(self, times_s: np.ndarray) -> chain.ChainState:
-        """Every handle's position (m) and speed (m/s) at ``times_s`` (s)."""
+    def states(self, times_s: np.ndarray, benches: int | None = None) -> chain.ChainState:
+        """Every handle's position (m), speed and velocity (m/s) at ``times_s`` (s).
+
+        Args:
+          times_s: the times (s).
+          benches: only the first this many benches (their handles), all by default.
+        """
         times_s = np.atleast_1d(np.asarray(times_s, dtype=float))
         if np.any(times_s >= self.centre_time_s):
             raise chain.ChainError(
                 f"the head reaches the spiral centre at {self.centre_time_s:.6f} s, before "
                 f"{float(np.max(times_s)):.6g} s: use a larger --pitch or --start-turn")
-        return chain.solve(self.path, self.head_s(times_s), self.geometry.handle_distance_m,
-                           self.head_speed_mps, times_s)
+        distances = self.geometry.handle_distance_m[:benches]
+        return chain.solve(self.path, self.head_s(times_s), distances, self.head_speed_mps, times_s)

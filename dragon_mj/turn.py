@@ -271,14 +271,14 @@ class TurnMotion:
 
     Args:
       geometry: the dragon, read from its model.
-      scenario: turn pitch, turn-around diameter, radius ratio and head speed.
-      head_speed_mps: override of ``scenario.head_speed_mps`` (m/s).
+      scenario: turn pitch, turn-around diameter, radius ratio and head speed; vary one with
+        ``dataclasses.replace``.
     """
 
-    def __init__(self, geometry: DragonGeometry, scenario: Scenario, head_speed_mps: float | None = None):
+    def __init__(self, geometry: DragonGeometry, scenario: Scenario):
         self.geometry = geometry
         self.scenario = scenario
-        self.head_speed_mps = float(scenario.head_speed_mps if head_speed_mps is None else head_speed_mps)
+        self.head_speed_mps = float(scenario.head_speed_mps)
         self.turn = build_turn(scenario.turn_pitch_m, scenario.turn_radius_m, scenario.radius_ratio)
         self.path = turn_path(self.turn)
 
@@ -286,10 +286,15 @@ class TurnMotion:
         """Arc length (m) of the head's front handle at ``times_s`` (s)."""
         return self.head_speed_mps * np.asarray(times_s, dtype=float)
 
-    def states(self, times_s: np.ndarray) -> chain.ChainState:
-        """Every handle's position (m) and speed (m/s) at ``times_s`` (s)."""
+    def states(self, times_s: np.ndarray, benches: int | None = None) -> chain.ChainState:
+        """Every handle's position (m), speed and velocity (m/s) at ``times_s`` (s).
+
+        Args:
+          times_s: the times (s).
+          benches: only the first this many benches (their handles), all by default.
+        """
         times_s = np.atleast_1d(np.asarray(times_s, dtype=float))
-        return chain.solve(self.path, self.head_s(times_s), self.geometry.handle_distance_m,
+        return chain.solve(self.path, self.head_s(times_s), self.geometry.handle_distance_m[:benches],
                            self.head_speed_mps, times_s)
 
     def piece_of(self, u: np.ndarray) -> np.ndarray:

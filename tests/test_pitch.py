@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -21,7 +23,7 @@ def min_pitch(dragon):
 
 
 def _scan(dragon, pitch_m: float, scenario: Scenario = Scenario()):
-    coil = CoilIn(dragon.geometry, scenario, pitch_m=pitch_m)
+    coil = CoilIn(dragon.geometry, dataclasses.replace(scenario, pitch_m=pitch_m))
     end = coil.time_at_head_radius(scenario.turn_radius_m)
     return coil, end, CoilScan(dragon, coil).scan(0.0, end, need_root=False)
 

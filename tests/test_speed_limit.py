@@ -22,7 +22,7 @@ def q5(geometry):
 
 def ratios(geometry, head_s: np.ndarray, handles: int | None = None) -> np.ndarray:
     """Every handle's speed over the head's at head arc lengths ``head_s`` (m), by the plain chain."""
-    motion = TurnMotion(geometry, SCENARIO, head_speed_mps=1.0)
+    motion = TurnMotion(geometry, dataclasses.replace(SCENARIO, head_speed_mps=1.0))
     d = geometry.handle_distance_m if handles is None else geometry.handle_distance_m[:handles - 1]
     return chain.solve(motion.path, head_s, d, 1.0).speed_mps
 
@@ -63,7 +63,7 @@ def test_no_handle_exceeds_the_limit_at_the_max_speed_anywhere(q5, geometry):
 
 
 def test_scan_window_covers_entry_to_tail_out(q5, geometry):
-    motion = TurnMotion(geometry, SCENARIO, head_speed_mps=1.0)
+    motion = TurnMotion(geometry, dataclasses.replace(SCENARIO, head_speed_mps=1.0))
     start, end = scan_window_m(motion)
     assert (start, end) == q5.scan_window_m
     u = chain.place_handles(motion.path, motion.path.param(np.array([start, end])), geometry.handle_distance_m)

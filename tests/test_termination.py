@@ -100,7 +100,7 @@ def test_rate_bound_holds_along_the_coil(dragon):
     dt = 1e-3
     scan = clearance.CoilScan(dragon, coil)
     state = coil.states(np.concatenate((times, times + dt)))
-    poses = dragon.bench_poses(state.xy_m, scan._velocities(state))
+    poses = dragon.bench_poses(state.xy_m, state.velocity_mps)
     rates = clearance.rate_bound(dragon.geometry, state.xy_m, poses, dt)[: times.size]
     dragon.set_detection_distance(0.3)
     worst = 0.0
@@ -144,7 +144,7 @@ def test_rate_bound_varies_slowly_within_a_step(dragon):
     times = (starts[:, None] + inner[None, :]).ravel()
     scan = clearance.CoilScan(dragon, coil)
     state = coil.states(times)
-    poses = dragon.bench_poses(state.xy_m, scan._velocities(state))
+    poses = dragon.bench_poses(state.xy_m, state.velocity_mps)
     rates = clearance.rate_bound(dragon.geometry, state.xy_m, poses, step).reshape(starts.size, inner.size)
     ends = np.maximum(rates[:, 0], rates[:, -1])
     assert np.all(rates.max(axis=1) <= (1.0 + clearance.RATE_ALLOWANCE) * ends)

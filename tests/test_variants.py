@@ -4,6 +4,8 @@ rectangle test, an arc-length march), not against the code under test."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import itertools
 import json
 import math
@@ -145,7 +147,7 @@ def test_q4_against_an_arc_length_march(variant):
 def test_q5_peak_against_finite_differences(variant):
     geometry, scenario, _, summary = variant
     q5 = summary["q5"]
-    motion = TurnMotion(geometry, scenario, head_speed_mps=1.0)
+    motion = TurnMotion(geometry, dataclasses.replace(scenario, head_speed_mps=1.0))
     s, h = q5["peak_time_s_at_1_mps"], 1e-5
     ahead = march_chain(motion.path, s + h, geometry.handle_distance_m)
     behind = march_chain(motion.path, s - h, geometry.handle_distance_m)

@@ -1,4 +1,4 @@
-"""A certified scan of the benches' signed clearance along a coil-in.
+"""A certified scan of the benches' signed clearance along a motion (the coil-in, the turn-around).
 
 The clearance c(t) is the smallest signed distance between two non-neighbour
 benches at time t (m; negative = overlap), read from MuJoCo. Contacts open and
@@ -383,14 +383,15 @@ class _Task:
 
 
 class CoilScan:
-    """Scans the clearance of one coil-in, from MuJoCo.
+    """Scans the clearance of one motion of the dragon (a coil-in, or the turn-around), from MuJoCo.
 
     Args:
       sim: the MuJoCo driver of the dragon (its boards' gaps are changed).
-      coil: the coil-in motion.
+      coil: the motion: a :class:`dragon_mj.coil.CoilIn` or anything with its ``path``, ``head_s(times)``
+        and ``states(times, benches=k)`` (such as :class:`dragon_mj.turn.TurnMotion`).
     """
 
-    def __init__(self, sim: DragonSim, coil: CoilIn):
+    def __init__(self, sim: DragonSim, coil):
         self.sim = sim
         self.coil = coil
         self.geometry = sim.geometry
@@ -403,18 +404,7 @@ class CoilScan:
 
     def _chain(self, times: np.ndarray, benches: int | None = None) -> chain.ChainState:
         """Chain state at ``times`` for the first ``benches`` benches (all by default)."""
-        times = np.atleast_1d(np.asarray(times, dtype=float))
-        if np.any(times >= self.coil.centre_time_s):
-            raise chain.ChainError(f"the head reaches the spiral centre at {self.coil.centre_time_s:.6f} s")
-        k = self.geometry.benches if benches is None else benches
-        return chain.solve(self.coil.path, self.coil.head_s(times), self.geometry.handle_distance_m[:k],
-                           self.coil.head_speed_mps, times)
-
-    def _velocities(self, state: chain.ChainState) -> np.ndarray:
-        """Handle velocity vectors (m/s) of a chain state, shape (H, T, 2)."""
-        _, _, dx, dy = self.coil.path.frame_at(state.u)
-        scale = state.speed_mps / np.hypot(dx, dy)
-        return np.stack((dx * scale, dy * scale), axis=-1)
+        return self.coil.states(np.atleast_1d(np.asarray(times, dtype=float)), benches=benches)
 
     def whole(self, times: np.ndarray, step_s: np.ndarray | float, detection_m: np.ndarray | float,
               stop_on_overlap: bool = False) -> list[_Whole]:
@@ -431,7 +421,7 @@ class CoilScan:
         times = np.atleast_1d(np.asarray(times, dtype=float))
         step_s = np.broadcast_to(np.asarray(step_s, dtype=float), times.shape)
         detection_m = np.broadcast_to(np.asarray(detection_m, dtype=float), times.shape)
-        if stop_on_overlap and times.size > 1:
+        if stop_on_overlap and times.size > 1 and isinstance(self.coil, CoilIn):
             radius = self.coil.path.b * np.abs(self.coil.path.param(self.coil.head_s(times)))
             split = int(np.searchsorted(-radius, -0.5 * float(self.geometry.handle_distance_m[0])))
             if 0 < split < times.size:
@@ -440,7 +430,7 @@ class CoilScan:
                     return out
                 return out + self.whole(times[split:], step_s[split:], detection_m[split:], True)
         state = self._chain(times)
-        poses = self.sim.bench_poses(state.xy_m, self._velocities(state))
+        poses = self.sim.bench_poses(state.xy_m, state.velocity_mps)
         step = np.broadcast_to(np.asarray(step_s, dtype=float), state.times_s.shape)
         rates = rate_bound(self.geometry, state.xy_m, poses, np.maximum(step, MIN_RATE_HORIZON_S))
         padded = np.concatenate((rates[:1], rates, rates[-1:]))

@@ -94,7 +94,7 @@ class _Pitches:
         Raises:
           MinPitchError: when the head starts inside the circle.
         """
-        coil = CoilIn(self.sim.geometry, self.scenario, pitch_m=pitch_m)
+        coil = CoilIn(self.sim.geometry, dataclasses.replace(self.scenario, pitch_m=pitch_m))
         end = coil.time_at_head_radius(self.scenario.turn_radius_m)
         if not end > 0:
             raise MinPitchError(
