@@ -68,23 +68,27 @@ def find_termination(sim: DragonSim, scenario: Scenario) -> Termination:
     """
     scenario.validate()
     coil = CoilIn(sim.geometry, scenario)
-    end = float(np.nextafter(coil.centre_time_s, 0.0))
-    found = CoilScan(sim, coil).scan(0.0, end)
+    # Scanned with the head at 1 m/s, so that times are arc lengths (m) and the scan's
+    # cost does not grow as the head slows down; the contact's time is then rescaled.
+    unit = CoilIn(sim.geometry, dataclasses.replace(scenario, head_speed_mps=1.0))
+    end = float(np.nextafter(unit.centre_time_s, 0.0))
+    found = CoilScan(sim, unit).scan(0.0, end)
     if found.contact is None:
         raise NoTerminationError(
             f"no two benches touch before the head reaches the spiral centre at {coil.centre_time_s:.6f} s "
             f"(pitch {scenario.pitch_m} m): the coil-in has no termination")
     contact = found.contact
     if contact.time_s <= 0.0:
-        at_start = start_clearance(sim, coil)
+        at_start = start_clearance(sim, unit)
         if at_start.distance_m < 0:
             i, j = at_start.benches
             raise CollidingAtStartError(
                 f"benches {i + 1} and {j + 1} already overlap by {-at_start.distance_m:.6f} m at the start "
                 f"(pitch {scenario.pitch_m} m): use a larger --pitch or narrower benches")
-    state = coil.states(np.array([contact.time_s]))
+    time_s = contact.time_s / scenario.head_speed_mps
+    state = coil.states(np.array([time_s]))
     i, j = contact.benches
-    return Termination(contact.time_s, (i + 1, j + 1), state, found.whole_samples, found.pair_samples)
+    return Termination(time_s, (i + 1, j + 1), state, found.whole_samples, found.pair_samples)
 
 
 def start_clearance(sim: DragonSim, coil: CoilIn):
