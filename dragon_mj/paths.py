@@ -296,6 +296,54 @@ class CompositePath(Path):
     def arclength(self, u):
         return self._dispatch(u, "arclength")
 
+    def tangent_angle(self, u) -> np.ndarray:
+        """Direction of the walking tangent at ``u`` (rad), continuous along the whole path.
+
+        From the polar form: dP/du = rho1 e_rho + rho phi1 e_phi, so the angle
+        is phi + atan2(rho phi1, rho1); inside a piece neither argument changes
+        sign, and the pieces are offset by whole turns to join continuously.
+        Within each piece it is monotone (arcs and spirals have no inflection),
+        so its range over an interval is reached at the ends and the joints.
+        """
+        if self._polar is None:
+            raise NotImplementedError("tangent_angle needs every piece in polar form")
+        u = np.asarray(u, dtype=float)
+        which = self.joint_u.searchsorted(u, side="right")
+        return self._piece_tangent_angle(u, which) + self._angle_offsets()[which]
+
+    def _piece_tangent_angle(self, u: np.ndarray, which: np.ndarray) -> np.ndarray:
+        _, _, r0, r1, p0, p1 = self._polar.take(which, axis=1)
+        return p0 + p1 * u + np.arctan2((r0 + r1 * u) * p1, r1)
+
+    def _angle_offsets(self) -> np.ndarray:
+        """Whole turns (rad) added to each piece's tangent angle so it joins the piece before."""
+        if getattr(self, "_offsets", None) is None:
+            offsets = [0.0]
+            for k, u in enumerate(self.joint_u):
+                before = float(self._piece_tangent_angle(np.array(u), np.array(k))) + offsets[-1]
+                after = float(self._piece_tangent_angle(np.array(u), np.array(k + 1)))
+                offsets.append(2.0 * np.pi * round((before - after) / (2.0 * np.pi)))
+            self._offsets = np.array(offsets)
+        return self._offsets
+
+    def tangent_spread(self, u_lo: np.ndarray, u_hi: np.ndarray) -> np.ndarray:
+        """Width (rad) of the range of tangent directions over each interval [u_lo, u_hi] of the path.
+
+        Exact: the range of a piecewise monotone function is spanned by its
+        values at the interval's ends and at the joints inside it.
+        """
+        u_lo, u_hi = np.asarray(u_lo, dtype=float), np.asarray(u_hi, dtype=float)
+        a, b = self.tangent_angle(u_lo), self.tangent_angle(u_hi)
+        lo, hi = np.minimum(a, b), np.maximum(a, b)
+        for u in self.joint_u:
+            inside = (u_lo < u) & (u < u_hi)
+            if np.any(inside):
+                value = float(self.tangent_angle(np.array(u)))
+                lo = np.where(inside, np.minimum(lo, value), lo)
+                hi = np.where(inside, np.maximum(hi, value), hi)
+        return hi - lo
+
+
     def param(self, s):
         s = np.asarray(s, dtype=float)
         which = np.searchsorted(self.joint_s, s, side="right")
