@@ -129,9 +129,10 @@ def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     from .turn import TurnMotion
 
     scenario.validate()
+    check = turn_check(dragon, scenario)
     motion = TurnMotion(dragon.geometry, scenario)
     state = motion.states(scenario.q4_times_s())
-    summary = motion.turn.summary()
+    summary = {**motion.turn.summary(), **check.summary()}
     report_times = [t for t in REPORT_TIMES_Q4_S if scenario.q4_start_s <= t <= scenario.q4_end_s]
     r1, r2 = summary["arc_radii_m"]
     lines = "\n".join([
@@ -144,6 +145,11 @@ def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
             f"{k:g}: {v:.6f} m" for k, v in zip(summary["lengths_by_ratio"]["ratios"],
                                                  summary["lengths_by_ratio"]["lengths_m"])),
         f"can the arcs be adjusted to shorten it? {summary['reason']}",
+        f"feasible: every handle follows the S-curve continuously and no two benches touch; the smallest "
+        f"clearance is {check.min_clearance_m:.6f} m, bench {check.min_clearance_benches[0]} "
+        f"({_bench_name(check.min_clearance_benches[0], dragon.geometry.benches)}) and bench "
+        f"{check.min_clearance_benches[1]} ({_bench_name(check.min_clearance_benches[1], dragon.geometry.benches)})"
+        f", at {check.min_clearance_time_s:.6f} s",
     ])
     return Answer(
         question=4,
@@ -157,11 +163,35 @@ def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     )
 
 
+_TURN_FIELDS = ("turn_pitch_m", "turn_diameter_m", "radius_ratio", "start_turn")
+
+
+def turn_check(dragon: DragonSim, scenario: Scenario = Scenario()):
+    """Prove the turn-around feasible (:func:`dragon_mj.search.turnaround.check_turn`); remembered per
+    dragon and turn, so questions 4 and 5 of one run share it.
+
+    Raises:
+      TurnInfeasibleError: naming the first bench, the moment and why.
+    """
+    from .search.turnaround import check_turn
+
+    key = tuple(getattr(scenario, f) for f in _TURN_FIELDS)
+    cache = dragon.__dict__.setdefault("_turn_checks", {})
+    if key not in cache:
+        # The check is independent of the head speed; it is stored at 1 m/s and rescaled.
+        cache[key] = check_turn(dragon, dataclasses.replace(scenario, head_speed_mps=1.0))
+    found = cache[key]
+    v = scenario.head_speed_mps
+    return dataclasses.replace(found, min_clearance_time_s=found.min_clearance_time_s / v,
+                               window_s=(found.window_s[0] / v, found.window_s[1] / v))
+
+
 def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Speed limit: the largest head speed on the question-4 path with no handle above the limit."""
     from .search.speed import find_speed_limit
 
     scenario.validate()
+    turn_check(dragon, scenario)
     limit = find_speed_limit(dragon.geometry, scenario)
     lines = (f"largest head speed {limit.max_head_speed_mps:.6f} m/s (no handle above "
              f"{limit.speed_limit_mps:g} m/s); peak speed ratio {limit.peak_speed_ratio:.6f} at handle "

@@ -11,6 +11,9 @@ along one of their edge normals).
 
 from __future__ import annotations
 
+import itertools
+import math
+
 import numpy as np
 
 
@@ -57,3 +60,29 @@ def signed_distance(a: np.ndarray, b: np.ndarray) -> float:
                     best = min(best, _point_segment(p, q_set[k], q_set[(k + 1) % 4]))
         return best
     return -min(overlaps)
+
+
+def corners(geometry, xy: np.ndarray) -> list[np.ndarray]:
+    """Corners of every bench whose handles are at ``xy`` (shape (handles, 2), m)."""
+    out = []
+    for k in range(geometry.benches):
+        front, rear = xy[k], xy[k + 1]
+        angle = math.atan2(front[1] - rear[1], front[0] - rear[0])
+        out.append(bench_corners(front, angle, geometry.front_reach_m[k], geometry.rear_reach_m[k],
+                                 geometry.handle_distance_m[k], geometry.half_width_m[k]))
+    return out
+
+
+def min_clearance(geometry, xy: np.ndarray) -> tuple[float, tuple[int, int]]:
+    """Smallest exact distance (m) over non-neighbour benches, and the 0-based pair."""
+    rects = corners(geometry, xy)
+    centres = np.array([r.mean(axis=0) for r in rects])
+    reach = np.array([np.linalg.norm(r[0] - r[2]) / 2 for r in rects])
+    best = (np.inf, (-1, -1))
+    for i, j in itertools.combinations(range(len(rects)), 2):
+        if j == i + 1 or np.linalg.norm(centres[i] - centres[j]) > reach[i] + reach[j] + 0.5:
+            continue
+        d = signed_distance(rects[i], rects[j])
+        if d < best[0]:
+            best = (d, (i, j))
+    return best

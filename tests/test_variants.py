@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import dataclasses
 
-import itertools
 import json
 import math
 import subprocess
@@ -39,31 +38,6 @@ def cli(*args: str, module: str = "dragon_mj.run") -> subprocess.CompletedProces
 def sheet(path, name) -> np.ndarray:
     rows = list(openpyxl.load_workbook(path, read_only=True)[name].iter_rows(values_only=True))
     return np.array([r[1:] for r in rows[1:]], dtype=float)
-
-
-def corners(geometry, xy: np.ndarray) -> list[np.ndarray]:
-    out = []
-    for k in range(geometry.benches):
-        front, rear = xy[k], xy[k + 1]
-        angle = math.atan2(front[1] - rear[1], front[0] - rear[0])
-        out.append(rect_reference.bench_corners(front, angle, geometry.front_reach_m[k], geometry.rear_reach_m[k],
-                                                geometry.handle_distance_m[k], geometry.half_width_m[k]))
-    return out
-
-
-def min_clearance(geometry, xy: np.ndarray) -> tuple[float, tuple[int, int]]:
-    """Smallest exact distance (m) over non-neighbour benches, and the 0-based pair."""
-    rects = corners(geometry, xy)
-    centres = np.array([r.mean(axis=0) for r in rects])
-    reach = np.array([np.linalg.norm(r[0] - r[2]) / 2 for r in rects])
-    best = (np.inf, (-1, -1))
-    for i, j in itertools.combinations(range(len(rects)), 2):
-        if j == i + 1 or np.linalg.norm(centres[i] - centres[j]) > reach[i] + reach[j] + 0.5:
-            continue
-        d = rect_reference.signed_distance(rects[i], rects[j])
-        if d < best[0]:
-            best = (d, (i, j))
-    return best
 
 
 @pytest.fixture(scope="module", params=["200 benches of 2.0 m", "pitch 0.6 m at 1.5 m/s"])
@@ -111,13 +85,13 @@ def test_q2_is_a_first_touch_by_the_exact_rectangle_test(variant):
     t_end = summary["q2"]["termination_time_s"]
     i, j = summary["q2"]["benches"]
     at_end = reference_points(geometry, scenario, t_end)
-    d, pair = min_clearance(geometry, at_end)
+    d, pair = rect_reference.min_clearance(geometry, at_end)
     assert abs(d) <= 1e-7 and pair == (i - 1, j - 1)
     snapshot = sheet(out / "result2.xlsx", "Sheet1")
     assert np.max(np.abs(snapshot[:, :2] - at_end)) <= CELL_TOL
     # Shortly before, nothing touches yet.
     for dt in (0.05, 1.0, 10.0):
-        assert min_clearance(geometry, reference_points(geometry, scenario, t_end - dt))[0] > 0
+        assert rect_reference.min_clearance(geometry, reference_points(geometry, scenario, t_end - dt))[0] > 0
 
 
 def test_q3_touches_at_its_critical_moment_and_not_before_the_circle(variant):
@@ -125,11 +99,11 @@ def test_q3_touches_at_its_critical_moment_and_not_before_the_circle(variant):
     q3 = summary["q3"]
     p, t = q3["min_pitch_m"], q3["critical_time_s"]
     touching = reference_points(geometry, scenario, t, pitch=p)
-    d, pair = min_clearance(geometry, touching)
+    d, pair = rect_reference.min_clearance(geometry, touching)
     assert -1e-7 <= d <= 1e-6 and pair == tuple(k - 1 for k in q3["critical_benches"])
     assert math.hypot(*touching[0]) > scenario.turn_radius_m
     # A slightly smaller pitch collides there.
-    assert min_clearance(geometry, reference_points(geometry, scenario, t, pitch=p - 1e-5))[0] < 0
+    assert rect_reference.min_clearance(geometry, reference_points(geometry, scenario, t, pitch=p - 1e-5))[0] < 0
 
 
 def test_q4_against_an_arc_length_march(variant):

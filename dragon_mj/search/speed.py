@@ -146,20 +146,39 @@ def scan_window_m(motion: TurnMotion) -> tuple[float, float]:
     """
     d = motion.geometry.handle_distance_m
     bound = _arc_bound_m(d, max_curvature_per_m(motion.turn))
+    start = -float(np.max(d))
+    if bound is not None:
+        return start, motion.turn.length_m + float(np.sum(bound))
     extra = float(np.sum(d))
-    end = motion.turn.length_m + (float(np.sum(bound)) if bound is not None else extra)
+    below, end = motion.turn.length_m, motion.turn.length_m + extra
     for _ in range(_MAX_EXTEND):
-        tail_u = chain.place_handles(motion.path, motion.path.param(np.array([end])), d)[-1, 0]
-        if tail_u >= motion.path.joint_u[-1]:
-            return -float(np.max(d)), end
-        end += extra
+        if _tail_out(motion, end):
+            # Bisect for the moment the tail leaves (to _S_TOL_M is not needed: 1e-6 m will do).
+            while end - below > 1e-6:
+                mid = 0.5 * (below + end)
+                below, end = (below, mid) if _tail_out(motion, mid) else (mid, end)
+            return start, end
+        below, end = end, end + extra
     raise SpeedLimitError(f"the tail has not left the turn when the head is {end:.3f} m past the entry")
 
 
+def _tail_out(motion: TurnMotion, head_s_m: float) -> bool:
+    """Whether the tail's rear handle is past the turn's exit when the head is at ``head_s_m`` (m)."""
+    d = motion.geometry.handle_distance_m
+    tail_u = chain.place_handles(motion.path, motion.path.param(np.array([head_s_m])), d)[-1, 0]
+    return bool(tail_u >= motion.path.joint_u[-1])
+
+
+def unit_speed_motion(geometry: DragonGeometry, scenario: Scenario) -> TurnMotion:
+    """The question-4 motion with the head at 1 m/s: its times (s) are the head's arc lengths (m)
+    and its handle speeds (m/s) the speed ratios."""
+    return TurnMotion(geometry, dataclasses.replace(scenario, head_speed_mps=1.0))
+
+
 def _ratios(motion: TurnMotion, head_s_m: np.ndarray, handles: int) -> np.ndarray:
-    """Speed ratios (handle over head) of the first ``handles`` handles at head arc lengths ``head_s_m`` (m)."""
-    d = motion.geometry.handle_distance_m[:handles - 1]
-    return chain.solve(motion.path, head_s_m, d, 1.0).speed_mps
+    """Speed ratios (handle over head) of the first ``handles`` handles at head arc lengths ``head_s_m`` (m),
+    on a :func:`unit_speed_motion`."""
+    return motion.states(head_s_m, benches=handles - 1).speed_mps
 
 
 def _candidates(ratio: np.ndarray, best: float) -> tuple[np.ndarray, np.ndarray]:
@@ -238,7 +257,7 @@ def find_speed_limit(geometry: DragonGeometry, scenario: Scenario) -> SpeedLimit
     Raises:
       SpeedLimitError: when the scan window cannot be bounded.
     """
-    motion = TurnMotion(geometry, scenario, head_speed_mps=1.0)
+    motion = unit_speed_motion(geometry, scenario)
     start, end = scan_window_m(motion)
     handle, lo, hi, scanned = _scan(motion, start, end)
     best_s, best_ratio = _maximise(motion, handle, lo, hi)
@@ -280,6 +299,6 @@ def _maximise(motion: TurnMotion, handle: np.ndarray, lo: np.ndarray, hi: np.nda
 
 def _at_peak(motion: TurnMotion, peak_s: float, peak: float, handles: int) -> tuple[tuple[int, ...], int]:
     """The handles (of the first ``handles``) within 1e-9 of the peak ratio at ``peak_s``, and the first one's piece."""
-    state = chain.solve(motion.path, np.array([peak_s]), motion.geometry.handle_distance_m[:handles - 1], 1.0)
+    state = motion.states(np.array([peak_s]), benches=handles - 1)
     tied = tuple(int(h) for h in np.flatnonzero(state.speed_mps[:, 0] >= peak * (1.0 - _TIE_REL)))
     return tied, int(motion.piece_of(state.u[tied[0], 0]))

@@ -1,0 +1,166 @@
+"""Whether the dragon can walk the question-4 turn-around: continuously and clear of itself.
+
+Over the window question 5 scans (from one head bench before the entry until
+the tail's rear handle has left the S-curve), in the head's arc length:
+
+1. the turn's own geometry: every arc at least half a board wide, the turn
+   circle inside the start of the coil-in;
+2. continuity (:mod:`dragon_mj.search.continuity`): every handle follows the
+   path without a jump or a fold;
+3. clearance: the certified MuJoCo scan of :mod:`dragon_mj.search.clearance`
+   (the one question 2 uses) finds no contact between non-neighbour benches,
+   and its closest approach, minimised locally, is the smallest clearance.
+
+Everything is computed with the head at 1 m/s (times are arc lengths) and
+reported at the scenario's head speed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from ..errors import DragonError
+from ..scenario import Scenario
+from ..sim import DragonSim
+from .clearance import CoilScan
+from .continuity import check_continuity
+from .speed import max_curvature_per_m, scan_window_m, unit_speed_motion
+
+# The closest approach is minimised over this many metres of head arc length either side of its sample.
+CLOSEST_HALF_WINDOW_M = 0.5
+# ... to this resolution (m of head arc length).
+CLOSEST_TOL_M = 1e-9
+
+
+class TurnInfeasibleError(DragonError, ValueError):
+    """The benches cannot walk the turn-around: a jump, a fold, a contact or an impossible S-curve.
+
+    Attributes:
+      bench: the 1-based bench concerned (head = 1), or None for the S-curve itself.
+      time_s: the moment (s, time 0 when the head starts the turn, at the scenario's head speed), or None.
+      reason: ``"fold"``, ``"jump"``, ``"contact"`` or ``"geometry"``.
+      other_bench: for a contact, the other bench (1-based).
+    """
+
+    def __init__(self, message: str, bench: int | None = None, time_s: float | None = None,
+                 reason: str = "geometry", other_bench: int | None = None):
+        super().__init__(f"the turn-around is infeasible: {message}")
+        self.bench, self.time_s, self.reason, self.other_bench = bench, time_s, reason, other_bench
+
+
+@dataclasses.dataclass(frozen=True)
+class TurnCheck:
+    """A feasible turn-around, with its smallest clearance.
+
+    Attributes:
+      min_clearance_m: the smallest signed distance between two non-neighbour benches over the window (m).
+      min_clearance_time_s: when (s, time 0 at the start of the turn, scenario head speed).
+      min_clearance_benches: that pair, 1-based (head = 1), front bench first.
+      window_s: the window checked (s, scenario head speed).
+      continuity_samples: moments the continuity proof evaluated.
+      whole_samples: samples of the whole dragon the clearance scan took.
+    """
+
+    min_clearance_m: float
+    min_clearance_time_s: float
+    min_clearance_benches: tuple[int, int]
+    window_s: tuple[float, float]
+    continuity_samples: int
+    whole_samples: int
+
+    def summary(self) -> dict:
+        """The values ``summary.json`` ``q4`` gains."""
+        return {"feasible": True, "min_clearance_m": self.min_clearance_m,
+                "min_clearance_time_s": self.min_clearance_time_s,
+                "min_clearance_benches": list(self.min_clearance_benches)}
+
+
+def bench_name(number: int, benches: int) -> str:
+    """The problem's name of bench ``number`` (1-based, head = 1)."""
+    if number == 1:
+        return "the head"
+    if number == benches:
+        return "the tail"
+    return f"body bench {number - 1}"
+
+
+def check_geometry(sim: DragonSim, scenario: Scenario) -> None:
+    """Refuse an S-curve the benches cannot walk at all, before any scan.
+
+    Raises:
+      TurnInfeasibleError: an arc narrower than half the widest board, or the turn circle not inside
+        the coil-in's start.
+    """
+    motion = unit_speed_motion(sim.geometry, scenario)
+    half_width = float(np.max(sim.geometry.half_width_m))
+    r1, r2 = motion.turn.radii_m
+    if min(r1, r2) < half_width:
+        which = "second" if r2 <= r1 else "first"
+        raise TurnInfeasibleError(
+            f"the {which} arc's radius {min(r1, r2):.6g} m (radius ratio {scenario.radius_ratio:g}, turn "
+            f"diameter {scenario.turn_diameter_m:g} m) is below half the board width, {half_width:g} m: "
+            "the benches cannot follow it; use a --radius-ratio nearer 1 or a larger --turn-diameter")
+    start_radius = scenario.start_turn * scenario.turn_pitch_m
+    if scenario.turn_radius_m >= start_radius:
+        raise TurnInfeasibleError(
+            f"the turn circle (radius {scenario.turn_radius_m:g} m) is not inside the coil-in, which starts "
+            f"{start_radius:g} m from the centre (--start-turn {scenario.start_turn:g} at --turn-pitch "
+            f"{scenario.turn_pitch_m:g} m): use a smaller --turn-diameter")
+
+
+def check_turn(sim: DragonSim, scenario: Scenario) -> TurnCheck:
+    """Prove that the dragon walks the turn-around continuously and clear of itself.
+
+    Args:
+      sim: the MuJoCo driver of the dragon (its boards' gaps are changed).
+      scenario: turn pitch, turn diameter, radius ratio and head speed.
+
+    Returns:
+      the :class:`TurnCheck`.
+
+    Raises:
+      TurnInfeasibleError: naming the first bench, the moment and why.
+    """
+    check_geometry(sim, scenario)
+    motion = unit_speed_motion(sim.geometry, scenario)
+    speed = scenario.head_speed_mps
+    benches = sim.geometry.benches
+    start, end = scan_window_m(motion)
+    continuity = check_continuity(motion.path, sim.geometry.handle_distance_m, start, end,
+                                  max_curvature_per_m(motion.turn))
+    gap = continuity.discontinuity
+    if gap is not None:
+        number = gap.bench + 1
+        t = gap.head_s_m / speed
+        if gap.kind == "fold":
+            why = (f"its rear handle reaches a fold of the path at {t:.6f} s (the bench turns perpendicular to "
+                   f"the path there and its rear handle's speed diverges), and would then jump "
+                   f"{abs(gap.jump_m):.3f} m {'back' if gap.jump_m < 0 else 'forward'} along the path")
+        else:
+            why = (f"at {t:.6f} s another point of the path comes within its handle distance of its front "
+                   f"handle, so its rear handle would jump {abs(gap.jump_m):.3f} m "
+                   f"{'forward' if gap.jump_m > 0 else 'back'} along the path")
+        raise TurnInfeasibleError(
+            f"bench {number} ({bench_name(number, benches)}) cannot follow the S-curve continuously: {why}; "
+            "use a larger --turn-diameter, a --radius-ratio nearer 1 or shorter benches",
+            bench=number, time_s=t, reason=gap.kind)
+    scan = CoilScan(sim, motion)
+    found = scan.scan(start, end)
+    if found.contact is not None:
+        i, j = (b + 1 for b in found.contact.benches)
+        t = found.contact.time_s / speed
+        raise TurnInfeasibleError(
+            f"bench {i} ({bench_name(i, benches)}) touches bench {j} ({bench_name(j, benches)}) at {t:.6f} s "
+            f"into the turn; use a larger --turn-diameter or --turn-pitch",
+            bench=i, time_s=t, reason="contact", other_bench=j)
+    closest = found.closest
+    lo = max(start, closest.time_s - CLOSEST_HALF_WINDOW_M)
+    hi = min(end, closest.time_s + CLOSEST_HALF_WINDOW_M)
+    best = scan.local_min(np.array([closest.benches]), lo, hi, tol_s=CLOSEST_TOL_M)
+    if best.distance_m > closest.distance_m:
+        best = closest
+    i, j = (b + 1 for b in best.benches)
+    return TurnCheck(float(best.distance_m), float(best.time_s / speed), (i, j), (start / speed, end / speed),
+                     continuity.samples, found.whole_samples)
