@@ -248,9 +248,9 @@ def results(earlier_set, tmp_path) -> Path:
 
 
 def _start(out: Path) -> subprocess.Popen:
-    """Start a run of questions 1, 2 and 4 into ``out``; return once it holds the folder's lock and stages
+    """Start a run of questions 1 and 2 into ``out``; return once it holds the folder's lock and stages
     its set (it is computing then)."""
-    proc = subprocess.Popen([*COMMAND, "--questions", "1,2,4", "--out", str(out)], cwd=out.parent,
+    proc = subprocess.Popen([*COMMAND, "--questions", "1,2", "--out", str(out)], cwd=out.parent,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + LIMIT_S
     while not list(out.parent.glob(f".{out.name}.*.staging")):
