@@ -11,7 +11,7 @@ from dragon_mj import tables
 from dragon_mj.coil import CoilIn
 from dragon_mj.model import DragonDesign, generate
 from dragon_mj.scenario import Scenario
-from dragon_mj.search import clearance
+from dragon_mj.search import bounds, clearance
 from dragon_mj.search.termination import NoTerminationError, find_termination
 from dragon_mj.sim import DragonSim
 from scalar_chain import chain_points
@@ -101,7 +101,7 @@ def test_rate_bound_holds_along_the_coil(dragon):
     scan = clearance.CoilScan(dragon, coil)
     state = coil.states(np.concatenate((times, times + dt)))
     poses = dragon.bench_poses(state.xy_m, state.velocity_mps)
-    rates = clearance.rate_bound(dragon.geometry, state.xy_m, poses, dt)[: times.size]
+    rates = bounds.rate_bound(dragon.geometry, state.xy_m, poses, dt)[: times.size]
     dragon.set_detection_distance(0.3)
     worst = 0.0
     for k in range(times.size):
@@ -145,6 +145,6 @@ def test_rate_bound_varies_slowly_within_a_step(dragon):
     scan = clearance.CoilScan(dragon, coil)
     state = coil.states(times)
     poses = dragon.bench_poses(state.xy_m, state.velocity_mps)
-    rates = clearance.rate_bound(dragon.geometry, state.xy_m, poses, step).reshape(starts.size, inner.size)
+    rates = bounds.rate_bound(dragon.geometry, state.xy_m, poses, step).reshape(starts.size, inner.size)
     ends = np.maximum(rates[:, 0], rates[:, -1])
     assert np.all(rates.max(axis=1) <= (1.0 + clearance.RATE_ALLOWANCE) * ends)

@@ -14,7 +14,7 @@ contact can hide between two samples:
   farthest corner). Benches side by side on neighbouring turns nearly co-rotate,
   so this is about 10-30 times tighter than a bound from absolute speeds. The
   bound is taken over every pair whose radial extents can meet within the
-  interval (:func:`rate_bound`); between two samples it is the larger of the
+  interval (:func:`dragon_mj.search.bounds.rate_bound`); between two samples it is the larger of the
   two samples' bounds, widened by ``RATE_ALLOWANCE``.
 * **Conservative advancement.** With rate bound L on [a, b], the clearance
   cannot dip below zero between two positive samples when
@@ -51,7 +51,9 @@ import numpy as np
 from .. import chain
 from ..coil import CoilIn
 from ..errors import DragonError
-from ..sim import BenchPoses, DragonSim
+from ..sim import DragonSim
+from .bounds import rate_bound
+from .numerics import brent_root
 
 # Relative allowance for the change of the rate bound within one interval
 # between two samples (the bench twists vary on the time scale of a turn,
@@ -151,89 +153,6 @@ class ScanResult:
     closest: Event | None
     whole_samples: int
     pair_samples: int
-
-
-def bench_extents(geometry, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Smallest and largest distance (m) from the spiral centre to each board.
-
-    Args:
-      geometry: the dragon's geometry.
-      xy_m: handle centres (m), shape (K+1, T, 2).
-
-    Returns:
-      (rho_min, rho_max), each shape (K, T).
-    """
-    k = xy_m.shape[0] - 1
-    front, rear = xy_m[:-1], xy_m[1:]
-    axis = front - rear
-    length = np.hypot(axis[..., 0], axis[..., 1])
-    ux, uy = axis[..., 0] / length, axis[..., 1] / length
-    fr = geometry.front_reach_m[:k, None]
-    rr = geometry.rear_reach_m[:k, None]
-    hw = geometry.half_width_m[:k, None]
-    rho_max = np.zeros(length.shape)
-    for base, reach in ((front, fr), (rear, -rr)):
-        for side in (hw, -hw):
-            x = base[..., 0] + reach * ux - side * uy
-            y = base[..., 1] + reach * uy + side * ux
-            np.maximum(rho_max, np.hypot(x, y), out=rho_max)
-    # The centre in the bench's frame (from the rear handle, along and across the axis).
-    ox, oy = -rear[..., 0], -rear[..., 1]
-    along = ox * ux + oy * uy
-    across = oy * ux - ox * uy
-    out_along = np.maximum(0.0, np.maximum(along - (length + fr), -rr - along))
-    out_across = np.maximum(0.0, np.abs(across) - hw)
-    return np.hypot(out_along, out_across), rho_max
-
-
-def rate_bound(geometry, xy_m: np.ndarray, poses: BenchPoses, horizon_s) -> np.ndarray:
-    """Bound on |d/dt| of every non-neighbour pair distance that can reach contact (m/s), shape (T,).
-
-    For benches i < j - 1: |d'_ij| <= |c_i| + |c_j| + |omega_i - omega_j| * R_i,
-    where omega is a bench's angular velocity, c its velocity field at the
-    spiral centre and R_i the radius of bench i's farthest corner (plus its
-    radial drift over ``horizon_s``). Only pairs whose radial extents can meet
-    within ``horizon_s`` count (the extents move at most |c| per second); the
-    spread of omega over those j is bounded with prefix and suffix extrema
-    over supersets of that window, exact where omega is monotone along the chain.
-
-    Args:
-      geometry: the dragon's geometry.
-      xy_m: handle centres (m), shape (N+1, T, 2).
-      poses: the benches' poses and twists at those moments (with velocities).
-      horizon_s: length of the intervals the bound must cover (s), one or one per moment.
-    """
-    omega = poses.omega_radps
-    k, t = omega.shape
-    ox, oy = poses.origin_m[..., 0], poses.origin_m[..., 1]
-    cx = poses.linear_mps[..., 0] + omega * oy
-    cy = poses.linear_mps[..., 1] - omega * ox
-    c_max = np.hypot(cx, cy).max(axis=0)
-    horizon_s = np.broadcast_to(np.asarray(horizon_s, dtype=float), c_max.shape)
-    rho_min, rho_max = bench_extents(geometry, xy_m)
-    reach = 2.0 * c_max * horizon_s
-    # j is a candidate partner of i (j >= i + 2) only if rho_min_j <= rho_max_i + reach;
-    # every such j lies below J_i, the first index from which all rho_min exceed it.
-    suffix_min_rho = np.minimum.accumulate(rho_min[::-1], axis=0)[::-1]
-    span = float(np.max(rho_max) + np.max(reach) + 1.0)
-    offset = np.arange(t) * 4.0 * span
-    flat = (suffix_min_rho.T + offset[:, None]).ravel()
-    query = (rho_max.T + (reach + offset)[:, None] + 1e-9).ravel()
-    stop = (np.searchsorted(flat, query, side="right").reshape(t, k) - (np.arange(t) * k)[:, None]).T
-    index = np.arange(k)[:, None]
-    has = stop > index + 2
-    first = np.minimum(index + 2, k - 1) + np.zeros((1, t), dtype=int)
-    last = np.clip(stop - 1, 0, k - 1)
-    cols = np.arange(t)[None, :]
-    suf_min = np.minimum.accumulate(omega[::-1], axis=0)[::-1]
-    suf_max = np.maximum.accumulate(omega[::-1], axis=0)[::-1]
-    pre_min = np.minimum.accumulate(omega, axis=0)
-    pre_max = np.maximum.accumulate(omega, axis=0)
-    lo = np.maximum(suf_min[first, cols], pre_min[last, cols])
-    hi = np.minimum(suf_max[first, cols], pre_max[last, cols])
-    spread = np.where(has, np.maximum(np.maximum(omega - lo, hi - omega), 0.0), 0.0)
-    lever = rho_max + (c_max * horizon_s)[None, :]
-    return 2.0 * c_max + np.max(spread * lever, axis=0)
 
 
 @dataclasses.dataclass
@@ -651,7 +570,7 @@ class CoilScan:
         def f(t: float) -> float:
             return float(self.pair_values(pairs, np.array([t])).min())
 
-        root = _brent(f, t_lo, float(task.times[hi]), f_lo, float(task.values[hi].min()), ROOT_TOL_S)
+        root = brent_root(f, t_lo, float(task.times[hi]), f_lo, float(task.values[hi].min()), ROOT_TOL_S)
         gap = root - t_lo
         if gap > COVER_TOL_S:
             s = min(0.8 * f_lo / gap, 0.9 * rate)
@@ -701,45 +620,3 @@ def _until_overlap(samples: list[_Whole]) -> list[_Whole]:
         if sample.value < 0:
             return samples[:k + 1]
     return samples
-
-
-def _brent(f, a: float, b: float, fa: float, fb: float, tol: float) -> float:
-    """Root of f in [a, b] with f(a) > 0 > f(b) by Brent's method, to ``tol`` (s)."""
-    if fa == 0:
-        return a
-    if fb == 0:
-        return b
-    c, fc = a, fa
-    d = e = b - a
-    for _ in range(200):
-        if (fb > 0) == (fc > 0):
-            c, fc = a, fa
-            d = e = b - a
-        if abs(fc) < abs(fb):
-            a, b, c = b, c, b
-            fa, fb, fc = fb, fc, fb
-        tol1 = 2e-16 * abs(b) + 0.5 * tol
-        xm = 0.5 * (c - b)
-        if abs(xm) <= tol1 or fb == 0:
-            return b
-        if abs(e) >= tol1 and abs(fa) > abs(fb):
-            s = fb / fa
-            if a == c:
-                p, q = 2 * xm * s, 1 - s
-            else:
-                q, r = fa / fc, fb / fc
-                p = s * (2 * xm * q * (q - r) - (b - a) * (r - 1))
-                q = (q - 1) * (r - 1) * (s - 1)
-            if p > 0:
-                q = -q
-            p = abs(p)
-            if 2 * p < min(3 * xm * q - abs(tol1 * q), abs(e * q)):
-                e, d = d, p / q
-            else:
-                d = e = xm
-        else:
-            d = e = xm
-        a, fa = b, fb
-        b += d if abs(d) > tol1 else math.copysign(tol1, xm)
-        fb = f(b)
-    return b

@@ -29,7 +29,8 @@ from ..coil import CoilIn
 from ..errors import DragonError
 from ..scenario import Scenario
 from ..sim import DragonSim
-from .clearance import CoilScan, Dip, Event, ScanResult, _brent
+from .clearance import CoilScan, Dip, Event, ScanResult
+from .numerics import brent_root
 
 # Pitch scan step (m): feasibility islands narrower than this can be missed.
 PITCH_SCAN_STEP_M = 0.01
@@ -200,7 +201,7 @@ def _refine(pitches: _Pitches, approaches: list[_Approach], p_lo: float, p_hi: f
     if not (f_hi > 0 > f_lo):
         # The followed approaches do not change sign across the bracket: bisect on full scans.
         return _bisect_on_scans(pitches, p_lo, p_hi)
-    root = _brent(lambda p: pitches.margin(p, approaches)[0], p_hi, p_lo, f_hi, f_lo, PITCH_TOL_M)
+    root = brent_root(lambda p: pitches.margin(p, approaches)[0], p_hi, p_lo, f_hi, f_lo, PITCH_TOL_M)
     for _ in range(8):
         if pitches.margin(root, approaches)[0] > 0:
             return root

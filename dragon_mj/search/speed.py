@@ -33,6 +33,7 @@ from ..errors import DragonError
 from ..geometry import DragonGeometry
 from ..scenario import Scenario
 from ..turn import PIECE_NAMES, TurnGeometry, TurnMotion
+from .numerics import golden_max
 
 # Coarse scan step in the head's arc length (m): this fraction of the shortest bench.
 _SCAN_STEP_FRACTION = 1.0 / 4.0
@@ -46,9 +47,6 @@ _S_TOL_M = 1e-10
 # Candidates whose scanned value is within this relative margin of the peak, beyond the
 # Lipschitz allowance, are refined too (ties between handles on one arc, rounding).
 _TIE_REL = 1e-9
-_INVPHI = (math.sqrt(5.0) - 1.0) / 2.0
-# Golden-section iterations at most (each shrinks the brackets by 0.618).
-_MAX_GOLDEN = 200
 # Times the scan window's end may be extended when no geometric bound applies.
 _MAX_EXTEND = 8
 
@@ -219,31 +217,6 @@ def _refine(motion: TurnMotion, lo: np.ndarray, hi: np.ndarray, handles: int, sa
     return handle, below, above
 
 
-def _golden_max(f, lo: np.ndarray, hi: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
-    """Maximise ``f`` (vector to vector) on each bracket [lo, hi] by golden sections, all at once.
-
-    Returns the best abscissae and values found.
-    """
-    a, b = lo.astype(float).copy(), hi.astype(float).copy()
-    c, d = b - _INVPHI * (b - a), a + _INVPHI * (b - a)
-    fc, fd = f(np.concatenate((c, d))).reshape(2, -1)
-    best_x, best_f = np.where(fc >= fd, c, d), np.maximum(fc, fd)
-    for _ in range(_MAX_GOLDEN):
-        if np.max(b - a) <= tol:
-            break
-        left = fc >= fd  # the maximum lies in [a, d]
-        a, b = np.where(left, a, c), np.where(left, d, b)
-        c_new = np.where(left, b - _INVPHI * (b - a), d)
-        d_new = np.where(left, c, a + _INVPHI * (b - a))
-        x = np.where(left, c_new, d_new)
-        fx = f(x)
-        fc, fd = np.where(left, fx, fd), np.where(left, fc, fx)
-        c, d = c_new, d_new
-        better = fx > best_f
-        best_x, best_f = np.where(better, x, best_x), np.where(better, fx, best_f)
-    return best_x, best_f
-
-
 def find_speed_limit(geometry: DragonGeometry, scenario: Scenario) -> SpeedLimit:
     """The largest head speed on the question-4 path with every handle at or below ``scenario.speed_limit_mps``.
 
@@ -294,7 +267,7 @@ def _maximise(motion: TurnMotion, handle: np.ndarray, lo: np.ndarray, hi: np.nda
         ratio = _ratios(motion, s, handles)
         return ratio[np.tile(handle, len(s) // len(handle)), np.arange(len(s))]
 
-    return _golden_max(ratio_of_candidates, lo, hi, _S_TOL_M)
+    return golden_max(ratio_of_candidates, lo, hi, _S_TOL_M)
 
 
 def _at_peak(motion: TurnMotion, peak_s: float, peak: float, handles: int) -> tuple[tuple[int, ...], int]:
