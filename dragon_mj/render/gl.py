@@ -11,12 +11,16 @@ import subprocess
 import sys
 from typing import Sequence
 
-# Off-screen OpenGL backends in the order tried, and the Debian packages each needs.
+# Off-screen OpenGL backends in the order tried, and the Debian packages each needs; "glx" is the on-screen GL
+# of MuJoCo's viewer (python -m dragon_mj.view, GLFW on X11). scripts/install-system-deps.sh reads this
+# mapping from this file (keep it a literal); the packages of GL_OPTIONAL_BACKENDS it installs where the release has them.
 GL_BACKENDS = ("egl", "osmesa")
 GL_PACKAGES = {
     "egl": ("libegl1", "libopengl0", "libegl-mesa0", "libgl1-mesa-dri"),
     "osmesa": ("libosmesa6",),
+    "glx": ("libgl1", "libglx-mesa0"),
 }
+GL_OPTIONAL_BACKENDS = ("osmesa",)
 GL_PROBE_TIMEOUT_S = 120.0
 
 
