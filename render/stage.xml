@@ -10,15 +10,21 @@
     depend on the dragon's compiler angle unit;
   - nothing here collides (contype and conaffinity 0), so MuJoCo's contacts
     are those of the dragon alone.
-  The <visual> section overrides the dragon's: shadows off, no multisampling,
-  and 12-sided handles (the 446 handle cylinders dominate the triangle count;
-  MuJoCo's default 28 slices halve the frame rate on a CPU renderer for no
-  visible gain at these scales). dragon_mj.render sets offwidth and offheight
-  to the requested frame size, and hides the sites (they sit inside the handles).
+  The <statistic> and <visual> sections are the stage's (the dragon model
+  carries none it needs): the viewer's initial view of a 20 m wide dragon, a
+  1920x1080 off-screen buffer (dragon_mj.render raises it to the requested
+  frame size), no shadow map and no multisampling (each costs about a factor
+  of 8 on a CPU renderer), near and far clipping planes as fractions of the
+  extent, and 12-sided handles (the 446 handle cylinders dominate the
+  triangle count; MuJoCo's default 28 slices halve the frame rate on a CPU
+  renderer for no visible gain at these scales). dragon_mj.render hides the
+  sites (they sit inside the handles).
 -->
 <mujoco model="dragon_stage">
+  <statistic extent="20" center="0 0 0" />
   <visual>
     <global offwidth="1920" offheight="1080" />
+    <map znear="0.01" zfar="50" />
     <quality shadowsize="0" offsamples="0" numslices="12" numstacks="2" />
     <headlight ambient="0.35 0.35 0.35" diffuse="0.35 0.35 0.35" specular="0 0 0" />
     <rgba haze="0.12 0.13 0.15 1" />
