@@ -19,6 +19,10 @@ import numpy as np
 import pytest
 
 from dragon_mj import render
+from dragon_mj.render import colors, command, gl
+from dragon_mj.render.default_clips import default_clip_specs
+from dragon_mj.render.spec import frame_times
+from dragon_mj.scenario import Scenario
 
 REPO = Path(__file__).resolve().parents[1]
 SUBPROCESS_TIMEOUT_S = 300
@@ -55,68 +59,136 @@ def read_video(path: Path) -> np.ndarray:
 
 
 def test_frame_times_follow_start_plus_k_speedup_over_fps():
-    times = render.frame_times(100.0, 103.0, 10.0, 1.0)
+    times = frame_times(100.0, 103.0, 10.0, 1.0)
     assert len(times) == 30
     np.testing.assert_allclose(times, 100.0 + 0.1 * np.arange(30))
-    assert len(render.frame_times(0.0, 412.473838, 30.0, 10.0)) == math.ceil(412.473838 / (10 / 30))
+    assert len(frame_times(0.0, 412.473838, 30.0, 10.0)) == math.ceil(412.473838 / (10 / 30))
 
 
 def test_frame_times_insert_the_first_contact_once():
-    times = render.frame_times(0.0, 10.0, 1.0, 1.0, extra_s=(10.0, 3.0, 20.0))
+    times = frame_times(0.0, 10.0, 1.0, 1.0, extra_s=(10.0, 3.0, 20.0))
     np.testing.assert_allclose(times, list(range(10)) + [10.0])  # 3.0 is a frame already, 20.0 outside
 
 
 def test_frame_times_reject_empty_range():
     with pytest.raises(render.RenderError, match="--end"):
-        render.frame_times(5.0, 5.0, 10.0, 1.0)
+        frame_times(5.0, 5.0, 10.0, 1.0)
 
 
-def test_colour_map_is_neutral_at_the_head_speed_and_diverges():
-    ratios = np.array([0.0, 0.9, 0.99, 1.0, 1.01, 1.1, 2.0])
-    t = render.speed_ratio_to_unit(ratios)
-    assert t[3] == 0.0 and t[0] == -1.0 and t[-1] == 1.0
-    assert np.all(np.diff(t) > 0)
-    np.testing.assert_allclose(render.unit_to_speed_ratio(t), ratios, atol=1e-12)
-    rgba = render.speed_colors(ratios)
-    assert rgba.shape == (7, 4)
-    assert rgba[0, 2] > rgba[0, 0]  # slower: blue
-    assert rgba[-1, 0] > rgba[-1, 2]  # faster: red
-    np.testing.assert_allclose(rgba[3, :3], render.SPEED_COLOR_STOPS[2][1])
+def test_speed_scale_spans_the_clips_own_range_with_round_ticks():
+    ratios = np.array([[0.9712, 0.9935], [0.9801, 0.9968]])
+    scale = colors.SpeedScale.fitted(ratios)
+    assert (scale.low, scale.high) == (0.9712, 0.9968)
+    assert scale.unit(0.9712) == 0.0 and scale.unit(0.9968) == 1.0
+    values, labels = scale.ticks()
+    assert 2 <= len(values) <= 6 and labels == ["0.975", "0.980", "0.985", "0.990", "0.995"]
+    assert np.all((values >= scale.low) & (values <= scale.high))
+    # The ramp is sequential: lighter (luminance up) from the slowest to the fastest.
+    rgba = scale.colors(np.linspace(scale.low, scale.high, 9))
+    luminance = rgba[:, :3] @ (0.2126, 0.7152, 0.0722)
+    assert np.all(np.diff(luminance) > 0)
+    # A dragon moving at one speed everywhere still gets a scale (MIN_SPAN wide, centred).
+    flat = colors.SpeedScale.fitted(np.ones((3, 4)))
+    assert flat.high - flat.low == pytest.approx(colors.MIN_SPAN) and (flat.low + flat.high) / 2 == 1.0
+
+
+def test_head_tail_and_touching_pair_have_their_own_colours():
+    scale = colors.SpeedScale(0.9, 1.1)
+    rgba = colors.bench_colors(np.full(10, 1.0), scale, contact=(3, 7))
+    np.testing.assert_allclose(rgba[0], colors.HEAD_RGBA)
+    np.testing.assert_allclose(rgba[-1], colors.TAIL_RGBA)
+    np.testing.assert_allclose(rgba[[2, 6]], [colors.CONTACT_RGBA] * 2)
+    np.testing.assert_allclose(rgba[1], scale.colors(1.0))
+    ramp = scale.colors(np.linspace(0.9, 1.1, 50))[:, :3]
+    for own in (colors.HEAD_RGBA, colors.TAIL_RGBA, colors.CONTACT_RGBA):  # not on the ramp
+        assert np.min(np.abs(ramp - own[:3]).sum(axis=1)) > 0.4
 
 
 def test_bench_speed_is_the_mean_of_its_handles_over_the_head():
     speeds = np.array([[2.0, 1.0], [1.0, 1.0], [3.0, 0.5]])
-    np.testing.assert_allclose(render.bench_speed_ratios(speeds), [[0.75, 1.0], [1.0, 0.75]])
+    np.testing.assert_allclose(colors.bench_speed_ratios(speeds), [[0.75, 1.0], [1.0, 0.75]])
 
 
-def test_default_clips_cover_both_scenes_and_hold_the_first_contact(tmp_path):
-    specs = render.default_clip_specs(tmp_path)
+def test_top_camera_track_keeps_every_box_in_the_region_and_moves_smoothly():
+    """A box shrinking from 12 m to 8 m half size: the camera comes down, smoothly, never cutting the box."""
+    from dragon_mj.render.cameras import Region, top_camera_track
+
+    t = np.linspace(0.0, 1.0, 120)
+    half = 12.0 - 4.0 * t ** 2
+    lo = np.column_stack((-half + 0.5 * t, -half))
+    hi = np.column_stack((half + 0.5 * t, half))
+    width, height, fovy = 640, 360, 45.0
+    region = Region(100, 0, 520, 360)
+    track = top_camera_track(lo, hi, 0.15, width, height, fovy, region, smooth_frames=10)
+    focal = (height / 2) / math.tan(math.radians(fovy) / 2)
+    for corner in (lo, hi):
+        col = width / 2 + focal * (corner[:, 0] - track[:, 0]) / track[:, 2]
+        row = height / 2 - focal * (corner[:, 1] - track[:, 1]) / track[:, 2]
+        assert np.all((col >= region.left) & (col <= region.right)), col
+        assert np.all((row >= region.top) & (row <= region.bottom)), row
+    assert track[-1, 2] < 0.8 * track[0, 2]  # zoomed in (8 m of 12 m, less the smoothing's lag)
+    assert np.max(np.abs(np.diff(track[:, 2], 2))) < 0.05 * track[0, 2] / 10  # no jumps
+
+
+def test_overlay_is_readable_at_640x360_and_leaves_the_legend_clear():
+    from dragon_mj.render.overlay import Overlay
+
+    for width, height in ((640, 360), (1280, 720)):
+        overlay = Overlay(width, height, colors.SpeedScale(0.97, 1.0), inset=True)
+        assert overlay.small_px >= 12 and overlay.font_px >= 13
+        assert overlay.font_px >= height / 30
+        region = overlay.region()
+        assert region.right < overlay.legend_xy[0]  # the dragon is framed left of the legend
+        assert region.left > overlay.inset_box()[2]  # and right of the inset
+        assert overlay.legend_xy[0] + overlay.legend.width <= width and overlay.legend.height <= height
+
+
+def test_default_clips_cover_both_scenes(tmp_path):
+    specs = default_clip_specs(tmp_path)
     assert [(s.scene, s.camera) for s in specs] == [("coil", "top"), ("turn", "top")]
     assert specs[0].start_s is None and specs[0].end_s is None  # 0 s .. termination
-    assert specs[0].hold_s > 0 and specs[1].hold_s == 0
+    assert all(s.hold_s is None for s in specs)  # the first contact's frame held DEFAULT_HOLD_S when shown
     assert all(s.out_path().parent == tmp_path for s in specs)
 
 
 def test_clip_argv_round_trips_through_the_parser(tmp_path):
     spec = render.ClipSpec(scene="turn", start_s=-5.0, end_s=5.0, fps=12.0, speedup=2.5, width=320, height=180,
                            camera="chase", out=tmp_path / "a.mp4", hold_s=1.0)
-    scenario = render.Scenario(pitch_m=0.6, turn_pitch_m=1.8)
-    args = render.build_parser().parse_args(render.clip_argv(spec, None, scenario))
+    scenario = Scenario(pitch_m=0.6, turn_pitch_m=1.8)
+    args = command.build_parser().parse_args(command.clip_argv(spec, None, scenario))
     assert (args.scene, args.start, args.end, args.fps, args.speedup, args.width, args.height, args.camera,
             args.out, args.hold) == ("turn", -5.0, 5.0, 12.0, 2.5, 320, 180, "chase", tmp_path / "a.mp4", 1.0)
     assert (args.pitch_m, args.turn_pitch_m) == (0.6, 1.8)
 
 
+def test_help_offers_no_flag_that_does_nothing_for_a_picture():
+    text = command.build_parser().format_help()
+    assert "--speed-limit" not in text
+    assert "--pitch" in text and "--turn-pitch" in text
+
+
 def test_gl_error_names_the_missing_packages(monkeypatch):
-    monkeypatch.setattr(render.gl, "_GL_CHOSEN", None)
-    monkeypatch.setattr(render.gl, "probe_gl", lambda backend: (False, f"{backend} cannot start"))
-    monkeypatch.setattr(render.gl, "missing_gl_packages", lambda: ["libegl-mesa0", "libosmesa6"])
+    monkeypatch.setattr(gl, "_GL_CHOSEN", None)
+    monkeypatch.setattr(gl, "probe_gl", lambda backend: (False, f"{backend} cannot start"))
+    monkeypatch.setattr(gl, "missing_gl_packages", lambda: ["libegl-mesa0", "libosmesa6"])
     monkeypatch.setenv("MUJOCO_GL", "egl")
     with pytest.raises(render.GLUnavailable) as err:
-        render.choose_gl()
+        gl.choose_gl()
     message = str(err.value)
     assert "\n" not in message
     assert "libegl-mesa0 libosmesa6" in message and "install-system-deps.sh" in message
+
+
+def test_install_script_installs_the_gl_packages_of_gl_py():
+    """The GL package list is typed once, in gl.py; the install script reads it from there."""
+    done = subprocess.run(["bash", str(REPO / "scripts" / "install-system-deps.sh"), "--list"],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    required, optional = (line.split() for line in done.stdout.strip().splitlines()[:2])
+    expected_optional = [p for b in gl.GL_OPTIONAL_BACKENDS for p in gl.GL_PACKAGES[b]]
+    expected_required = [p for b, ps in gl.GL_PACKAGES.items() if b not in gl.GL_OPTIONAL_BACKENDS for p in ps]
+    assert optional == expected_optional
+    assert required[:len(expected_required)] == expected_required and "xvfb" in required
 
 
 # ---------------------------------------------------------------------------
@@ -136,6 +208,10 @@ def test_gl_error_names_the_missing_packages(monkeypatch):
     (["--out", "clip.avi"], ".mp4"),
     (["--model", "no/such/model.xml"], "no/such/model.xml"),
     (["--pitch", "-1"], "--pitch"),
+    (["--hold", "1e12"], "--hold"),  # held frames count against the frame limit
+    (["--speedup", "1e308"], "--speedup"),
+    (["--scene", "turn", "--start", "-1", "--turn-pitch", "1e308"], "--turn-pitch"),
+    (["--speed-limit", "3"], "--speed-limit"),  # not offered: changes nothing in a picture
 ])
 def test_bad_input_is_one_line_exit_2_and_no_file(tmp_path, args, words):
     out = tmp_path / "clip.mp4"
@@ -196,6 +272,7 @@ def test_dragon_is_where_the_kinematics_puts_it():
         import json
         import numpy as np
         from dragon_mj import render
+        from dragon_mj.render.cameras import project
         clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=100.0, end_s=100.5, fps=2, speedup=1,
                                                    width=640, height=360))
         import mujoco
@@ -208,13 +285,13 @@ def test_dragon_is_where_the_kinematics_puts_it():
         names = clip.sim.geometry.names
         look = np.array([model.geom(n + "_look").id for n in names])
         centres = data.geom_xpos[look]
-        px = np.rint(render.project(model, data, "top", centres, 640, 360)).astype(int)
+        px = np.rint(project(model, data, "top", centres, 640, 360)).astype(int)
         inside = (px[:, 0] >= 0) & (px[:, 0] < 640) & (px[:, 1] >= 0) & (px[:, 1] < 360)
         hit = [int(seg[r, c, 0]) for c, r in px[inside]]
         body_of = [int(model.geom_bodyid[g]) if g >= 0 else -1 for g in hit]
         expected = [int(model.geom_bodyid[g]) for g in look[inside]]
-        head_xy = clip._stager.state.xy_m[0, 0]
-        head_px = np.rint(render.project(model, data, "top", [[*head_xy, centres[0, 2]]], 640, 360)[0]).astype(int)
+        head_xy = clip.poser.state.xy_m[0, 0]
+        head_px = np.rint(project(model, data, "top", [[*head_xy, centres[0, 2]]], 640, 360)[0]).astype(int)
         head_geom = int(seg[head_px[1], head_px[0], 0])
         print(json.dumps({"inside": int(inside.sum()), "benches": len(names),
                           "matches": int(sum(a == b for a, b in zip(body_of, expected))),
@@ -226,31 +303,111 @@ def test_dragon_is_where_the_kinematics_puts_it():
     assert result["head_geom"] in ("head_look", "head_front_handle"), result
 
 
-def test_first_contact_is_highlighted_in_green(tmp_path):
-    """With a first contact inside the clip, its frame is added and the pair is drawn green."""
+def test_first_contact_is_red_ringed_with_an_inset_and_held(tmp_path):
+    """With a first contact inside the clip, its frame is added, the pair drawn red with rings and the
+    zoomed inset in the bottom-left corner, and that frame held DEFAULT_HOLD_S."""
     result = run_python(f"""
         import json
-        from pathlib import Path
         import numpy as np
         from dragon_mj import render
-        render.clip.find_first_contact = lambda model_path, scenario: render.Termination(101.25, (1, 9), None)
+        from dragon_mj.render.cameras import project
+        from dragon_mj.render import clip as clip_module, colors
+
+        def fake_contact(model_path, scenario):
+            from dragon_mj.search.termination import Termination
+            return Termination(101.25, (1, 9), None)
+
+        clip_module.find_first_contact = fake_contact
         clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=100.0, end_s=102.0, fps=2, speedup=1,
                                                    width=320, height=180))
         import mujoco
         with mujoco.Renderer(clip.model, 180, 320) as renderer:
-            before, _ = clip.frame(renderer, 0)
+            before = clip.frame(renderer, 0)
             k = int(np.argmin(np.abs(clip.times_s - 101.25)))
-            after, _ = clip.frame(renderer, k)
+            after = clip.frame(renderer, k)
             rgba = clip.model.geom_rgba[[clip.model.geom("head_look").id, clip.model.geom("body_008_look").id]]
-        def green(img):  # below the caption lines
-            img = img[50:].astype(int)
-            return int(((img[..., 1] > 200) & (img[..., 0] < 150) & (img[..., 2] < 150)).sum())
-        print(json.dumps({{"times": clip.times_s.tolist(), "before": green(before), "after": green(after),
-                          "rgba": rgba.tolist()}}))
+        left, top, right, bottom = clip.overlay.inset_box()
+        legend_x = clip.overlay.legend_xy[0]
+        def red(img):  # the dragon's part of the frame, below the caption lines, left of the legend
+            img = img[50:, right + 2:legend_x].astype(int)
+            return int(((img[..., 0] > 180) & (img[..., 1] < 90) & (img[..., 2] < 90)).sum())
+        def border(img):  # the inset's red frame
+            edge = img[top:bottom, left].astype(int)
+            return float(((edge[:, 0] > 180) & (edge[:, 1] < 120)).mean())
+        print(json.dumps({{"times": clip.times_s.tolist(), "before": red(before), "after": red(after),
+                          "border_before": border(before), "border_after": border(after),
+                          "hold_at": clip.hold_at, "hold": clip.hold, "k": k, "rgba": rgba.tolist(),
+                          "contact": list(colors.CONTACT_RGBA)}}))
     """)
     assert result["times"] == [100.0, 100.5, 101.0, 101.25, 101.5]
     assert result["before"] == 0 and result["after"] > 20, result
-    np.testing.assert_allclose(result["rgba"], [render.COLLISION_RGBA] * 2, atol=1e-6)  # float32 in MuJoCo
+    assert result["border_before"] < 0.2 and result["border_after"] > 0.8, result
+    assert (result["hold_at"], result["hold"]) == (result["k"], 4)  # 2 s at 2 fps, on the contact's frame
+    np.testing.assert_allclose(result["rgba"], [result["contact"]] * 2, atol=1e-6)  # float32 in MuJoCo
+
+
+def test_sigterm_leaves_no_file_and_exits_143(tmp_path):
+    """SIGTERM while frames are being encoded: no MP4, no temporary file, one error line, exit 143."""
+    import signal
+    import time
+
+    out = tmp_path / "long.mp4"
+    proc = subprocess.Popen([sys.executable, "-m", "dragon_mj.render", "--no-progress", "--start", "100",
+                             "--end", "400", "--fps", "10", "--speedup", "1", "--width", "160", "--height", "90",
+                             "--out", str(out)], cwd=REPO, env=_env(), stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + SUBPROCESS_TIMEOUT_S
+    while not list(tmp_path.glob(".long.*.tmp.mp4")) and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.5)  # some frames into the encoder
+    proc.send_signal(signal.SIGTERM)
+    _, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 143, stderr
+    errors = [line for line in stderr.strip().splitlines() if line.strip()][1:]  # after "render: OpenGL through"
+    assert errors == ["error: terminated; no file written"], stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_narrower_board_class_renders_narrower_benches(tmp_path):
+    """One edit of body_board's width changes what collides and what is seen: the looks follow the boards."""
+    model = (REPO / "models" / "bench_dragon.xml").read_text()
+    marker = '<default class="body_board">'
+    head, rest = model.split(marker, 1)
+    geom_end = rest.index("/>")
+    geom = rest[:geom_end]
+    sizes = geom.split('size="', 1)[1].split('"', 1)[0].split()
+    narrow_sizes = [sizes[0], "0.05", *sizes[2:]]
+    narrowed = head + marker + geom.replace(f'size="{" ".join(sizes)}"', f'size="{" ".join(narrow_sizes)}"') \
+        + rest[geom_end:]
+    assert narrowed != model
+    narrow = tmp_path / "narrow.xml"
+    narrow.write_text(narrowed)
+    result = run_python(f"""
+        import json
+        import numpy as np
+        from dragon_mj import render
+        from dragon_mj.render.cameras import project
+        counts, widths = [], []
+        for path in (None, {str(narrow)!r}):
+            clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=100.0, end_s=100.5, fps=2, speedup=1,
+                                                       width=320, height=180), model_path=path)
+            import mujoco
+            model = clip.model
+            with mujoco.Renderer(model, 180, 320) as renderer:
+                clip.pose(0)
+                renderer.enable_segmentation_rendering()
+                renderer.update_scene(clip.sim.data, camera="top", scene_option=clip.scene_option())
+                seg = renderer.render()[..., 0]
+            looks = [model.geom(n + "_look").id for n in clip.sim.geometry.names[1:-1]]
+            counts.append(int(np.isin(seg, looks).sum()))
+            widths.append([float(model.geom_size[model.geom("body_100_look").id][1]),
+                           float(model.geom_size[model.geom("body_100_board").id][1])])
+        print(json.dumps({{"counts": counts, "widths": widths}}))
+    """)
+    (wide, narrow_count), (wide_w, narrow_w) = result["counts"], result["widths"]
+    assert wide_w == [pytest.approx(0.15)] * 2 and narrow_w == [pytest.approx(0.05)] * 2
+    # A third of the width: far fewer body pixels (handles and stacking keep it above a third).
+    assert narrow_count < 0.6 * wide, result
 
 
 def test_turn_scene_renders(tmp_path):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import TYPE_CHECKING
 
@@ -12,27 +13,60 @@ if TYPE_CHECKING:  # imported lazily: MuJoCo must not be imported before the GL 
 
 CAMERAS = ("top", "chase")
 CHASE_RIG = "chase_rig"
-# Top camera framing: margin around every handle of the clip, as a fraction of the half extent.
+# Top camera framing: margin around the dragon, as a fraction of its half extent.
 TOP_MARGIN = 0.06
+# The top camera's zoom and pan are smoothed over this much video (s) either side of a frame.
+TOP_SMOOTHING_S = 1.0
+# The turn's top view: the turn-around disc and this many disc radii round its centre.
+TURN_VIEW_RADII = 2.2
 
 
-def frame_top_camera(model: "mujoco.MjModel", xy_m: np.ndarray, half_width_m: float, aspect: float,
-                     look_height_m: float) -> None:
-    """Move the ``top`` camera over the box of every handle in ``xy_m`` (m, shape (..., 2)).
+@dataclasses.dataclass(frozen=True)
+class Region:
+    """The part of the frame the dragon is framed in (pixels: left, top, right, bottom), clear of the legend."""
 
-    The camera keeps the stage's orientation (straight down); its height is the
-    lowest that shows the box plus the board half width (m) and TOP_MARGIN on
-    every side, above ``look_height_m`` (m); ``aspect`` is width / height.
+    left: float
+    top: float
+    right: float
+    bottom: float
+
+
+def _window(values: np.ndarray, half: int, reduce) -> np.ndarray:
+    """``reduce`` over a window of ``2 * half + 1`` frames along axis 0 (edges repeated)."""
+    if half <= 0 or len(values) < 2:
+        return values
+    padded = np.concatenate((np.repeat(values[:1], half, axis=0), values, np.repeat(values[-1:], half, axis=0)))
+    windows = np.lib.stride_tricks.sliding_window_view(padded, 2 * half + 1, axis=0)
+    return reduce(windows, axis=-1)
+
+
+def top_camera_track(lo_m: np.ndarray, hi_m: np.ndarray, half_width_m: float, width: int, height: int,
+                     fovy_deg: float, region: Region, smooth_frames: int) -> np.ndarray:
+    """Positions (x, y, height above the benches; m, shape (T, 3)) of the straight-down ``top`` camera.
+
+    Frame k shows the box ``lo_m[k]``..``hi_m[k]`` (m, shape (T, 2)) grown by
+    the board half width and TOP_MARGIN inside ``region`` of the image. The
+    centre is a moving average over ``smooth_frames`` either side; the height is
+    a moving average of a moving maximum over twice that, so it changes smoothly
+    and is never below what frame k needs: the whole box is always in view.
     """
-    cam = model.camera("top")
-    points = np.asarray(xy_m, dtype=float).reshape(-1, 2)
-    lo, hi = points.min(axis=0), points.max(axis=0)
-    centre = (lo + hi) / 2
-    half = (hi - lo) / 2 + half_width_m
-    half *= 1.0 + TOP_MARGIN
-    tan_half_fovy = math.tan(math.radians(float(cam.fovy[0])) / 2)
-    distance = max(half[1], half[0] / aspect, 1.0) / tan_half_fovy
-    cam.pos[:] = (centre[0], centre[1], look_height_m + distance)
+    lo, hi = np.asarray(lo_m, dtype=float), np.asarray(hi_m, dtype=float)
+    centre = _window((lo + hi) / 2, smooth_frames, np.mean)
+    half = (np.maximum(hi - centre, centre - lo) + half_width_m) * (1.0 + TOP_MARGIN)
+    focal = (height / 2) / math.tan(math.radians(fovy_deg) / 2)
+    region_w, region_h = region.right - region.left, region.bottom - region.top
+    need = np.maximum(np.maximum(half[:, 0] / (region_w / 2), half[:, 1] / (region_h / 2)) * focal, 1.0)
+    distance = _window(_window(need, 2 * smooth_frames, np.max), smooth_frames, np.mean)
+    shift_col = (region.left + region.right) / 2 - width / 2
+    shift_row = (region.top + region.bottom) / 2 - height / 2
+    x = centre[:, 0] - shift_col * distance / focal
+    y = centre[:, 1] + shift_row * distance / focal
+    return np.column_stack((x, y, distance))
+
+
+def set_top_camera(model: "mujoco.MjModel", position: np.ndarray, look_height_m: float) -> None:
+    """Put the ``top`` camera at one row of :func:`top_camera_track` (m), above ``look_height_m`` (m)."""
+    model.cam_pos[model.camera("top").id] = (position[0], position[1], look_height_m + position[2])
 
 
 def place_chase_rig(model: "mujoco.MjModel", data: "mujoco.MjData", xy_m: np.ndarray) -> None:
@@ -76,3 +110,16 @@ def scene_option() -> "mujoco.MjvOption":
     option = mujoco.MjvOption()
     option.sitegroup[:] = 0
     return option
+
+
+def zoom_camera(model: "mujoco.MjModel", centre_m: np.ndarray, half_height_m: float) -> "mujoco.MjvCamera":
+    """A free camera straight down on ``centre_m`` (m, (x, y, z)) showing ``half_height_m`` (m) above and below
+    it, oriented like ``top`` (image right +x, up +y): the contact inset."""
+    import mujoco
+
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+    cam.lookat[:] = centre_m
+    cam.azimuth, cam.elevation = 90.0, -90.0
+    cam.distance = half_height_m / math.tan(math.radians(float(model.vis.global_.fovy)) / 2)
+    return cam

@@ -12,14 +12,15 @@ from typing import TYPE_CHECKING, Callable
 import numpy as np
 
 from ..scenario import Scenario
-from .cameras import frame_top_camera, scene_option
-from .encode import encode_frames
+from .cameras import TOP_SMOOTHING_S, TURN_VIEW_RADII, scene_option, top_camera_track, zoom_camera
+from .encode import LoopTimes, encode_frames
+from .errors import RenderError
 from .gl import choose_gl
-from .overlay import Overlay
-from .scenes import default_end, default_start, find_first_contact, scene_motion
-from .spec import ClipSpec, frame_times
-from .stager import Stager
-from .stage import load_staged_model
+from .overlay import INSET_SPAN_M, Overlay
+from .poser import Poser
+from .scenes import default_end, default_start, find_first_contact, scene_motion, shows_contact
+from .spec import DEFAULT_HOLD_S, MAX_FRAMES, ClipSpec, frame_times
+from .staged_model import load_staged_model
 
 if TYPE_CHECKING:  # imported lazily: MuJoCo must not be imported before the GL backend is chosen
     import mujoco
@@ -38,9 +39,7 @@ class ClipResult:
       times_s: simulation time of each rendered frame (s).
       width, height: frame size (pixels).
       backend: the OpenGL backend that ran (``egl`` or ``osmesa``) and its renderer string.
-      wall_s: seconds spent in the frame loop (pose, render, overlay, encode).
-      render_s: of which in ``mujoco.Renderer`` (update_scene and render).
-      encode_s: of which handing frames to ffmpeg (blocks while the encoder is behind).
+      times: where the frame loop's time went (s): posing, scene update, renderer, overlay, encoder.
       frames_per_s: rendered frames per second of wall time of the loop.
       termination_s: the first-contact time shown (s), or None.
     """
@@ -51,18 +50,18 @@ class ClipResult:
     width: int
     height: int
     backend: str
-    wall_s: float
-    render_s: float
-    encode_s: float
+    times: LoopTimes
     frames_per_s: float
     termination_s: float | None
 
     def summary_line(self) -> str:
         """The line printed when a clip is written."""
+        t = self.times
         return (f"wrote {self.path}: {self.frames} frames of {self.width}x{self.height}, "
                 f"t = {self.times_s[0]:.2f} .. {self.times_s[-1]:.2f} s; "
-                f"{self.frames_per_s:.1f} frames/s ({len(self.times_s)} frames in {self.wall_s:.2f} s, "
-                f"of which renderer {self.render_s:.2f} s, encoder {self.encode_s:.2f} s) via {self.backend}")
+                f"{self.frames_per_s:.1f} frames/s ({len(self.times_s)} frames in {t.wall_s:.2f} s; render thread: "
+                f"pose {t.pose_s:.2f} s, scene update {t.scene_s:.2f} s, renderer {t.render_s:.2f} s; "
+                f"alongside: overlay {t.overlay_s:.2f} s, encoder {t.encode_s:.2f} s) via {self.backend}")
 
 
 @dataclasses.dataclass
@@ -73,8 +72,11 @@ class Clip:
       spec: what was asked for.
       sim: the dragon on the stage (``sim.model`` holds the stage's cameras).
       times_s: simulation time of each frame (s).
-      termination: the first contact highlighted from its time on, or None.
+      termination: the first contact marked from its time on, or None.
       backend: the OpenGL backend chosen.
+      hold_at, hold: the frame held (the first contact's, else the last) and for how many extra frames.
+      poser: poses the dragon for a frame and says what to write on it.
+      overlay: draws onto the rendered frames.
     """
 
     spec: ClipSpec
@@ -82,8 +84,10 @@ class Clip:
     times_s: np.ndarray
     termination: Termination | None
     backend: str
-    _stager: Stager
-    _overlay: Overlay
+    hold_at: int
+    hold: int
+    poser: Poser
+    overlay: Overlay
     _option: "mujoco.MjvOption"
 
     @property
@@ -93,23 +97,42 @@ class Clip:
 
     def pose(self, k: int) -> None:
         """Pose frame ``k``: benches, colours, chase rig and cameras (``sim.data`` then holds it)."""
-        self._stager.pose(k)
+        self.poser.pose(k)
 
     def scene_option(self) -> "mujoco.MjvOption":
         """The visual options the frames are rendered with."""
         return self._option
 
-    def frame(self, renderer, k: int) -> tuple[np.ndarray, float]:
-        """Frame ``k`` as RGB pixels (height, width, 3), and the seconds spent in ``renderer``."""
-        spec, stager = self.spec, self._stager
-        stager.pose(k)
+    def render(self, renderer, k: int, times: LoopTimes | None = None):
+        """Pose and render frame ``k`` (this thread, which owns the GL context); what :meth:`finish` draws on."""
+        spec, poser = self.spec, self.poser
+        times = times if times is not None else LoopTimes()
         t0 = time.perf_counter()
+        poser.pose(k)
+        t1 = time.perf_counter()
         renderer.update_scene(self.sim.data, camera=spec.camera, scene_option=self._option)
+        t2 = time.perf_counter()
         pixels = renderer.render()
-        render_s = time.perf_counter() - t0
-        rings, radius = stager.rings(spec.camera, spec.width, spec.height) if stager.highlighted(k) else (None, 0.0)
-        labels = stager.head_label(spec.camera, spec.width, spec.height)
-        return self._overlay.draw(pixels, stager.caption(k), rings, radius, labels), render_s
+        t3 = time.perf_counter()
+        rings, radius, inset = None, 0.0, None
+        if poser.highlighted(k):
+            rings, radius = poser.rings(spec.camera, spec.width, spec.height)
+            renderer.update_scene(self.sim.data, camera=zoom_camera(self.model, poser.contact_point(),
+                                                                    INSET_SPAN_M / 2), scene_option=self._option)
+            inset = renderer.render()
+        t4 = time.perf_counter()
+        times.pose_s += t1 - t0
+        times.scene_s += t2 - t1
+        times.render_s += t3 - t2 + t4 - t3
+        return pixels, poser.caption(k), rings, radius, poser.labels(spec.camera, spec.width, spec.height), inset
+
+    def finish(self, rendered) -> np.ndarray:
+        """The frame as RGB pixels (height, width, 3): what :meth:`render` gave, with the overlay drawn."""
+        return self.overlay.draw(*rendered)
+
+    def frame(self, renderer, k: int) -> np.ndarray:
+        """Frame ``k`` as it is written (RGB pixels (height, width, 3)), on this thread."""
+        return self.finish(self.render(renderer, k))
 
 
 def prepare_clip(spec: ClipSpec = ClipSpec(), model_path: Path | None = None,
@@ -143,13 +166,27 @@ def prepare_clip(spec: ClipSpec = ClipSpec(), model_path: Path | None = None,
     end_s = spec.end_s if spec.end_s is not None else default_end(spec.scene, scenario, termination)
     extra = (termination.time_s,) if termination is not None else ()
     times = frame_times(start_s, end_s, spec.fps, spec.speedup, extra)
-    if termination is not None and not times[-1] >= termination.time_s - 1e-9:
-        termination = None  # the clip ends before the first contact: nothing to highlight
+    if not shows_contact(float(times[-1]), termination):
+        termination = None  # the clip ends before the first contact: nothing to mark
+    hold_s = spec.hold_s if spec.hold_s is not None else (DEFAULT_HOLD_S if termination is not None else 0.0)
+    hold = int(round(hold_s * spec.fps))
+    if len(times) + hold > MAX_FRAMES:
+        raise RenderError(f"{len(times)} frames and {hold} held frames are more than {MAX_FRAMES}; "
+                          "lower --hold or --fps, or raise --speedup")
+    hold_at = (int(np.flatnonzero([shows_contact(float(t), termination) for t in times])[0])
+               if termination is not None else len(times) - 1)
     state = scene_motion(spec.scene, sim.geometry, scenario).states(times)
-    stager = Stager(sim, state, termination, spec.scene, disc)
-    frame_top_camera(model, state.xy_m, float(sim.geometry.half_width_m.max()), spec.width / spec.height,
-                     float(stager.bench_centre_z.max()))
-    return Clip(spec, sim, times, termination, backend, stager, Overlay(spec.width, spec.height), scene_option())
+    poser = Poser(sim, state, termination, spec.scene, None, disc)
+    overlay = Overlay(spec.width, spec.height, poser.scale, inset=termination is not None)
+    if spec.scene == "turn":  # the turn-around disc and its surroundings, fixed: the S-curve in the middle
+        r = TURN_VIEW_RADII * scenario.turn_radius_m
+        lo, hi = np.full((len(times), 2), -r), np.full((len(times), 2), r)
+    else:  # the whole dragon, frame by frame
+        lo, hi = state.xy_m.min(axis=0), state.xy_m.max(axis=0)
+    poser.top_track = top_camera_track(lo, hi, float(sim.geometry.half_width_m.max()), spec.width, spec.height,
+                                       float(model.cam_fovy[model.camera("top").id]), overlay.region(),
+                                       int(round(TOP_SMOOTHING_S * spec.fps)))
+    return Clip(spec, sim, times, termination, backend, hold_at, hold, poser, overlay, scene_option())
 
 
 def render_clip(spec: ClipSpec = ClipSpec(), model_path: Path | None = None, scenario: Scenario | None = None,
@@ -157,17 +194,17 @@ def render_clip(spec: ClipSpec = ClipSpec(), model_path: Path | None = None, sce
     """Render one clip to an MP4 (see :func:`prepare_clip` for the arguments and errors).
 
     Args:
-      progress: draw a progress bar on stderr.
+      progress: draw a progress bar on stderr (tqdm; only when stderr is a terminal).
       log: where to print the backend line (default: stderr).
 
     Returns:
-      what was written, with its frame rate.
+      what was written, with its frame rate and where the time went.
     """
     clip = prepare_clip(spec, model_path, scenario)
     (log or (lambda line: print(line, file=sys.stderr)))(f"render: OpenGL through {clip.backend}")
-    hold = int(round(spec.hold_s * spec.fps))
     out = spec.out_path()
-    wall_s, render_s, encode_s = encode_frames(spec, out, len(clip.times_s), hold, clip.frame, clip.model, progress)
-    return ClipResult(out, len(clip.times_s) + hold, clip.times_s, spec.width, spec.height, clip.backend, wall_s,
-                      render_s, encode_s, len(clip.times_s) / wall_s,
+    times = encode_frames(spec, out, len(clip.times_s), clip.hold_at, clip.hold, clip.render, clip.finish,
+                          clip.model, progress)
+    return ClipResult(out, len(clip.times_s) + clip.hold, clip.times_s, spec.width, spec.height, clip.backend,
+                      times, len(clip.times_s) / times.wall_s,
                       clip.termination.time_s if clip.termination is not None else None)

@@ -1,30 +1,40 @@
-"""The speed colour map: each bench's speed over the head's, mapped to a fixed diverging scale.
+"""The bench colours: speed over the head's on a scale fitted to the clip, the head, the tail, the touching pair.
 
-x = bench speed / head speed; the map is symmetric in log scale about x = 1:
-t = sign(x-1) log10(1 + |x-1|/W) / log10(1 + S/W), clipped to [-1, 1], so that
-both the coil-in's small differences (x within 3 % of 1) and the turn-around's
-large ones (x up to about 1.6) read on one fixed scale.
+x = bench speed / head speed. :class:`SpeedScale` maps the clip's own range of
+x (the coil-in's 0.97..1.0 as much as the turn's 0.9..1.6) onto a sequential
+blue-to-mint ramp, so every clip uses its whole ramp; the head, the tail and
+the touching pair have colours outside the ramp (orange, violet, red).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
 
-SPEED_RATIO_LINEAR_WIDTH = 1e-3  # W: |x - 1| below this is near-linear
-SPEED_RATIO_SPAN = 1.0  # S: |x - 1| at the ends of the map (x = 0 and x = 2)
-# Diverging colours along t: slower than the head blue, as fast light grey, faster red.
+# The ramp along u in [0, 1]: slowest dark blue, through teal, to fastest pale mint.
 SPEED_COLOR_STOPS = (
-    (-1.0, (0.12, 0.30, 0.80)),
-    (-0.5, (0.30, 0.62, 0.95)),
-    (0.0, (0.93, 0.93, 0.90)),
-    (0.5, (0.98, 0.60, 0.25)),
-    (1.0, (0.85, 0.10, 0.12)),
+    (0.00, (0.16, 0.12, 0.42)),
+    (0.25, (0.19, 0.33, 0.66)),
+    (0.50, (0.16, 0.58, 0.70)),
+    (0.75, (0.40, 0.80, 0.66)),
+    (1.00, (0.86, 0.97, 0.84)),
 )
-# The colliding pair, from the first contact on: the benches (RGBA in [0, 1]) and their caption (RGB 0-255).
-COLLISION_RGBA = (0.10, 1.00, 0.25, 1.0)
-COLLISION_TEXT_RGB = (90, 255, 110)
+# Colours of their own (RGBA in [0, 1]), and as 0-255 RGB for text.
+HEAD_RGBA = (1.00, 0.62, 0.08, 1.0)
+TAIL_RGBA = (0.78, 0.36, 0.90, 1.0)
+CONTACT_RGBA = (0.95, 0.06, 0.06, 1.0)
+# The smallest span of x a scale shows (a dragon whose benches all move at the head's speed).
+MIN_SPAN = 1e-3
+
+
+def rgb255(rgba) -> tuple[int, int, int]:
+    """An RGBA in [0, 1] as RGB 0-255 (for text and legend swatches)."""
+    return tuple(int(round(255 * c)) for c in rgba[:3])
+
+
+CONTACT_TEXT_RGB = (255, 70, 60)  # the contact's red, lightened to read on the dark floor
 
 
 def bench_speed_ratios(speed_mps: np.ndarray) -> np.ndarray:
@@ -39,24 +49,59 @@ def bench_speed_ratios(speed_mps: np.ndarray) -> np.ndarray:
     return 0.5 * (speed_mps[:-1] + speed_mps[1:]) / speed_mps[:1]
 
 
-def speed_ratio_to_unit(ratio: np.ndarray) -> np.ndarray:
-    """Position t in [-1, 1] of speed ratios on the colour map (see the module docstring)."""
-    d = np.asarray(ratio, dtype=float) - 1.0
-    t = np.sign(d) * np.log10(1.0 + np.abs(d) / SPEED_RATIO_LINEAR_WIDTH)
-    return np.clip(t / math.log10(1.0 + SPEED_RATIO_SPAN / SPEED_RATIO_LINEAR_WIDTH), -1.0, 1.0)
+@dataclasses.dataclass(frozen=True)
+class SpeedScale:
+    """A linear scale of speed ratio x from ``low`` (u = 0) to ``high`` (u = 1)."""
+
+    low: float
+    high: float
+
+    @classmethod
+    def fitted(cls, ratios: np.ndarray) -> "SpeedScale":
+        """The scale from the smallest to the largest finite ratio, widened to at least MIN_SPAN about its middle."""
+        values = np.asarray(ratios, dtype=float)
+        values = values[np.isfinite(values)]
+        if values.size == 0:
+            return cls(1.0 - MIN_SPAN / 2, 1.0 + MIN_SPAN / 2)
+        low, high = float(values.min()), float(values.max())
+        if high - low < MIN_SPAN:
+            mid = (low + high) / 2
+            low, high = mid - MIN_SPAN / 2, mid + MIN_SPAN / 2
+        return cls(low, high)
+
+    def unit(self, ratio: np.ndarray) -> np.ndarray:
+        """Position u in [0, 1] of speed ratios on the ramp."""
+        return np.clip((np.asarray(ratio, dtype=float) - self.low) / (self.high - self.low), 0.0, 1.0)
+
+    def colors(self, ratio: np.ndarray) -> np.ndarray:
+        """RGBA in [0, 1] of speed ratios, shape ``ratio.shape + (4,)``."""
+        u = self.unit(ratio)
+        stops = np.array([s for s, _ in SPEED_COLOR_STOPS])
+        ramp = np.array([c for _, c in SPEED_COLOR_STOPS])
+        rgb = np.stack([np.interp(u, stops, ramp[:, k]) for k in range(3)], axis=-1)
+        return np.concatenate((rgb, np.ones(rgb.shape[:-1] + (1,))), axis=-1)
+
+    def ticks(self, most: int = 6) -> tuple[np.ndarray, list[str]]:
+        """Round tick values inside the scale (1, 2 or 5 times a power of ten apart; 2 to ``most``) and labels."""
+        span = self.high - self.low
+        for exponent in range(math.floor(math.log10(span)) - 2, math.floor(math.log10(span)) + 2):
+            for mantissa in (1, 2, 5):
+                step = mantissa * 10.0 ** exponent
+                values = np.arange(math.ceil(self.low / step - 1e-9), math.floor(self.high / step + 1e-9) + 1) * step
+                if 2 <= values.size <= most:
+                    decimals = max(0, -exponent)
+                    return values, [f"{v:.{decimals}f}" for v in values]
+        return np.array([self.low, self.high]), [f"{self.low:.4g}", f"{self.high:.4g}"]
 
 
-def unit_to_speed_ratio(t: np.ndarray) -> np.ndarray:
-    """Inverse of :func:`speed_ratio_to_unit` on [-1, 1]."""
-    t = np.asarray(t, dtype=float)
-    scale = math.log10(1.0 + SPEED_RATIO_SPAN / SPEED_RATIO_LINEAR_WIDTH)
-    return 1.0 + np.sign(t) * SPEED_RATIO_LINEAR_WIDTH * (10.0 ** (np.abs(t) * scale) - 1.0)
+def bench_colors(ratio: np.ndarray, scale: SpeedScale, contact: tuple[int, int] | None = None) -> np.ndarray:
+    """RGBA of every bench (shape (benches, 4)) from its speed ratio (shape (benches,)).
 
-
-def speed_colors(ratio: np.ndarray) -> np.ndarray:
-    """RGBA in [0, 1] of speed ratios (bench speed / head speed), shape ``ratio.shape + (4,)``."""
-    t = speed_ratio_to_unit(ratio)
-    stops = np.array([s for s, _ in SPEED_COLOR_STOPS])
-    colors = np.array([c for _, c in SPEED_COLOR_STOPS])
-    rgb = np.stack([np.interp(t, stops, colors[:, k]) for k in range(3)], axis=-1)
-    return np.concatenate((rgb, np.ones(rgb.shape[:-1] + (1,))), axis=-1)
+    The head (first) and the tail (last) have their own colours; ``contact``
+    (1-based benches) is the touching pair, drawn red over everything else.
+    """
+    rgba = scale.colors(ratio)
+    rgba[0], rgba[-1] = HEAD_RGBA, TAIL_RGBA
+    for b in contact or ():
+        rgba[b - 1] = CONTACT_RGBA
+    return rgba

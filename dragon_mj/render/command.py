@@ -3,22 +3,24 @@
 
 Exit status: 0 on success, 2 on bad input (one line on stderr), 1 when this
 machine cannot render (one line naming the missing Debian packages) or ffmpeg
-fails, 130 when interrupted; on any failure no file is left at the output path.
+fails, 130 on Ctrl-C and 143 on SIGTERM; on any failure no file is left at the
+output path, not even a temporary one.
 """
 
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
 from typing import Sequence
 
-from ..cli import EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_argv, scenario_from_args
+from ..cli import EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_argv, scenario_from_args
 from ..errors import DragonError
 from ..scenario import Scenario
 from .cameras import CAMERAS
 from .clip import render_clip
-from .encode import EncodeError
+from .encode import EncodeError, Terminated
 from .gl import GLUnavailable
 from .scenes import SCENES
 from .spec import DEFAULT_FPS, DEFAULT_HEIGHT, DEFAULT_SPEEDUP, DEFAULT_WIDTH, ClipSpec
@@ -26,19 +28,44 @@ from .spec import DEFAULT_FPS, DEFAULT_HEIGHT, DEFAULT_SPEEDUP, DEFAULT_WIDTH, C
 EXIT_OK = 0
 EXIT_CANNOT_RENDER = 1
 EXIT_INTERRUPTED = 130
+EXIT_TERMINATED = 143  # 128 + SIGTERM, as a shell reports a process SIGTERM ended
+# Scenario flags that change nothing in a picture (question 5's speed limit), not offered by the render commands.
+UNUSED_SCENARIO_FLAGS = ("--speed-limit",)
+
+
+def add_render_scenario_flags(parser: argparse.ArgumentParser) -> None:
+    """Add the scenario flags that change a picture (every one but UNUSED_SCENARIO_FLAGS), with the Scenario
+    defaults; the others keep their defaults."""
+    defaults = Scenario()
+    group = parser.add_argument_group("scenario (defaults: the problem's)")
+    for flag, field, text in SCENARIO_FLAGS:
+        if flag in UNUSED_SCENARIO_FLAGS:
+            parser.set_defaults(**{field: getattr(defaults, field)})
+            continue
+        group.add_argument(flag, dest=field, type=float, default=getattr(defaults, field),
+                           metavar=flag[2:].upper().replace("-", "_"), help=f"{text} (%(default)s)")
+
+
+def render_scenario_argv(scenario: Scenario) -> list[str]:
+    """The flags of :func:`add_render_scenario_flags` that reproduce ``scenario``."""
+    argv = scenario_argv(scenario)
+    pairs = [argv[k:k + 2] for k in range(0, len(argv), 2)]
+    return [word for pair in pairs if pair[0] not in UNUSED_SCENARIO_FLAGS for word in pair]
 
 
 def clip_argv(spec: ClipSpec, model_path: Path | None, scenario: Scenario) -> list[str]:
     """The command-line flags that ask for ``spec`` on ``model_path`` with ``scenario``."""
     argv = ["--scene", spec.scene, "--camera", spec.camera, "--fps", repr(spec.fps), "--speedup",
             repr(spec.speedup), "--width", str(spec.width), "--height", str(spec.height),
-            "--out", str(spec.out_path()), "--hold", repr(spec.hold_s)]
+            "--out", str(spec.out_path())]
+    if spec.hold_s is not None:
+        argv += ["--hold", repr(spec.hold_s)]
     if model_path is not None:
         argv += ["--model", str(model_path)]
     for flag, value in (("--start", spec.start_s), ("--end", spec.end_s)):
         if value is not None:
             argv += [flag, repr(value)]
-    return argv + scenario_argv(scenario)
+    return argv + render_scenario_argv(scenario)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -57,17 +84,26 @@ def build_parser() -> argparse.ArgumentParser:
                    help="simulation seconds per video second (%(default)g)")
     p.add_argument("--width", type=int, default=DEFAULT_WIDTH, help="frame width, pixels, even (%(default)s)")
     p.add_argument("--height", type=int, default=DEFAULT_HEIGHT, help="frame height, pixels, even (%(default)s)")
-    p.add_argument("--camera", choices=CAMERAS, default="top", help="top (whole dragon) or chase (follows the head)")
+    p.add_argument("--camera", choices=CAMERAS, default="top",
+                   help="top (coil: the whole dragon, zooming in as it coils; turn: the turn-around disc and the "
+                        "S-curve) or chase (follows the head)")
     p.add_argument("--out", type=Path, default=None, help="output MP4 (default: render/<scene>_<camera>.mp4)")
-    p.add_argument("--hold", type=float, default=0.0, help="seconds of video to hold the last frame (%(default)g)")
+    p.add_argument("--hold", type=float, default=None,
+                   help="seconds of video to hold the first contact's frame (else the last frame); default 2 s "
+                        "when the clip shows the first contact, else 0")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    add_scenario_flags(p)
+    add_render_scenario_flags(p)
     return p
+
+
+def _terminate(signum, frame):  # noqa: ARG001 (signal handler signature)
+    raise Terminated()
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command on ``argv`` (default: ``sys.argv[1:]``); return its exit status (EXIT_*)."""
     args = build_parser().parse_args(argv)
+    previous = signal.signal(signal.SIGTERM, _terminate)
     spec = ClipSpec(scene=args.scene, start_s=args.start, end_s=args.end, fps=args.fps, speedup=args.speedup,
                     width=args.width, height=args.height, camera=args.camera, out=args.out, hold_s=args.hold)
     try:
@@ -76,11 +112,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (GLUnavailable, EncodeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_CANNOT_RENDER
-    except KeyboardInterrupt:
-        print("\nerror: interrupted; no file written", file=sys.stderr)
-        return EXIT_INTERRUPTED
+    except KeyboardInterrupt as err:
+        terminated = isinstance(err, Terminated)
+        newline = "\n" if sys.stderr.isatty() else ""  # after a progress bar
+        print(f"{newline}error: {'terminated' if terminated else 'interrupted'}; no file written", file=sys.stderr)
+        return EXIT_TERMINATED if terminated else EXIT_INTERRUPTED
     except (DragonError, OSError) as err:  # bad input: the model, the scenario, the flags, the times
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     print(result.summary_line())
     return EXIT_OK

@@ -17,21 +17,17 @@ from .locations import DEFAULT_OUT_DIR, REPO
 from .scenes import SCENES
 from .spec import DEFAULT_FPS, DEFAULT_HEIGHT, DEFAULT_SPEEDUP, DEFAULT_WIDTH, ClipSpec
 
-# Seconds of video the default coil clip holds its last frame (the first contact).
-DEFAULT_HOLD_S = 2.0
-
 
 def default_clip_specs(out_dir: Path | None = None, fps: float = DEFAULT_FPS, speedup: float = DEFAULT_SPEEDUP,
                        width: int = DEFAULT_WIDTH, height: int = DEFAULT_HEIGHT,
                        cameras: Sequence[str] = ("top",)) -> list[ClipSpec]:
-    """The default clips: the coil-in from 0 s to the termination (last frame held), the turn -100..100 s."""
+    """The default clips: the coil-in from 0 s to the termination (its frame held), the turn -100..100 s."""
     out_dir = Path(out_dir) if out_dir is not None else DEFAULT_OUT_DIR
     specs = []
     for scene in SCENES:
         for camera in cameras:
             specs.append(ClipSpec(scene=scene, fps=fps, speedup=speedup, width=width, height=height,
-                                  camera=camera, out=out_dir / f"{scene}_{camera}.mp4",
-                                  hold_s=DEFAULT_HOLD_S if scene == "coil" else 0.0))
+                                  camera=camera, out=out_dir / f"{scene}_{camera}.mp4"))
     return specs
 
 

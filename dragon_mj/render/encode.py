@@ -1,13 +1,22 @@
-"""Encoding frames to an MP4 with mediapy through imageio-ffmpeg's ffmpeg, written atomically."""
+"""The frame loop: render on this thread, draw the overlay and encode on another, into an MP4 written atomically.
+
+MuJoCo's GL context belongs to the thread that made it, so posing and
+rendering stay here; each rendered frame goes through a short queue to a
+worker thread that draws its overlay (Pillow) and hands it to ffmpeg
+(mediapy, through imageio-ffmpeg's ffmpeg, itself another process). MuJoCo,
+Pillow and the pipe write all release the GIL, so the two overlap.
+"""
 
 from __future__ import annotations
 
+import dataclasses
+import queue
+import threading
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable
 
 from ..files import atomic_path
-from .progress import Progress
 
 if TYPE_CHECKING:
     from .spec import ClipSpec
@@ -17,52 +26,117 @@ VIDEO_CRF = 20
 # x264 speed preset: "veryfast" leaves the CPU to the renderer (on llvmpipe the
 # two share the cores) for a slightly larger file than the default "medium".
 VIDEO_PRESET = "veryfast"
+# Rendered frames waiting for the overlay and the encoder.
+QUEUE_FRAMES = 4
 
 
 class EncodeError(RuntimeError):
     """ffmpeg failed while writing the MP4 (a full disk, say); nothing was left at the output path."""
 
 
-def encode_frames(spec: ClipSpec, out: Path, count: int, hold: int, make_frame, model, progress: bool):
-    """Render ``count`` frames (the last held ``hold`` more) into the MP4 ``out`` through a temporary file.
+class Terminated(KeyboardInterrupt):
+    """SIGTERM arrived; handled like Ctrl-C (no file left), with its own exit status."""
 
-    ``make_frame(renderer, k)`` gives frame ``k`` (RGB, (height, width, 3)) and the seconds it spent in
-    the renderer. The temporary file is renamed to ``out`` only when complete, and removed on any failure.
 
-    Returns:
-      (seconds in the loop, in the renderer, handing frames to the encoder).
+@dataclasses.dataclass
+class LoopTimes:
+    """Where the frame loop's time went (s). The first three are on the render thread, the last two on the
+    worker, which runs alongside: ``wall_s`` is less than their sum when they overlap."""
+
+    wall_s: float = 0.0
+    pose_s: float = 0.0
+    scene_s: float = 0.0
+    render_s: float = 0.0
+    overlay_s: float = 0.0
+    encode_s: float = 0.0
+
+
+def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int,
+                  render_frame: Callable, finish_frame: Callable, model, progress: bool) -> LoopTimes:
+    """Render ``count`` frames, frame ``hold_at`` repeated ``hold`` more times, into the MP4 ``out``.
+
+    ``render_frame(renderer, k, times)`` poses and renders frame ``k`` on this
+    thread and returns what ``finish_frame(item)`` (on the worker) turns into
+    the final RGB frame (height, width, 3). The temporary file is renamed to
+    ``out`` only when complete, and removed on any failure or interruption.
     """
     import imageio_ffmpeg
     import mediapy
     import mujoco
+    from tqdm import tqdm
 
     mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
-    bar = Progress(count, f"{spec.scene}/{spec.camera}", enabled=progress)
-    render_s = encode_s = 0.0
+    times = LoopTimes()
+    frames: queue.Queue = queue.Queue(QUEUE_FRAMES)
+    stop = threading.Event()
+    failure: list[BaseException] = []
+    # disable=None: off when stderr is not a terminal.
+    bar = tqdm(total=count, desc=f"{spec.scene}/{spec.camera}", unit="frame", disable=None if progress else True,
+               leave=False, dynamic_ncols=True)
+
+    def work(writer) -> None:
+        try:
+            while not stop.is_set():
+                item = frames.get()
+                if item is None:
+                    return
+                k, payload = item
+                t0 = time.perf_counter()
+                frame = finish_frame(payload)
+                t1 = time.perf_counter()
+                for _ in range(1 + (hold if k == hold_at else 0)):
+                    writer.add_image(frame)
+                times.encode_s += time.perf_counter() - t1
+                times.overlay_s += t1 - t0
+        except BaseException as err:  # noqa: BLE001 (handed to the render thread)
+            failure.append(err)
+            stop.set()
+
+    def put(item) -> None:
+        while True:
+            if failure:
+                raise failure[0]
+            try:
+                frames.put(item, timeout=0.1)
+                return
+            except queue.Full:
+                continue
+
     try:
         with atomic_path(out) as tmp:
             start = time.perf_counter()
             with mujoco.Renderer(model, spec.height, spec.width) as renderer, \
                     mediapy.VideoWriter(tmp, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
                                          ffmpeg_args=["-preset", VIDEO_PRESET]) as writer:
-                frame = None
-                for k in range(count):
-                    frame, seconds = make_frame(renderer, k)
-                    render_s += seconds
-                    t0 = time.perf_counter()
-                    writer.add_image(frame)
-                    encode_s += time.perf_counter() - t0
-                    bar.update(k + 1)
-                for _ in range(hold):
-                    writer.add_image(frame)
-            wall_s = time.perf_counter() - start
-            bar.close()
+                worker = threading.Thread(target=work, args=(writer,), name="overlay-encode", daemon=True)
+                worker.start()
+                try:
+                    for k in range(count):
+                        put((k, render_frame(renderer, k, times)))
+                        bar.update(1)
+                    put(None)
+                    worker.join()
+                finally:
+                    stop.set()
+                    if worker.is_alive():  # interrupted: unblock and end the worker before ffmpeg is closed
+                        while True:
+                            try:
+                                frames.get_nowait()
+                            except queue.Empty:
+                                break
+                        frames.put(None)
+                        worker.join()
+                if failure:
+                    raise failure[0]
+            times.wall_s = time.perf_counter() - start
     except BaseException as err:
-        bar.close()
-        if isinstance(err.__context__, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):
-            raise KeyboardInterrupt from None  # Ctrl-C stopped ffmpeg too, whose close then failed
+        interrupt = err if isinstance(err, KeyboardInterrupt) else err.__context__
+        if isinstance(interrupt, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):
+            raise type(interrupt)() from None  # the signal stopped ffmpeg too, whose close then failed
         if isinstance(err, RuntimeError) and str(err).startswith("Error writing"):
             raise EncodeError(f"ffmpeg could not write {out}: {str(err).split(':', 2)[-1].strip() or 'no reason given'}"
                               ) from None
         raise
-    return wall_s, render_s, encode_s
+    finally:
+        bar.close()
+    return times

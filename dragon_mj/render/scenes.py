@@ -10,6 +10,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+import numpy as np
+
+from ..errors import DragonError
 from ..scenario import Scenario
 from .errors import RenderError
 
@@ -17,6 +20,13 @@ if TYPE_CHECKING:
     from ..search.termination import Termination
 
 SCENES = ("coil", "turn")
+# A frame this close before the first contact (s) counts as showing it (frame times carry rounding).
+CONTACT_TIME_TOLERANCE_S = 1e-9
+
+
+def shows_contact(time_s: float, termination: Termination | None) -> bool:
+    """Whether a frame at ``time_s`` (s) is at or after the first contact (so the touching pair is marked)."""
+    return termination is not None and time_s >= termination.time_s - CONTACT_TIME_TOLERANCE_S
 
 
 def scene_motion(scene: str, geometry, scenario: Scenario):
@@ -26,7 +36,15 @@ def scene_motion(scene: str, geometry, scenario: Scenario):
         return CoilIn(geometry, scenario)
     from ..turn import TurnMotion
 
-    return TurnMotion(geometry, scenario)
+    try:
+        with np.errstate(over="raise", divide="raise", invalid="raise"):  # an error here, not a warning and a NaN
+            return TurnMotion(geometry, scenario)
+    except (ArithmeticError, ValueError) as err:  # DragonErrors pass: they say what is wrong
+        if isinstance(err, DragonError):
+            raise
+        raise RenderError(f"no turn-around for --turn-pitch {scenario.turn_pitch_m:g} m and --turn-diameter "
+                          f"{scenario.turn_diameter_m:g} m ({type(err).__name__}: {err}); use values nearer the "
+                          f"problem's {Scenario.turn_pitch_m:g} m and {Scenario.turn_diameter_m:g} m") from None
 
 
 def find_first_contact(model_path: Path, scenario: Scenario) -> Termination | None:

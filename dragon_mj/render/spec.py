@@ -20,7 +20,9 @@ DEFAULT_WIDTH = 1280
 DEFAULT_HEIGHT = 720
 MAX_FRAME_SIDE_PX = 8192
 MIN_FRAME_SIDE_PX = 16
-MAX_FRAMES = 200_000
+MAX_FRAMES = 200_000  # rendered and held frames together
+# Seconds of video the first contact's frame is held when the clip shows it (and --hold is not given).
+DEFAULT_HOLD_S = 2.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -37,7 +39,8 @@ class ClipSpec:
       width, height: frame size (pixels), even numbers.
       camera: ``top`` (the whole dragon) or ``chase`` (follows the head).
       out: the MP4 file; None: ``render/<scene>_<camera>.mp4``.
-      hold_s: seconds of video the last frame is held (0: not held).
+      hold_s: seconds of video the held frame is repeated: the first contact's frame when the clip
+        shows it, else the last. None: DEFAULT_HOLD_S when the clip shows the first contact, else 0.
     """
 
     scene: str = "coil"
@@ -49,7 +52,7 @@ class ClipSpec:
     height: int = DEFAULT_HEIGHT
     camera: str = "top"
     out: Path | None = None
-    hold_s: float = 0.0
+    hold_s: float | None = None
 
     def validate(self) -> None:
         """Raise RenderError naming the first field out of range (times are checked in :func:`frame_times`)."""
@@ -72,8 +75,12 @@ class ClipSpec:
                 raise RenderError(f"{flag} must be a finite number of seconds, got {value}")
         if self.start_s is not None and self.end_s is not None and not self.end_s > self.start_s:
             raise RenderError(f"--end ({self.end_s:g} s) must be after --start ({self.start_s:g} s)")
-        if not (math.isfinite(self.hold_s) and self.hold_s >= 0):
-            raise RenderError(f"--hold must be >= 0 s, got {self.hold_s:g}")
+        if self.hold_s is not None:
+            if not (math.isfinite(self.hold_s) and self.hold_s >= 0):
+                raise RenderError(f"--hold must be >= 0 s, got {self.hold_s:g}")
+            if self.hold_s * self.fps > MAX_FRAMES:
+                raise RenderError(f"--hold {self.hold_s:g} s at {self.fps:g} fps is {self.hold_s * self.fps:.3g} "
+                                  f"frames, more than {MAX_FRAMES}")
         if self.out is not None:
             if self.out.suffix.lower() != ".mp4":
                 raise RenderError(f"--out {self.out} must end in .mp4")
@@ -105,6 +112,9 @@ def frame_times(start_s: float, end_s: float, fps: float, speedup: float,
     if not steps <= MAX_FRAMES:
         raise RenderError(f"{steps:.3g} frames is more than {MAX_FRAMES}; lower --fps or raise --speedup")
     count = math.ceil(steps - 1e-9)
+    if count < 1:
+        raise RenderError(f"--speedup {speedup:g} at {fps:g} fps leaves no frame between {start_s:g} s and "
+                          f"{end_s:g} s; lower --speedup")
     times = start_s + step * np.arange(count)
     extra = [t for t in extra_s if start_s <= t <= end_s and not np.any(np.abs(times - t) < 1e-9 * step)]
     return np.sort(np.concatenate((times, extra))) if extra else times
