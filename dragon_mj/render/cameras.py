@@ -12,6 +12,8 @@ if TYPE_CHECKING:  # imported lazily: MuJoCo must not be imported before the GL 
     import mujoco
 
 CAMERAS = ("top", "chase")
+# The geom group the staged model puts the handle cylinders in (see scene_option).
+HANDLE_GROUP = 2
 CHASE_RIG = "chase_rig"
 # Top camera framing: margin around the dragon, as a fraction of its half extent.
 TOP_MARGIN = 0.06
@@ -99,16 +101,21 @@ def project(model: "mujoco.MjModel", data: "mujoco.MjData", camera: str, points_
     return out
 
 
-def scene_option() -> "mujoco.MjvOption":
-    """MuJoCo's default visual options (geom groups 0-2: boards of group 3 hidden), with no sites.
+def scene_option(handles: bool = True) -> "mujoco.MjvOption":
+    """MuJoCo's default visual options (geom groups 0-2: boards of group 3 hidden), with no sites, and
+    without the handles (HANDLE_GROUP) when ``handles`` is False.
 
     The handle sites lie inside the handle cylinders; drawing them costs a
-    sphere each (447 of them) and shows nothing.
+    sphere each (447 of them) and shows nothing. The handle cylinders
+    themselves, about 2 pixels across in a top view of the whole dragon, cost
+    a fifth of the CPU renderer's time there; the chase camera and the
+    contact's inset show them.
     """
     import mujoco
 
     option = mujoco.MjvOption()
     option.sitegroup[:] = 0
+    option.geomgroup[HANDLE_GROUP] = int(handles)
     return option
 
 

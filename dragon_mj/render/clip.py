@@ -89,6 +89,7 @@ class Clip:
     poser: Poser
     overlay: Overlay
     _option: "mujoco.MjvOption"
+    _inset_option: "mujoco.MjvOption"
 
     @property
     def model(self) -> "mujoco.MjModel":
@@ -118,7 +119,7 @@ class Clip:
         if poser.highlighted(k):
             rings, radius = poser.rings(spec.camera, spec.width, spec.height)
             renderer.update_scene(self.sim.data, camera=zoom_camera(self.model, poser.contact_point(),
-                                                                    INSET_SPAN_M / 2), scene_option=self._option)
+                                                                    INSET_SPAN_M / 2), scene_option=self._inset_option)
             inset = renderer.render()
         t4 = time.perf_counter()
         times.pose_s += t1 - t0
@@ -186,7 +187,8 @@ def prepare_clip(spec: ClipSpec = ClipSpec(), model_path: Path | None = None,
     poser.top_track = top_camera_track(lo, hi, float(sim.geometry.half_width_m.max()), spec.width, spec.height,
                                        float(model.cam_fovy[model.camera("top").id]), overlay.region(),
                                        int(round(TOP_SMOOTHING_S * spec.fps)))
-    return Clip(spec, sim, times, termination, backend, hold_at, hold, poser, overlay, scene_option())
+    return Clip(spec, sim, times, termination, backend, hold_at, hold, poser, overlay,
+                scene_option(handles=spec.camera != "top"), scene_option())
 
 
 def render_clip(spec: ClipSpec = ClipSpec(), model_path: Path | None = None, scenario: Scenario | None = None,

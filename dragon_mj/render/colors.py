@@ -15,8 +15,8 @@ import numpy as np
 
 # The ramp along u in [0, 1]: slowest dark blue, through teal, to fastest pale mint.
 SPEED_COLOR_STOPS = (
-    (0.00, (0.16, 0.12, 0.42)),
-    (0.25, (0.19, 0.33, 0.66)),
+    (0.00, (0.26, 0.22, 0.62)),
+    (0.25, (0.22, 0.40, 0.78)),
     (0.50, (0.16, 0.58, 0.70)),
     (0.75, (0.40, 0.80, 0.66)),
     (1.00, (0.86, 0.97, 0.84)),

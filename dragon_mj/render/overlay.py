@@ -102,41 +102,88 @@ class Overlay:
              inset: np.ndarray | None = None) -> np.ndarray:
         """The frame with ``lines`` (text, RGB) top left, the legend, rings round ``rings_px`` ((N, 2)),
         each label (text, (column, row), RGB) beside its point, and ``inset`` (a full frame from the zoom
-        camera, its centre square shown) in the bottom-left corner."""
-        from PIL import Image, ImageDraw
+        camera, its centre square shown) in the bottom-left corner.
 
-        img = Image.fromarray(pixels)
-        draw = ImageDraw.Draw(img)
+        Draws into ``pixels`` (and returns it), through Pillow on the small boxes that change only: a whole
+        1280x720 frame through Pillow and back costs more than all the drawing.
+        """
+        frame = pixels if pixels.flags.writeable else pixels.copy()
         stroke = self.stroke
         for text, (col, row), color in labels:
             if np.isfinite(col) and np.isfinite(row):  # beside its point, kept inside the frame
-                x = min(max(col + self.small_px // 2, self.pad), self.width - draw.textlength(text, self.small) - self.pad)
+                w = self.small.getlength(text) + 2 * stroke + 2
+                x = min(max(col + self.small_px // 2, self.pad), self.width - w - self.pad)
                 y = min(max(row - self.small_px // 2, self.small_px + self.pad), self.height - self.pad)
-                draw.text((x, y), text, font=self.small, fill=color, stroke_width=stroke + 1, stroke_fill=(0, 0, 0),
-                          anchor="ld")
+                box = (x - stroke - 1, y - self.small_px - 2 * stroke - 2, x + w, y + 2 * stroke + 2)
+                self._on(frame, box, lambda d, ox, oy, x=x, y=y, text=text, color=color: self._text(
+                    d, (x - ox, y - oy), text, self.small, color, anchor="ld"))
         if rings_px is not None:
             r = max(ring_radius_px, self.small_px)
             for col, row in rings_px:
                 if np.isfinite(col) and np.isfinite(row):
-                    draw.ellipse([col - r, row - r, col + r, row + r], outline=CONTACT_TEXT_RGB, width=2 * stroke + 1)
+                    self._on(frame, (col - r - 1, row - r - 1, col + r + 2, row + r + 2),
+                             lambda d, ox, oy, col=col, row=row: d.ellipse(
+                                 [col - r - ox, row - r - oy, col + r - ox, row + r - oy],
+                                 outline=CONTACT_TEXT_RGB, width=2 * stroke + 1))
         if inset is not None:
-            self._paste_inset(img, draw, inset)
-        img.paste(self.legend, self.legend_xy, self.legend)
-        x, y = self.pad + self.font_px // 4, self.pad
-        for text, color in lines:
-            draw.text((x, y), text, font=self.font, fill=color, stroke_width=stroke, stroke_fill=(0, 0, 0))
-            y += round(self.font_px * 1.25)
-        return np.asarray(img)
+            self._paste_inset(frame, inset)
+        self._blend_legend(frame)
+        if lines:
+            line_h = round(self.font_px * 1.25)
+            x0, y0 = self.pad + self.font_px // 4, self.pad
+            w = max(self.font.getlength(text) for text, _ in lines) + 2 * stroke + 2
+            box = (x0 - stroke - 1, y0 - stroke - 1, x0 + w, y0 + line_h * len(lines) + self.font_px // 2)
 
-    def _paste_inset(self, img, draw, frame: np.ndarray) -> None:
+            def caption(d, ox, oy):
+                for k, (text, color) in enumerate(lines):
+                    self._text(d, (x0 - ox, y0 + k * line_h - oy), text, self.font, color)
+            self._on(frame, box, caption)
+        return frame
+
+    def _text(self, draw, xy, text: str, font, color, anchor: str = "la") -> None:
+        """Text with a black drop shadow (readable on the floor and on the benches; a stroke costs 5x more)."""
+        d = self.stroke + 1
+        for dx, dy in ((d, d), (-1, -1)):
+            draw.text((xy[0] + dx, xy[1] + dy), text, font=font, fill=(0, 0, 0), anchor=anchor)
+        draw.text(xy, text, font=font, fill=color, anchor=anchor)
+
+    def _on(self, frame: np.ndarray, box, paint) -> None:
+        """Run ``paint(draw, left, top)`` on the part of ``frame`` inside ``box`` (pixels, clipped to the frame)."""
+        from PIL import Image, ImageDraw
+
+        left, top = max(0, int(box[0])), max(0, int(box[1]))
+        right, bottom = min(self.width, int(np.ceil(box[2]))), min(self.height, int(np.ceil(box[3])))
+        if right <= left or bottom <= top:
+            return
+        img = Image.fromarray(frame[top:bottom, left:right])
+        paint(ImageDraw.Draw(img), left, top)
+        frame[top:bottom, left:right] = np.asarray(img)
+
+    def _blend_legend(self, frame: np.ndarray) -> None:
+        """Alpha-blend the legend (RGBA) into the frame at its place."""
+        if not hasattr(self, "_legend_premultiplied"):  # integer blend: a float one costs ten times more
+            rgba = np.asarray(self.legend, dtype=np.uint16)
+            self._legend_premultiplied = rgba[..., :3] * rgba[..., 3:] + 127
+            self._legend_keep = 255 - rgba[..., 3:]
+        x, y = self.legend_xy
+        h, w = self._legend_keep.shape[:2]
+        part = frame[y:y + h, x:x + w]
+        part[:] = ((part * self._legend_keep + self._legend_premultiplied) // 255).astype(np.uint8)
+
+    def _paste_inset(self, frame: np.ndarray, zoomed: np.ndarray) -> None:
         from PIL import Image
 
-        h, w = frame.shape[:2]
+        h, w = zoomed.shape[:2]
         side = min(h, w)
         top, left = (h - side) // 2, (w - side) // 2
-        square = Image.fromarray(np.ascontiguousarray(frame[top:top + side, left:left + side]))
+        square = Image.fromarray(np.ascontiguousarray(zoomed[top:top + side, left:left + side]))
         box = self.inset_box()
-        img.paste(square.resize((box[2] - box[0], box[3] - box[1]), Image.BILINEAR), box[:2])
-        draw.rectangle(box, outline=CONTACT_TEXT_RGB, width=2 * self.stroke)
-        draw.text((box[0] + self.pad, box[1] + self.pad // 2), f"contact, {INSET_SPAN_M:g} m across",
-                  font=self.small, fill=WHITE, stroke_width=self.stroke, stroke_fill=(0, 0, 0))
+        frame[box[1]:box[3], box[0]:box[2]] = np.asarray(square.resize((box[2] - box[0], box[3] - box[1]),
+                                                                       Image.BILINEAR))
+
+        def border(d, ox, oy):
+            d.rectangle((box[0] - ox, box[1] - oy, box[2] - ox - 1, box[3] - oy - 1), outline=CONTACT_TEXT_RGB,
+                        width=2 * self.stroke)
+            self._text(d, (box[0] + self.pad - ox, box[1] + self.pad // 2 - oy), f"contact, {INSET_SPAN_M:g} m across",
+                       self.small, WHITE)
+        self._on(frame, box, border)

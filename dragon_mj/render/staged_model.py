@@ -13,6 +13,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from .cameras import HANDLE_GROUP
 from .errors import RenderError
 from .locations import STAGE_PATH
 
@@ -52,6 +53,7 @@ def load_staged_model(model_path: Path, width: int, height: int, stage_path: Pat
         spec.visual.global_.offwidth = max(width, spec.visual.global_.offwidth)
         spec.visual.global_.offheight = max(height, spec.visual.global_.offheight)
         match_looks_to_boards(spec)
+        group_handles(spec)
         if disc_radius_m is not None:
             _add_disc(spec, disc_radius_m)
         return spec.compile()
@@ -73,6 +75,14 @@ def match_looks_to_boards(spec: "mujoco.MjSpec") -> int:
                 geom.size[:2] = board.size[:2]
                 matched += 1
     return matched
+
+
+def group_handles(spec: "mujoco.MjSpec") -> None:
+    """Put the visual handle cylinders (``*_handle`` geoms that collide with nothing) into HANDLE_GROUP,
+    so that a top view can leave them out (see :func:`dragon_mj.render.cameras.scene_option`)."""
+    for geom in spec.geoms:
+        if geom.name.endswith("_handle") and geom.contype == 0 and geom.conaffinity == 0:
+            geom.group = HANDLE_GROUP
 
 
 def _add_disc(spec: "mujoco.MjSpec", radius_m: float) -> None:
