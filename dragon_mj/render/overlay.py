@@ -50,7 +50,10 @@ class Overlay:
     def region(self) -> Region:
         """The part of the frame clear of the legend (and of the inset's column when there is one)."""
         left = self.inset_px + 2 * self.pad if self.inset else 0
-        return Region(left, 0, self.legend_xy[0] - self.pad, self.height)
+        right = self.legend_xy[0] - self.pad
+        if right - left < 0.4 * self.width:  # a thumbnail: the legend covers what it must, the dragon is whole
+            return Region(0, 0, self.width, self.height)
+        return Region(left, 0, right, self.height)
 
     def _legend(self, with_contact: bool):
         """The legend as an RGBA image and its top-left position (right edge, vertically centred)."""
@@ -165,10 +168,10 @@ class Overlay:
             rgba = np.asarray(self.legend, dtype=np.uint16)
             self._legend_premultiplied = rgba[..., :3] * rgba[..., 3:] + 127
             self._legend_keep = 255 - rgba[..., 3:]
-        x, y = self.legend_xy
-        h, w = self._legend_keep.shape[:2]
-        part = frame[y:y + h, x:x + w]
-        part[:] = ((part * self._legend_keep + self._legend_premultiplied) // 255).astype(np.uint8)
+        x, y = max(0, self.legend_xy[0]), self.legend_xy[1]
+        part = frame[y:y + self._legend_keep.shape[0], x:x + self._legend_keep.shape[1]]  # cut to a tiny frame
+        h, w = part.shape[:2]
+        part[:] = ((part * self._legend_keep[:h, :w] + self._legend_premultiplied[:h, :w]) // 255).astype(np.uint8)
 
     def _paste_inset(self, frame: np.ndarray, zoomed: np.ndarray) -> None:
         from PIL import Image
