@@ -70,7 +70,7 @@ class Overlay:
         line_h = small + max(2, small // 5)
         w = int(max(bar_w + pad + text_w, text_w + bar_w + pad) + 3 * pad)
         h = int(2 * line_h + small // 2 + bar_h + small // 2 + pad + len(swatches) * line_h + 2 * pad)
-        img = Image.new("RGBA", (w, h), (0, 0, 0, 160))
+        img = Image.new("RGBA", (w, h), (16, 17, 20, 255))  # opaque: no bench shows through it
         draw = ImageDraw.Draw(img)
         y = pad
         for s in titles:
@@ -187,6 +187,6 @@ class Overlay:
         def border(d, ox, oy):
             d.rectangle((box[0] - ox, box[1] - oy, box[2] - ox - 1, box[3] - oy - 1), outline=CONTACT_TEXT_RGB,
                         width=2 * self.stroke)
-            self._text(d, (box[0] + self.pad - ox, box[1] + self.pad // 2 - oy), f"contact, {INSET_SPAN_M:g} m across",
+            self._text(d, (box[0] + self.pad - ox, box[1] + self.pad // 2 - oy), f"contact ({INSET_SPAN_M:g} m)",
                        self.small, WHITE)
         self._on(frame, box, border)
