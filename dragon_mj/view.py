@@ -45,6 +45,10 @@ REFRESH_HZ = 30.0
 KEY_SPACE, KEY_RIGHT, KEY_LEFT, KEY_LEFT_BRACKET, KEY_RIGHT_BRACKET = 32, 262, 263, 91, 93
 
 
+class NoDisplay(RuntimeError):
+    """No display to open the viewer's window on."""
+
+
 @dataclasses.dataclass
 class Playback:
     """Where the playback is: simulation time (s), rate (simulation s per s), paused; changed by the keys."""
@@ -184,6 +188,9 @@ def run(args: argparse.Namespace) -> int:
     if "mujoco" not in sys.modules:
         os.environ["MUJOCO_GL"] = "glfw"  # the viewer's on-screen GL, whatever an off-screen render set
     stage = Stage(args)
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        # (GLFW would fail on the viewer's thread, and launch_passive wait for it for ever.)
+        raise NoDisplay("no display (DISPLAY is not set)")
     import mujoco
     import mujoco.viewer
 

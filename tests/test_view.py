@@ -101,3 +101,13 @@ def test_viewer_opens_shows_the_dragon_and_exits_0(tmp_path):
     middle = pixels[100:330, 250:600].astype(int)
     bright = (middle.min(axis=-1) > 170) | (middle[..., 2] > middle[..., 0] + 50)
     assert bright.mean() > 0.03, bright.mean()
+
+
+def test_no_display_is_one_line_exit_1():
+    """Without a display the command says so and how to run it (GLFW would otherwise wait for ever)."""
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    done = subprocess.run([sys.executable, "-m", "dragon_mj.view", "--exit-after", "1"], cwd=REPO,
+                          capture_output=True, text=True, timeout=TIMEOUT_S, env=env)
+    assert done.returncode == 1, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and "xvfb-run" in lines[0], done.stderr
