@@ -34,9 +34,10 @@ def test_wheel_holds_every_module_and_the_data(installed):
 def test_installed_package_finds_its_model_and_answers(installed, tmp_path):
     _, target = installed
     code = ("import sys; sys.path.insert(0, sys.argv[1]);"
-            "from dragon_mj import api, render; from dragon_mj.model import default_model_path;"
+            "from dragon_mj import api; from dragon_mj.render.locations import STAGE_PATH;"
+            "from dragon_mj.model import default_model_path;"
             "p = default_model_path(); assert p.is_file() and sys.argv[1] in str(p), p;"
-            "assert render.STAGE_PATH.is_file() and sys.argv[1] in str(render.STAGE_PATH);"
+            "assert STAGE_PATH.is_file() and sys.argv[1] in str(STAGE_PATH);"
             "q = api.question1(api.load()); print(q.tables['位置'].loc['龙头x (m)', '300 s'])")
     proc = subprocess.run([sys.executable, "-c", code, str(target)], cwd=tmp_path, capture_output=True, text=True,
                           timeout=300)
