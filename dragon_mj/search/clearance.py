@@ -145,12 +145,15 @@ class ScanResult:
       closest: the smallest clearance seen up to the contact or the end.
       whole_samples: samples of the whole dragon (MuJoCo collision runs).
       pair_samples: moments at which single pairs were evaluated.
+      trace: (times_s, clearance_m) of the whole-dragon samples, sorted by time (s, m); each clearance
+        is clamped at that sample's detection distance (a pair farther apart is not listed).
     """
 
     contact: Event | None
     closest: Event | None
     whole_samples: int
     pair_samples: int
+    trace: tuple[np.ndarray, np.ndarray] = ()
 
 
 def bench_extents(geometry, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -398,6 +401,7 @@ class CoilScan:
         self.pair_samples = 0
         self._closest: Event | None = None
         self._dips: tuple[Dip, ...] = ()
+        self._trace: list[tuple[float, float]] = []
 
     # -- evaluations ----------------------------------------------------------------
 
@@ -455,6 +459,7 @@ class CoilScan:
             found = self.sim.contacts()
             exact = np.ones(len(found.benches), dtype=bool) if found.exact is None else found.exact
             out.append(_Whole(float(t), float(rates[k]), found.detection_m, found.benches, found.distance_m, exact))
+            self._trace.append((float(t), out[-1].value))
             if found.distance_m.size:
                 self._note(float(found.distance_m[0]), float(t), found.benches[0])
             if stop_on_overlap and out[-1].value < 0:
@@ -520,6 +525,7 @@ class CoilScan:
         """
         self._closest = None
         self._dips = tuple(dips)
+        self._trace = []
         pilot_times = np.linspace(start_s, end_s, max(2, PILOT_SAMPLES))
         # The pilot's rate bounds (and detection) cover intervals of the longest main step.
         detection = 1.5 * float(np.max(self.geometry.half_width_m))
@@ -601,7 +607,8 @@ class CoilScan:
 
     def _result(self, contact: Event | None) -> ScanResult:
         closest = contact if contact is not None else self._closest
-        return ScanResult(contact, closest, self.whole_samples, self.pair_samples)
+        trace = np.array(sorted(self._trace), dtype=float).reshape(-1, 2)
+        return ScanResult(contact, closest, self.whole_samples, self.pair_samples, (trace[:, 0], trace[:, 1]))
 
     def _interval(self, a: _Whole, b: _Whole):
         """Check [a, b]: True when free, a _Task for its failing pairs, None when it needs whole samples."""

@@ -38,6 +38,7 @@ class Termination:
       state: every handle's position (m) and speed (m/s) at ``time_s`` (one column).
       whole_samples: samples of the whole dragon the scan took (MuJoCo collision runs).
       pair_samples: moments at which single pairs were evaluated.
+      trace: (times_s, clearance_m) of the scan's whole-dragon samples (:attr:`ScanResult.trace`).
     """
 
     time_s: float
@@ -45,6 +46,7 @@ class Termination:
     state: ChainState
     whole_samples: int = 0
     pair_samples: int = 0
+    trace: tuple[np.ndarray, np.ndarray] = ()
 
     def summary(self) -> dict:
         """The answer as ``summary.json`` holds it: termination time (s) and the 1-based pair."""
@@ -84,7 +86,8 @@ def find_termination(sim: DragonSim, scenario: Scenario) -> Termination:
                 f"(pitch {scenario.pitch_m} m): use a larger --pitch or narrower benches")
     state = coil.states(np.array([contact.time_s]))
     i, j = contact.benches
-    return Termination(contact.time_s, (i + 1, j + 1), state, found.whole_samples, found.pair_samples)
+    return Termination(contact.time_s, (i + 1, j + 1), state, found.whole_samples, found.pair_samples,
+                       found.trace)
 
 
 def start_clearance(sim: DragonSim, coil: CoilIn):
