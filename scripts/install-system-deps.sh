@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Install the Debian packages that off-screen rendering (dragon_mj.render) needs.
+# Install the Debian packages that off-screen rendering (dragon_mj.render), the
+# figures' Chinese labels and the report page's browser test need.
 #
 #   libegl1          the EGL loader (libEGL.so.1, glvnd)
 #   libopengl0       the GL dispatch library PyOpenGL loads with EGL (libOpenGL.so.0)
@@ -7,12 +8,14 @@
 #   libgl1-mesa-dri  Mesa's drivers, swrast_dri.so (llvmpipe) among them
 #   libosmesa6       OSMesa, the fallback when EGL cannot start (optional: skipped
 #                    where the release no longer ships it)
+#   fonts-noto-cjk   Noto Sans CJK, the font of the figures' Chinese labels (--lang zh)
+#   chromium         the headless browser the report page's test drives through Playwright
 #
 # Idempotent: installs nothing when every package is already there. Runs as
 # root without sudo, or through sudo when it is not root.
 set -euo pipefail
 
-REQUIRED=(libegl1 libopengl0 libegl-mesa0 libgl1-mesa-dri)
+REQUIRED=(libegl1 libopengl0 libegl-mesa0 libgl1-mesa-dri fonts-noto-cjk chromium)
 OPTIONAL=(libosmesa6)
 
 installed() {
@@ -24,7 +27,7 @@ for pkg in "${REQUIRED[@]}" "${OPTIONAL[@]}"; do
   installed "$pkg" || missing+=("$pkg")
 done
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-system-deps: rendering packages already installed (${REQUIRED[*]} ${OPTIONAL[*]})"
+  echo "install-system-deps: system packages already installed (${REQUIRED[*]} ${OPTIONAL[*]})"
   exit 0
 fi
 

@@ -1,0 +1,75 @@
+"""Figures of the five answers (matplotlib, Agg): what a modeller puts in the paper.
+
+:func:`make_figures` returns them as matplotlib Figures, :func:`write_figures`
+writes each as PNG (150 dpi) and SVG. One function per figure, in
+:mod:`.plots`; the words of both languages in :mod:`.labels`; the fonts and
+the writer in :mod:`.style`; drawing the dragon in :mod:`.draw`; the curves
+the answers do not hold already (clearance against pitch, speed ratios over
+the turn) in :mod:`.data`.
+
+===================  ========  ==============================================================
+name                 question  what
+===================  ========  ==============================================================
+``q1_coil_in``       1         the dragon at 0, 100, 200, 300 s over the spiral, the head's path
+``q2_clearance``     2         clearance against time over the coil-in, termination marked
+``q2_termination``   2         the dragon at the termination, the touching pair, a contact zoom
+``q3_min_pitch``     3         smallest clearance against pitch, the critical moment
+``q4_turn``          4         the turn-around geometry; length against radius ratio
+``q5_speed_ratio``   5         largest handle speed ratio over the turn; along the body at its peak
+===================  ========  ==============================================================
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+from matplotlib.figure import Figure
+
+from . import plots
+from .labels import LANGUAGES
+from .style import FontMissing, cjk_font_family, language, save
+
+FIGURES: dict[str, tuple[int, Callable[..., Figure]]] = {
+    "q1_coil_in": (1, plots.coil_in),
+    "q2_clearance": (2, plots.clearance),
+    "q2_termination": (2, plots.termination),
+    "q3_min_pitch": (3, plots.min_pitch),
+    "q4_turn": (4, plots.turn),
+    "q5_speed_ratio": (5, plots.speed_ratio),
+}
+
+__all__ = ["FIGURES", "LANGUAGES", "FontMissing", "check_language", "make_figures", "write_figures"]
+
+
+def check_language(lang: str) -> None:
+    """Raise FontMissing (or ValueError for an unknown language) when figures in ``lang`` cannot be made."""
+    if lang not in LANGUAGES:
+        raise ValueError(f"unknown figure language {lang!r} (known: {', '.join(LANGUAGES)})")
+    if lang == "zh":
+        cjk_font_family()
+
+
+def make_figures(dragon, answers, scenario, lang: str = "en") -> dict[str, Figure]:
+    """Every figure whose question is among ``answers`` (a list of :class:`dragon_mj.api.Answer`), by name.
+
+    Raises:
+      FontMissing: for ``lang="zh"`` without a CJK font.
+    """
+    check_language(lang)
+    by_question = {a.question: a for a in answers}
+    out = {}
+    with language(lang):
+        for name, (question, make) in FIGURES.items():
+            if question in by_question:
+                out[name] = make(by_question[question], dragon, scenario, lang)
+    return out
+
+
+def write_figures(folder: Path, figures: dict[str, Figure], lang: str = "en") -> list[Path]:
+    """Write each figure as ``folder/NAME.png`` and ``folder/NAME.svg``; return the paths."""
+    written = []
+    with language(lang):
+        for name, fig in figures.items():
+            written += save(fig, Path(folder) / name)
+    return written

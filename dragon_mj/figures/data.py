@@ -1,0 +1,111 @@
+"""What the figures compute beyond the answers: clearance against pitch (question 3), speed ratios over the turn (5).
+
+Both are cheap: a few certified coil-in scans, and one vectorized chain solve.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .. import chain
+from ..coil import CoilIn
+from ..scenario import Scenario
+from ..search.clearance import CoilScan
+from ..sim import DragonSim
+from ..turn import TurnMotion
+
+# Pitches (m) whose whole coil-in is scanned for question 3's curve (besides the minimum pitch itself).
+SWEEP_PITCHES_M = (0.42, 0.44, 0.47, 0.50, 0.55)
+# Pitches for the final-position-only curve: this many, evenly over the question's pitch range.
+FINAL_ONLY_POINTS = 26
+# Detection distance (m) of the final-position samples (larger clearances read as this).
+FINAL_DETECTION_M = 0.3
+# Step of the head's arc length (m) in the speed-ratio curve over the turn.
+RATIO_STEP_M = 0.25
+# ... and around the peak: this step (m) over PEAK_SPAN_M either side.
+PEAK_STEP_M = 0.01
+PEAK_SPAN_M = 5.0
+
+
+@dataclasses.dataclass(frozen=True)
+class PitchSweep:
+    """Question 3's clearance against pitch.
+
+    Attributes:
+      pitch_m: scanned pitches (m), increasing.
+      smallest_m: smallest clearance over the whole coil-in at each (m); where a contact
+        was found it is the overlap (<= 0) at the first sample that shows it.
+      contact: whether a contact was found.
+      final_pitch_m: pitches of the final-position curve (m).
+      final_m: clearance with the head on the turn-around circle, at the end only (m, at most
+        ``FINAL_DETECTION_M``).
+    """
+
+    pitch_m: np.ndarray
+    smallest_m: np.ndarray
+    contact: np.ndarray
+    final_pitch_m: np.ndarray
+    final_m: np.ndarray
+
+
+def pitch_sweep(sim: DragonSim, scenario: Scenario, min_pitch_m: float, min_clearance_m: float) -> PitchSweep:
+    """Scan the coil-in to the turn-around circle at :data:`SWEEP_PITCHES_M` (and the clearance at its end alone).
+
+    The minimum pitch found by question 3 joins the curve with its own clearance.
+    """
+    pitches, smallest, contact = [min_pitch_m], [min_clearance_m], [False]
+    for pitch in SWEEP_PITCHES_M:
+        if not scenario.min_pitch_bounds_m[0] <= pitch <= scenario.min_pitch_bounds_m[1]:
+            continue
+        coil = CoilIn(sim.geometry, scenario, pitch_m=pitch)
+        end = coil.time_at_head_radius(scenario.turn_radius_m)
+        if not end > 0:
+            continue
+        found = CoilScan(sim, coil).scan(0.0, end, need_root=False)
+        event = found.contact if found.contact is not None else found.closest
+        pitches.append(pitch)
+        smallest.append(min(event.distance_m, 0.0) if found.contact is not None else event.distance_m)
+        contact.append(found.contact is not None)
+    order = np.argsort(pitches)
+    lo, hi = scenario.min_pitch_bounds_m
+    final_p, final_v = [], []
+    for pitch in np.linspace(lo, hi, FINAL_ONLY_POINTS):
+        coil = CoilIn(sim.geometry, scenario, pitch_m=float(pitch))
+        end = coil.time_at_head_radius(scenario.turn_radius_m)
+        if not end > 0:
+            continue
+        sample = CoilScan(sim, coil).whole(np.array([end]), 1e-3, FINAL_DETECTION_M)[0]
+        final_p.append(float(pitch))
+        final_v.append(min(sample.value, FINAL_DETECTION_M))
+    return PitchSweep(np.array(pitches)[order], np.array(smallest)[order], np.array(contact)[order],
+                      np.array(final_p), np.array(final_v))
+
+
+@dataclasses.dataclass(frozen=True)
+class RatioCurve:
+    """Handle speed over head speed on the question-4 path, head at 1 m/s.
+
+    Attributes:
+      time_s: time since the head entered the turn (s), equal to its arc length (m).
+      largest: the largest ratio over every handle at each time.
+      handle: the handle holding it (0-based).
+      peak_ratios: every handle's ratio at the peak moment, shape (handles,).
+    """
+
+    time_s: np.ndarray
+    largest: np.ndarray
+    handle: np.ndarray
+    peak_ratios: np.ndarray
+
+
+def ratio_curve(motion: TurnMotion, window_m: tuple[float, float], peak_s_m: float) -> RatioCurve:
+    """The speed ratios over ``window_m`` (m of the head's arc length) and along the dragon at ``peak_s_m``."""
+    s = np.arange(window_m[0], window_m[1] + RATIO_STEP_M, RATIO_STEP_M)
+    fine = np.arange(peak_s_m - PEAK_SPAN_M, peak_s_m + PEAK_SPAN_M, PEAK_STEP_M)
+    s = np.unique(np.concatenate((s, fine[(fine >= window_m[0]) & (fine <= window_m[1])], [peak_s_m])))
+    d = motion.geometry.handle_distance_m
+    ratio = chain.solve(motion.path, s, d, 1.0).speed_mps
+    peak = chain.solve(motion.path, np.array([peak_s_m]), d, 1.0).speed_mps[:, 0]
+    return RatioCurve(s, ratio.max(axis=0), ratio.argmax(axis=0), peak)

@@ -1,0 +1,327 @@
+"""The report page, ``results/report.html``: every answer, its tables, the figures, the videos, and a top view.
+
+Self-contained: plotly.js is inlined (plotly's offline bundle), so the page
+opens from disk with no network; the figures and videos are linked beside
+it (``figures/*.svg``, relative paths). The interactive top view is a plotly
+figure per motion (the coil-in to the termination, the turn-around), with a
+time slider whose frames redraw the dragon: benches coloured by speed over
+the head's speed (the videos' colour map, in :data:`COLOR_BINS` steps), and
+a hover on each bench giving its speed and its closest non-neighbour's
+distance (MuJoCo's :meth:`DragonSim.collide`, within :data:`NEIGHBOUR_DETECTION_M`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import html
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .coil import CoilIn
+from .files import write_text_atomic
+from .render.colors import SPEED_COLOR_STOPS, bench_speed_ratios, speed_colors, speed_ratio_to_unit, unit_to_speed_ratio
+from .scenario import Scenario
+from .sim import DragonSim
+from .tables import handle_names
+from .turn import TurnMotion
+
+# Seconds between the top view's frames.
+FRAME_STEP_S = 10.0
+# Speed colours are drawn in this many steps of the colour map (one plotly trace each).
+COLOR_BINS = 16
+# A bench's closest non-neighbour is reported when nearer than this (m).
+NEIGHBOUR_DETECTION_M = 0.5
+# Coordinates on the page are rounded to this many decimals (m).
+PAGE_DECIMALS = 3
+COLORBAR_RATIOS = (0.5, 0.9, 0.99, 1.0, 1.01, 1.1, 1.5)
+
+_STYLE = """
+body { font-family: system-ui, sans-serif; margin: 1.5em auto; max-width: 1200px; padding: 0 1em; color: #222; }
+h1 { font-size: 1.6em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: .2em; margin-top: 2em; }
+table { border-collapse: collapse; font-size: .85em; margin: .5em 0; }
+td, th { border: 1px solid #ddd; padding: .15em .5em; text-align: right; }
+th { background: #f4f4f4; } td.key { text-align: left; font-family: monospace; }
+pre { background: #f7f7f7; padding: .6em; white-space: pre-wrap; font-size: .85em; }
+figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #eee; }
+figcaption { font-size: .85em; color: #555; } video { max-width: 100%; }
+.view { width: 100%; height: 760px; }
+"""
+
+
+@dataclasses.dataclass(frozen=True)
+class TopView:
+    """One motion's frames for the interactive view.
+
+    Attributes:
+      key: ``"coil"`` or ``"turn"``.
+      title: its heading.
+      times_s: frame times (s).
+      corners_m: bench corners (m), shape (T, benches, 4, 2).
+      speed_mps: bench speeds (mean of its two handles, m/s), shape (T, benches).
+      ratio: bench speed over head speed, shape (T, benches).
+      closest_m: each bench's closest non-neighbour distance (m; inf beyond the detection), shape (T, benches).
+      partner: that neighbour's 0-based index (-1 when none), shape (T, benches).
+      head_path_m: the head's path over the frames' span (m), shape (P, 2).
+    """
+
+    key: str
+    title: str
+    times_s: np.ndarray
+    corners_m: np.ndarray
+    speed_mps: np.ndarray
+    ratio: np.ndarray
+    closest_m: np.ndarray
+    partner: np.ndarray
+    head_path_m: np.ndarray
+
+
+def closest_neighbours(sim: DragonSim, xy_m: np.ndarray, detection_m: float = NEIGHBOUR_DETECTION_M):
+    """Each bench's closest non-neighbour at each moment, from MuJoCo's contact buffer.
+
+    Args:
+      sim: the dragon (its boards' gaps are changed).
+      xy_m: handle centres (m), shape (handles, T, 2).
+
+    Returns:
+      (distance (m, inf when none is within ``detection_m``), partner index or -1), each shape (T, benches).
+    """
+    poses = sim.bench_poses(xy_m)
+    sim.set_detection_distance(detection_m)
+    t = xy_m.shape[1]
+    k = sim.geometry.benches
+    dist = np.full((t, k), np.inf)
+    partner = np.full((t, k), -1)
+    for column in range(t):
+        sim.set_pose(poses, column, kinematics=False)
+        sim.collide()
+        found = sim.contacts()
+        # Pairs come sorted by distance: assign from the farthest so the nearest wins.
+        for (i, j), d in zip(found.benches[::-1], found.distance_m[::-1]):
+            for a, b in ((i, j), (j, i)):
+                if d < dist[column, a]:
+                    dist[column, a], partner[column, a] = d, b
+    return dist, partner
+
+
+def _view(key: str, title: str, motion, times_s: np.ndarray, sim: DragonSim) -> TopView:
+    from .figures.draw import bench_corners
+
+    state = motion.states(times_s)
+    corners = np.stack([bench_corners(sim.geometry, state.xy_m[:, k]) for k in range(len(times_s))])
+    speed = 0.5 * (state.speed_mps[:-1] + state.speed_mps[1:])
+    ratio = bench_speed_ratios(state.speed_mps).T
+    closest, partner = closest_neighbours(sim, state.xy_m)
+    path_t = np.linspace(times_s[0], times_s[-1], 600)
+    head = _head_path(motion, path_t)
+    return TopView(key, title, np.asarray(times_s, dtype=float), corners, speed.T, ratio, closest, partner, head)
+
+
+def _head_path(motion, times_s: np.ndarray) -> np.ndarray:
+    """The head's front handle over ``times_s`` (m), shape (T, 2)."""
+    return motion.path.point(motion.head_s(times_s))
+
+
+def top_views(sim: DragonSim, scenario: Scenario, answers) -> list[TopView]:
+    """The coil-in view (to the termination when question 2 was answered) and the turn-around view (question 4 or 5)."""
+    by_question = {a.question: a for a in answers}
+    views = []
+    if 1 in by_question or 2 in by_question:
+        end = by_question[2].detail.time_s if 2 in by_question else scenario.q1_end_s
+        times = np.append(np.arange(0.0, end, FRAME_STEP_S), end)
+        views.append(_view("coil", f"Coiling in, 0 s to {end:.3f} s", CoilIn(sim.geometry, scenario), times, sim))
+    if 4 in by_question or 5 in by_question:
+        times = np.arange(scenario.q4_start_s, scenario.q4_end_s + 1e-9, FRAME_STEP_S)
+        views.append(_view("turn", f"Turning around, {scenario.q4_start_s:g} s to {scenario.q4_end_s:g} s "
+                           "(0 s: the head starts the turn)", TurnMotion(sim.geometry, scenario), times, sim))
+    return views
+
+
+def _bin_colors() -> list[str]:
+    """CSS colours of the :data:`COLOR_BINS` steps of the speed colour map."""
+    centres = -1.0 + (np.arange(COLOR_BINS) + 0.5) * 2.0 / COLOR_BINS
+    rgba = speed_colors(unit_to_speed_ratio(centres))
+    return [f"rgb({int(255 * r)},{int(255 * g)},{int(255 * b)})" for r, g, b, _ in rgba]
+
+
+def _frame_traces(view: TopView, k: int, names: list[str]) -> list[dict]:
+    """The dynamic traces of frame ``k``: one filled polygon set per colour step, then the hover markers."""
+    t = speed_ratio_to_unit(view.ratio[k])
+    bins = np.clip(((t + 1.0) * 0.5 * COLOR_BINS).astype(int), 0, COLOR_BINS - 1)
+    corners = np.round(view.corners_m[k], PAGE_DECIMALS)
+    traces = []
+    for b in range(COLOR_BINS):
+        xs, ys = [], []
+        for bench in np.flatnonzero(bins == b):
+            ring = corners[bench]
+            xs += ring[:, 0].tolist() + [ring[0, 0], None]
+            ys += ring[:, 1].tolist() + [ring[0, 1], None]
+        traces.append({"x": xs, "y": ys})
+    centre = np.round(corners.mean(axis=1), PAGE_DECIMALS)
+    closest = []
+    for d, p in zip(view.closest_m[k], view.partner[k]):
+        closest.append(f"{d:.4f} m ({names[p]})" if np.isfinite(d) else f"over {NEIGHBOUR_DETECTION_M:g} m")
+    custom = [[f"{v:.6f}", f"{r:.6f}", c] for v, r, c in zip(view.speed_mps[k], view.ratio[k], closest)]
+    traces.append({"x": centre[:, 0].tolist(), "y": centre[:, 1].tolist(), "customdata": custom,
+                   "marker.color": np.round(t, 4).tolist()})
+    return traces
+
+
+def view_figure(view: TopView, bench_names: list[str]) -> dict:
+    """The plotly figure (a plain dict) of one top view, with its frames and time slider."""
+    colors = _bin_colors()
+    stops = [[float((s + 1) / 2), f"rgb({int(255 * r)},{int(255 * g)},{int(255 * b)})"]
+             for s, (r, g, b) in SPEED_COLOR_STOPS]
+    frames = [_frame_traces(view, k, bench_names) for k in range(len(view.times_s))]
+    path = np.round(view.head_path_m, PAGE_DECIMALS)
+    data = [{"type": "scatter", "x": path[:, 0].tolist(), "y": path[:, 1].tolist(), "mode": "lines",
+             "line": {"color": "#bbbbbb", "width": 1}, "name": "head's path", "hoverinfo": "skip"}]
+    for b in range(COLOR_BINS):
+        data.append({"type": "scatter", "mode": "lines", "fill": "toself", "fillcolor": colors[b],
+                     "line": {"color": "#333333", "width": 0.5}, "hoverinfo": "skip", "showlegend": False,
+                     **frames[0][b]})
+    hover = frames[0][COLOR_BINS]
+    data.append({"type": "scatter", "mode": "markers", "x": hover["x"], "y": hover["y"],
+                 "customdata": hover["customdata"], "text": bench_names, "showlegend": False,
+                 "marker": {"size": 7, "opacity": 0.0, "color": hover["marker.color"], "cmin": -1, "cmax": 1,
+                            "colorscale": stops, "showscale": True,
+                            "colorbar": {"title": {"text": "speed / head speed"},
+                                         "tickvals": speed_ratio_to_unit(np.array(COLORBAR_RATIOS)).tolist(),
+                                         "ticktext": [f"{r:g}" for r in COLORBAR_RATIOS]}},
+                 "hovertemplate": "%{text}<br>speed %{customdata[0]} m/s (%{customdata[1]} of the head's)"
+                                  "<br>closest non-neighbour: %{customdata[2]}<extra></extra>"})
+    dynamic = list(range(1, COLOR_BINS + 2))
+    names = [f"{t:g}" for t in view.times_s]
+    frame_dicts = [{"name": n, "traces": dynamic, "data": f} for n, f in zip(names, frames)]
+    steps = [{"label": f"{float(t):.0f} s" if float(t).is_integer() else f"{float(t):.3f} s", "method": "animate",
+              "args": [[n], {"mode": "immediate", "frame": {"duration": 0, "redraw": False},
+                             "transition": {"duration": 0}}]} for n, t in zip(names, view.times_s)]
+    xy = view.corners_m.reshape(-1, 2)
+    lo, hi = xy.min(axis=0) - 0.5, xy.max(axis=0) + 0.5
+    layout = {
+        "title": {"text": view.title}, "hovermode": "closest", "dragmode": "pan",
+        "xaxis": {"title": {"text": "x (m)"}, "range": [float(lo[0]), float(hi[0])]},
+        "yaxis": {"title": {"text": "y (m)"}, "range": [float(lo[1]), float(hi[1])], "scaleanchor": "x"},
+        "margin": {"t": 50, "b": 40},
+        "sliders": [{"active": 0, "currentvalue": {"prefix": "t = "}, "pad": {"t": 40}, "steps": steps}],
+        "updatemenus": [{"type": "buttons", "showactive": False, "x": 0.0, "y": -0.02, "xanchor": "right",
+                         "buttons": [{"label": "play", "method": "animate",
+                                      "args": [None, {"frame": {"duration": 300, "redraw": False},
+                                                      "transition": {"duration": 0}, "fromcurrent": True}]}]}],
+    }
+    return {"data": data, "layout": layout, "frames": frame_dicts}
+
+
+def _answers_html(answers) -> str:
+    """Each answer's summary.json values (the same JSON numbers) and its report tables and lines."""
+    parts = []
+    for a in answers:
+        parts.append(f'<h2 id="q{a.question}">Question {a.question}</h2>')
+        rows = "".join(f'<tr><td class="key">{html.escape(k)}</td><td class="key">'
+                       f'{html.escape(json.dumps(v, ensure_ascii=False))}</td></tr>' for k, v in a.summary.items())
+        parts.append(f'<table class="summary" data-question="{a.question}">{rows}</table>')
+        for title, body in a.report:
+            parts.append(f"<h3>{html.escape(title)}</h3>")
+            if isinstance(body, pd.DataFrame):
+                parts.append(body.to_html(float_format="{:.6f}".format, border=0))
+            else:
+                parts.append(f"<pre>{html.escape(str(body))}</pre>")
+    return "\n".join(parts)
+
+
+def _figures_html(out_dir: Path, figures: list[Path]) -> str:
+    svgs = [p for p in figures if p.suffix == ".svg"]
+    if not svgs:
+        return ""
+    parts = ['<h2 id="figures">Figures</h2>']
+    for svg in svgs:
+        rel = Path(os.path.relpath(svg, out_dir)).as_posix()
+        png = Path(rel).with_suffix(".png").as_posix()
+        parts.append(f'<figure><img src="{html.escape(rel)}" alt="{html.escape(svg.stem)}" loading="lazy">'
+                     f'<figcaption>{html.escape(svg.stem)}: <a href="{html.escape(rel)}">SVG</a>, '
+                     f'<a href="{html.escape(png)}">PNG</a></figcaption></figure>')
+    return "\n".join(parts)
+
+
+def _videos_html(out_dir: Path, videos: list[Path]) -> str:
+    if not videos:
+        return ""
+    parts = ['<h2 id="videos">Videos</h2>']
+    for video in videos:
+        rel = Path(os.path.relpath(Path(video).resolve(), Path(out_dir).resolve())).as_posix()
+        parts.append(f'<figure><video controls preload="metadata" src="{html.escape(rel)}"></video>'
+                     f'<figcaption>{html.escape(Path(video).name)}</figcaption></figure>')
+    return "\n".join(parts)
+
+
+def report_html(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, figures: list[Path] = (),
+                videos: list[Path] = (), model_path: str | None = None) -> str:
+    """The whole page as a string (plotly.js inlined)."""
+    import plotly.io as pio
+    from plotly.offline import get_plotlyjs
+
+    names = _bench_labels(dragon.geometry.benches)
+    views = top_views(dragon, scenario, answers)
+    view_parts = []
+    if views:
+        view_parts.append('<h2 id="top-view">Top view</h2><p>Move the slider to redraw the dragon; hover over a '
+                          'bench for its speed and its closest non-neighbour bench.</p>')
+    for view in views:
+        div = pio.to_html(view_figure(view, names), include_plotlyjs=False, full_html=False, validate=False,
+                          div_id=f"view-{view.key}", default_width="100%", default_height="760px",
+                          config={"displaylogo": False, "responsive": True})
+        view_parts.append(f'<div class="view-wrap" data-view="{view.key}">{div}</div>')
+    params = "".join(f'<tr><td class="key">{k}</td><td class="key">{html.escape(json.dumps(v))}</td></tr>'
+                     for k, v in dataclasses.asdict(scenario).items())
+    return "\n".join([
+        "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+        "<title>dragon_mj report</title>", f"<style>{_STYLE}</style>",
+        f'<script type="text/javascript">{get_plotlyjs()}</script>', "</head><body>",
+        "<h1>Bench dragon (CUMCM 2024 A): the answers</h1>",
+        f"<p>Model <code>{html.escape(str(model_path or 'the packaged bench dragon'))}</code>, "
+        f"{dragon.geometry.benches} benches. "
+        "The values are those of <code>summary.json</code>.</p>",
+        f'<details><summary>Scenario</summary><table>{params}</table></details>',
+        _answers_html(answers), _figures_html(Path(out_dir), list(figures)), _videos_html(Path(out_dir), list(videos)),
+        *view_parts, "</body></html>", ""])
+
+
+def _bench_labels(benches: int) -> list[str]:
+    """Hover names of the benches, 1-based: ``bench 1 (head, 龙头)``, ``bench 2 (第1节龙身)``, ..."""
+    names = handle_names(benches + 1)[:benches]
+    return [f"bench {k + 1} ({'head, ' if k == 0 else 'tail, ' if k == benches - 1 else ''}{n})"
+            for k, n in enumerate(names)]
+
+
+def write_report(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, figures: list[Path] = (),
+                 videos: list[Path] = (), model_path: str | None = None) -> Path:
+    """Write ``out_dir/report.html`` atomically; return its path."""
+    text = report_html(out_dir, answers, dragon, scenario, figures, videos, model_path)
+    return write_text_atomic(Path(out_dir) / "report.html", text)
+
+
+def write_figures_and_report(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, lang: str = "en",
+                             videos: list[Path] = (), model_path: str | None = None) -> list[Path]:
+    """The batch command's figures and page: ``out_dir/figures/*.png|svg``, then ``out_dir/report.html``.
+
+    Returns the paths written.
+
+    Raises:
+      FontMissing: for ``lang="zh"`` without a CJK font (check first with
+        :func:`dragon_mj.figures.check_language`, before anything is written).
+    """
+    from . import figures
+
+    made = figures.make_figures(dragon, answers, scenario, lang)
+    written = figures.write_figures(Path(out_dir) / FIGURES_DIR, made, lang)
+    for fig in made.values():
+        fig.clear()
+    written.append(write_report(out_dir, answers, dragon, scenario, written, videos, model_path))
+    return written
+
+
+# The figures' folder inside the output folder.
+FIGURES_DIR = "figures"
