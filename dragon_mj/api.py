@@ -173,3 +173,13 @@ def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
 
 QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {
     1: question1, 2: question2, 3: question3, 4: question4, 5: question5}
+
+
+def figures(dragon: DragonSim, answers: list[Answer], scenario: Scenario = Scenario(), lang: str = "en") -> dict:
+    """The figures of ``answers`` as matplotlib Figures, by name (``q1_coil_in``, ...; see :mod:`dragon_mj.figures`).
+
+    ``answers`` must have been computed on ``dragon`` and ``scenario``; ``lang`` is ``"en"`` or ``"zh"``.
+    """
+    from .figures import make_figures
+
+    return make_figures(dragon, answers, scenario, lang)

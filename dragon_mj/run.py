@@ -41,6 +41,10 @@ def _parser() -> argparse.ArgumentParser:
                         f"{','.join(str(q) for q in sorted(api.QUESTIONS))})")
     p.add_argument("--render", action="store_true",
                    help="also render the default clips (coil-in to termination, turn-around) as MP4s in render/")
+    p.add_argument("--no-figures", action="store_true",
+                   help="do not write the figures (figures/*.png, *.svg) and report.html")
+    p.add_argument("--lang", choices=("en", "zh"), default="en",
+                   help="language of the figures' labels (zh needs Noto Sans CJK; default: %(default)s)")
     add_scenario_flags(p)
     return p
 
@@ -105,6 +109,10 @@ def main(argv: list[str] | None = None) -> int:
         if args.out.exists() and not args.out.is_dir():
             raise UsageError(f"--out {args.out} is a file; give a folder")
         model_path = (args.model or default_model_path()).resolve()
+        if not args.no_figures:
+            from .figures import check_language  # (imports matplotlib: only when figures are wanted)
+
+            check_language(args.lang)
         dragon = api.load(model_path)
         answers = answer_all(dragon, scenario, questions)
         written = write_results(args.out, model_path, dragon.geometry.benches, answers)
@@ -115,24 +123,35 @@ def main(argv: list[str] | None = None) -> int:
     for answer in answers:
         print_report(answer)
     print("\nwrote " + ", ".join(str(p) for p in written))
-    if args.render:
-        return render_default_clips(model_path, scenario)
-    return 0
+    videos: list[Path] = []
+    status = render_default_clips(model_path, scenario, videos) if args.render else 0
+    if not args.no_figures:
+        from .report import write_figures_and_report
+
+        try:
+            pages = write_figures_and_report(args.out, answers, dragon, scenario, args.lang, videos, model_path)
+        except (DragonError, OSError) as err:
+            print(f"error: {err}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        print(f"wrote {len(pages) - 1} figure files and {pages[-1]}")
+    return status
 
 
-def render_default_clips(model_path: Path, scenario: Scenario) -> int:
-    """Render the default clips (``--render``); the exit status of the run."""
+def render_default_clips(model_path: Path, scenario: Scenario, clips: list[Path] | None = None) -> int:
+    """Render the default clips (``--render``), appending their paths to ``clips``; the exit status of the run."""
     from . import render
 
     try:
-        clips = render.default_clips(model_path, None, scenario)
+        made = render.default_clips(model_path, None, scenario)
     except render.GLUnavailable as err:
         print(f"error: {err}", file=sys.stderr)
         return render.EXIT_CANNOT_RENDER
     except (DragonError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    print("rendered " + ", ".join(str(p) for p in clips))
+    if clips is not None:
+        clips.extend(made)
+    print("rendered " + ", ".join(str(p) for p in made))
     return 0
 
 

@@ -17,9 +17,9 @@ from ..sim import DragonSim
 from ..turn import TurnMotion
 
 # Pitches (m) whose whole coil-in is scanned for question 3's curve (besides the minimum pitch itself).
-SWEEP_PITCHES_M = (0.42, 0.44, 0.47, 0.50, 0.55)
+SWEEP_PITCHES_M = (0.44, 0.47, 0.50, 0.55)
 # Pitches for the final-position-only curve: this many, evenly over the question's pitch range.
-FINAL_ONLY_POINTS = 26
+FINAL_ONLY_POINTS = 11
 # Detection distance (m) of the final-position samples (larger clearances read as this).
 FINAL_DETECTION_M = 0.3
 # Step of the head's arc length (m) in the speed-ratio curve over the turn.

@@ -34,7 +34,7 @@ def coil_in(answer, dragon, scenario, lang: str = "en") -> Figure:
     state, geometry = answer.detail, dragon.geometry
     pitch = answer.summary["pitch_m"]
     times = [t for t in Q1_TIMES_S if t <= state.times_s[-1]]
-    fig = new_figure(9.0, 8.4)
+    fig = new_figure(9.0, 8.4, (0.07, 0.99, 0.06, 0.93), wspace=0.12, hspace=0.2)
     axes = fig.subplots(2, 2, sharex=True, sharey=True).ravel()
     reach = float(np.max(np.abs(state.xy_m[:, [int(np.argmin(np.abs(state.times_s - t))) for t in times]]))) + 0.5
     theta_start = scenario.start_theta_rad
@@ -63,7 +63,7 @@ def clearance(answer, dragon, scenario, lang: str = "en") -> Figure:
     times, values = term.trace
     keep = times < term.time_s
     t, c = np.append(times[keep], term.time_s), np.append(values[keep], 0.0)
-    fig = new_figure(8.0, 4.5)
+    fig = new_figure(8.0, 4.5, (0.08, 0.98, 0.11, 0.93))
     ax = fig.subplots()
     ax.plot(t, c, ".-", markersize=2, linewidth=0.8, label=text("clearance_samples", lang))
     ax.axhline(0.0, color="black", linewidth=0.6)
@@ -108,7 +108,7 @@ def termination(answer, dragon, scenario, lang: str = "en") -> Figure:
     term, geometry = answer.detail, dragon.geometry
     xy, speed = term.state.xy_m[:, 0], term.state.speed_mps[:, 0]
     a, b = term.benches
-    fig = new_figure(12.0, 6.2)
+    fig = new_figure(12.0, 6.2, (0.05, 0.99, 0.08, 0.91), wspace=0.12)
     ax, zoom = fig.subplots(1, 2, width_ratios=(1.5, 1.0))
     spiral = draw.spiral_xy(scenario.pitch_m, 0.0, 8 * np.pi)
     ax.plot(spiral[:, 0], spiral[:, 1], color=SPIRAL_COLOR, linewidth=0.5)
@@ -124,7 +124,7 @@ def min_pitch(answer, dragon, scenario, lang: str = "en") -> Figure:
     """Question 3: the smallest clearance over the whole coil-in against pitch, and the critical moment."""
     found, geometry = answer.detail, dragon.geometry
     sweep = data.pitch_sweep(dragon, scenario, found.pitch_m, found.clearance_m)
-    fig = new_figure(15.0, 5.4)
+    fig = new_figure(15.0, 5.4, (0.05, 0.99, 0.1, 0.86), wspace=0.2)
     left, right, zoom = fig.subplots(1, 3, width_ratios=(1.0, 1.0, 0.8))
     left.plot(sweep.pitch_m, sweep.smallest_m, "o-", label=text("q3_whole", lang))
     left.plot(sweep.pitch_m[sweep.contact], sweep.smallest_m[sweep.contact], "x", color="tab:red", markersize=8)
@@ -156,7 +156,7 @@ def turn(answer, dragon, scenario, lang: str = "en") -> Figure:
     """Question 4: the turn-around geometry, and its length against the radius ratio."""
     motion, _ = answer.detail
     tg = motion.turn
-    fig = new_figure(12.0, 5.6)
+    fig = new_figure(12.0, 5.6, (0.06, 0.98, 0.09, 0.91), wspace=0.2)
     left, right = fig.subplots(1, 2, width_ratios=(1.25, 1.0))
     ring = tg.radius_m * np.exp(1j * np.linspace(0, 2 * np.pi, 400))
     left.plot(ring.real, ring.imag, color="0.4", linestyle="--", linewidth=0.8,
@@ -212,7 +212,7 @@ def speed_ratio(answer, dragon, scenario, lang: str = "en") -> Figure:
     handles = dragon.geometry.handles
     peak_name = handle_name(limit.peak_handle, handles, lang)
     t_peak = limit.peak_time_unit_speed_s
-    fig = new_figure(12.0, 5.0)
+    fig = new_figure(12.0, 5.0, (0.06, 0.98, 0.1, 0.9), wspace=0.15)
     left, right = fig.subplots(1, 2)
     left.plot(curve.time_s, curve.largest, linewidth=0.8, label=text("max_ratio", lang))
     left.plot([t_peak], [limit.peak_speed_ratio], "o", color="tab:red",

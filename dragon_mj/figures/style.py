@@ -54,24 +54,35 @@ def cjk_font_family() -> str:
 @contextlib.contextmanager
 def language(lang: str) -> Iterator[None]:
     """Matplotlib settings for figures made inside the block: fonts for ``lang`` and the house style."""
-    rc = {"font.size": 9, "axes.titlesize": 10, "axes.grid": True, "grid.alpha": 0.3, "svg.fonttype": "path"}
+    # (A fixed title height spares matplotlib a search of every tick label at each draw.)
+    rc = {"font.size": 9, "axes.titlesize": 10, "axes.titley": 1.0, "axes.titlepad": 5.0, "axes.grid": True,
+          "grid.alpha": 0.3, "svg.fonttype": "path"}
     if lang == "zh":
         rc.update({"font.family": [cjk_font_family(), "DejaVu Sans"], "axes.unicode_minus": False})
     with matplotlib.rc_context(rc):
         yield
 
 
-def new_figure(width_in: float, height_in: float) -> Figure:
-    """A figure on the Agg canvas, laid out by matplotlib's constrained layout (no pyplot: nothing global is kept)."""
-    return Figure(figsize=(width_in, height_in), layout="constrained")
+def new_figure(width_in: float, height_in: float, margins: tuple[float, float, float, float],
+               wspace: float = 0.2, hspace: float = 0.2) -> Figure:
+    """A figure on the Agg canvas (no pyplot: nothing global is kept), its subplots within ``margins``.
+
+    Args:
+      width_in, height_in: size (inches).
+      margins: (left, right, bottom, top) of the subplot area, as fractions of the figure.
+      wspace, hspace: gaps between subplots, as fractions of their mean width and height.
+
+    The layout is fixed rather than computed (matplotlib's constrained layout
+    doubles the time to write a figure).
+    """
+    fig = Figure(figsize=(width_in, height_in))
+    left, right, bottom, top = margins
+    fig.subplots_adjust(left=left, right=right, bottom=bottom, top=top, wspace=wspace, hspace=hspace)
+    return fig
 
 
 def save(fig: Figure, stem: Path) -> list[Path]:
     """Write ``fig`` as ``stem.png`` (at :data:`PNG_DPI`) and ``stem.svg``, each atomically; return both paths."""
-    if fig.get_layout_engine() is not None and fig.get_layout_engine().adjust_compatible:
-        # Lay the figure out once and keep the positions: both formats then skip the layout pass.
-        fig.draw_without_rendering()
-        fig.set_layout_engine("none")
     written = []
     for suffix, options in ((".png", {"dpi": PNG_DPI, "pil_kwargs": {"compress_level": PNG_COMPRESSION}}),
                             (".svg", {})):
