@@ -178,7 +178,8 @@ def view_figure(view: TopView, bench_names: list[str]) -> dict:
     frames = [_frame_traces(view, k, bench_names) for k in range(len(view.times_s))]
     path = np.round(view.head_path_m, PAGE_DECIMALS)
     data = [{"type": "scatter", "x": path[:, 0].tolist(), "y": path[:, 1].tolist(), "mode": "lines",
-             "line": {"color": "#bbbbbb", "width": 1}, "name": "head's path", "hoverinfo": "skip"}]
+             "line": {"color": "#bbbbbb", "width": 1}, "name": "head's path", "hoverinfo": "skip",
+             "showlegend": False}]
     for b in range(COLOR_BINS):
         data.append({"type": "scatter", "mode": "lines", "fill": "toself", "fillcolor": colors[b],
                      "line": {"color": "#333333", "width": 0.5}, "hoverinfo": "skip", "showlegend": False,
@@ -271,7 +272,7 @@ def report_html(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, f
                           'bench for its speed and its closest non-neighbour bench.</p>')
     for view in views:
         div = pio.to_html(view_figure(view, names), include_plotlyjs=False, full_html=False, validate=False,
-                          div_id=f"view-{view.key}", default_width="100%", default_height="760px",
+                          div_id=f"view-{view.key}", default_width="100%", default_height="760px", auto_play=False,
                           config={"displaylogo": False, "responsive": True})
         view_parts.append(f'<div class="view-wrap" data-view="{view.key}">{div}</div>')
     params = "".join(f'<tr><td class="key">{k}</td><td class="key">{html.escape(json.dumps(v))}</td></tr>'
