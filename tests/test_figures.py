@@ -1,0 +1,195 @@
+"""The figures and the report page: what they draw is what the answers say, on independent references."""
+
+from __future__ import annotations
+
+import json
+import re
+import warnings
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from dragon_mj import api, figures, report, run
+from dragon_mj.figures import data, draw, style
+from dragon_mj.scenario import Scenario
+
+from rect_reference import bench_corners as reference_corners
+from rect_reference import signed_distance
+
+SCENARIO = Scenario()
+
+
+@pytest.fixture(scope="module")
+def answers(dragon):
+    return [api.QUESTIONS[q](dragon, SCENARIO) for q in (1, 2, 3, 4, 5)]
+
+
+@pytest.fixture(scope="module")
+def made(dragon, answers):
+    return api.figures(dragon, answers, SCENARIO)
+
+
+def _answer(answers, question):
+    return next(a for a in answers if a.question == question)
+
+
+def test_bench_corners_match_the_reference_rectangles(dragon, answers):
+    geometry = dragon.geometry
+    state = _answer(answers, 1).detail
+    xy = state.xy_m[:, 120]
+    corners = draw.bench_corners(geometry, xy)
+    for k in (0, 1, 100, geometry.benches - 1):
+        axis = xy[k] - xy[k + 1]
+        expected = reference_corners(xy[k], float(np.arctan2(axis[1], axis[0])), geometry.front_reach_m[k],
+                                     geometry.rear_reach_m[k], geometry.handle_distance_m[k],
+                                     geometry.half_width_m[k])
+        np.testing.assert_allclose(corners[k], expected, atol=1e-12)
+
+
+def test_closest_points_of_the_touching_pair_meet_at_the_termination(dragon, answers):
+    term = _answer(answers, 2).detail
+    corners = draw.bench_corners(dragon.geometry, term.state.xy_m[:, 0])
+    a, b = (corners[n - 1] for n in term.benches)
+    p, q = draw.closest_points(a, b)
+    assert abs(np.hypot(*(p - q)) - max(signed_distance(a, b), 0.0)) < 1e-9
+    assert abs(signed_distance(a, b)) < 1e-6
+    # The head bench and a copy moved 2 m aside: the closest points are as far apart as the reference says.
+    moved = a + np.array([0.3, 2.0])
+    p, q = draw.closest_points(a, moved)
+    assert signed_distance(a, moved) > 0.5
+    assert abs(np.hypot(*(p - q)) - signed_distance(a, moved)) < 1e-9
+
+
+def test_the_scan_trace_is_every_whole_sample_sorted_and_touches_zero_only_at_the_end(answers):
+    term = _answer(answers, 2).detail
+    times, clearance = term.trace
+    assert len(times) == term.whole_samples > 100
+    assert np.all(np.diff(times) > 0)
+    before = times < term.time_s
+    assert times[0] == 0.0 and np.all(clearance[before] > 0)
+    assert times[before][-1] > term.time_s - 1.0
+    # PROBLEM.md: the dragon starts well apart (the benches on neighbouring turns, 0.55 m pitch, 0.3 m boards).
+    assert 0.1 < clearance[0] < 0.25
+
+
+def test_six_figures_with_units_on_every_axis(made):
+    assert list(made) == list(figures.FIGURES)
+    for name, fig in made.items():
+        labelled = [ax for ax in fig.axes if ax.get_visible() and (ax.get_xlabel() or ax.get_ylabel())]
+        assert labelled, name
+        for ax in fig.axes:
+            if not ax.get_visible():
+                continue
+            for label in (ax.get_xlabel(), ax.get_ylabel()):
+                assert not label or re.search(r"\([^)]+\)$", label), f"{name}: axis label {label!r} has no unit"
+
+
+def test_figures_draw_the_answers(made, answers, dragon):
+    q1 = _answer(answers, 1)
+    panel = made["q1_coil_in"].axes[3]
+    head = [line for line in panel.get_lines() if line.get_marker() == "o"][0]
+    x300 = q1.tables["位置"].loc["龙头x (m)", "300 s"]
+    y300 = q1.tables["位置"].loc["龙头y (m)", "300 s"]
+    assert abs(head.get_xdata()[0] - x300) < 1e-6 and abs(head.get_ydata()[0] - y300) < 1e-6
+    term = _answer(answers, 2).detail
+    clear = made["q2_clearance"].axes[0]
+    assert any(np.allclose(line.get_xdata(), term.time_s) for line in clear.get_lines())
+    limit = _answer(answers, 5).detail
+    peak = [line for line in made["q5_speed_ratio"].axes[0].get_lines() if line.get_marker() == "o"][0]
+    assert abs(peak.get_ydata()[0] - 1.604793) < 1e-6 and abs(peak.get_xdata()[0] - limit.peak_head_s_m) < 1e-12
+    # The curve over the turn reaches the peak the search found, and does not exceed it.
+    curve = made["q5_speed_ratio"].axes[0].get_lines()[0].get_ydata()
+    assert limit.peak_speed_ratio - 1e-4 < curve.max() <= limit.peak_speed_ratio + 1e-9
+    q4 = _answer(answers, 4)
+    lengths = made["q4_turn"].axes[1].get_lines()[0].get_ydata()
+    np.testing.assert_allclose(lengths, 13.621245, atol=1e-6)
+
+
+def test_pitch_sweep_shows_why_the_final_position_alone_is_wrong(dragon, answers):
+    found = _answer(answers, 3).detail
+    sweep = data.pitch_sweep(dragon, SCENARIO, found.pitch_m, found.clearance_m)
+    # Above the minimum pitch the whole coil-in is clear, below it a contact is found.
+    assert np.all(sweep.smallest_m[sweep.pitch_m > found.pitch_m] > 0)
+    assert np.all(sweep.contact[sweep.pitch_m < found.pitch_m])
+    # PROBLEM.md: checking only the final position gives about 0.42 m.
+    final = np.interp(0.0, sweep.final_m, sweep.final_pitch_m)
+    assert 0.40 < final < 0.44
+
+
+def test_written_png_150_dpi_and_svg(tmp_path, made):
+    written = figures.write_figures(tmp_path, {"q4_turn": made["q4_turn"]})
+    png, svg = written
+    with Image.open(png) as im:
+        assert round(im.info["dpi"][0]) == style.PNG_DPI
+        assert im.size[0] > 1000
+    root = ET.parse(svg).getroot()
+    assert root.tag.endswith("svg")
+    assert not list(tmp_path.glob(".*tmp*"))
+
+
+def test_chinese_labels_with_the_cjk_font(dragon, answers, tmp_path):
+    try:
+        family = style.cjk_font_family()
+    except figures.FontMissing as err:
+        pytest.skip(str(err))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a missing glyph is a warning from matplotlib
+        made = api.figures(dragon, [_answer(answers, 4)], SCENARIO, lang="zh")
+        fig = made["q4_turn"]
+        figures.write_figures(tmp_path, made, "zh")
+    assert "调头" in fig.get_suptitle()
+    assert fig.axes[0].get_xlabel() == "横坐标x (m)"
+    with style.language("zh"):
+        assert fig.axes[0].xaxis.label.get_fontname() == family
+
+
+def test_missing_cjk_font_is_one_line_and_writes_nothing(tmp_path, monkeypatch, capsys):
+    monkeypatch.setattr(style, "CJK_FONT_FILES", (str(tmp_path / "no-such-font.ttc"),))
+    style.cjk_font_family.cache_clear()
+    try:
+        status = run.main(["--questions", "1", "--out", str(tmp_path / "out"), "--lang", "zh"])
+    finally:
+        style.cjk_font_family.cache_clear()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 2 and err[-1].startswith("error: --lang zh needs a CJK font")
+    assert len([line for line in err if line.startswith("error")]) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_run_writes_figures_and_a_self_contained_report(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert run.main(["--questions", "1,2,4", "--out", str(out)]) == 0
+    names = sorted(p.name for p in (out / "figures").iterdir())
+    assert names == sorted(f"{n}.{ext}" for n in ("q1_coil_in", "q2_clearance", "q2_termination", "q4_turn")
+                           for ext in ("png", "svg"))
+    page = (out / "report.html").read_text(encoding="utf-8")
+    summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
+    assert json.dumps(summary["q2"]["termination_time_s"]) in page
+    # Nothing from the network: no http(s) source or link outside the inline scripts (plotly.js is one).
+    markup = re.sub(r"<script[^>]*>.*?</script>", "", page, flags=re.S)
+    assert "<script>" not in markup and not re.search(r"""(src|href)\s*=\s*["']https?:""", markup)
+    assert page.count("<script") == page.count("</script>") >= 3
+    assert 'src="figures/q2_termination.svg"' in page
+    for ref in re.findall(r'src="([^"]+)"', markup):
+        assert (out / ref).is_file(), ref
+    no_figures = tmp_path / "plain"
+    assert run.main(["--questions", "1", "--out", str(no_figures), "--no-figures"]) == 0
+    assert not (no_figures / "figures").exists() and not (no_figures / "report.html").exists()
+    capsys.readouterr()
+
+
+def test_closest_neighbours_agree_with_the_reference_rectangles(dragon, answers):
+    term = _answer(answers, 2).detail
+    xy = term.state.xy_m
+    dist, partner = report.closest_neighbours(dragon, xy)
+    corners = draw.bench_corners(dragon.geometry, xy[:, 0])
+    i, j = (n - 1 for n in term.benches)
+    assert partner[0, i] == j and partner[0, j] == i
+    for k in (i, j, 50, 150):
+        if np.isfinite(dist[0, k]):
+            expected = signed_distance(corners[k], corners[partner[0, k]])
+            assert abs(dist[0, k] - expected) < 1e-6
+            others = [signed_distance(corners[k], corners[m]) for m in range(len(corners)) if abs(m - k) > 1]
+            assert abs(min(others) - dist[0, k]) < 1e-6
