@@ -66,6 +66,7 @@ class TopView:
       closest_m: each bench's closest non-neighbour distance (m; inf beyond the detection), shape (T, benches).
       partner: that neighbour's 0-based index (-1 when none), shape (T, benches).
       head_path_m: the head's path over the frames' span (m), shape (P, 2).
+      circle_m: radius of the turn-around circle drawn (m), or None.
     """
 
     key: str
@@ -77,6 +78,7 @@ class TopView:
     closest_m: np.ndarray
     partner: np.ndarray
     head_path_m: np.ndarray
+    circle_m: float | None = None
 
 
 def closest_neighbours(sim: DragonSim, xy_m: np.ndarray, detection_m: float = NEIGHBOUR_DETECTION_M):
@@ -107,7 +109,7 @@ def closest_neighbours(sim: DragonSim, xy_m: np.ndarray, detection_m: float = NE
     return dist, partner
 
 
-def _view(key: str, title: str, motion, times_s: np.ndarray, sim: DragonSim) -> TopView:
+def _view(key: str, title: str, motion, times_s: np.ndarray, sim: DragonSim, circle_m: float | None = None) -> TopView:
     from .figures.draw import bench_corners
 
     state = motion.states(times_s)
@@ -117,7 +119,8 @@ def _view(key: str, title: str, motion, times_s: np.ndarray, sim: DragonSim) -> 
     closest, partner = closest_neighbours(sim, state.xy_m)
     path_t = np.linspace(times_s[0], times_s[-1], 600)
     head = _head_path(motion, path_t)
-    return TopView(key, title, np.asarray(times_s, dtype=float), corners, speed.T, ratio, closest, partner, head)
+    return TopView(key, title, np.asarray(times_s, dtype=float), corners, speed.T, ratio, closest, partner, head,
+                   circle_m)
 
 
 def _head_path(motion, times_s: np.ndarray) -> np.ndarray:
@@ -136,7 +139,8 @@ def top_views(sim: DragonSim, scenario: Scenario, answers) -> list[TopView]:
     if 4 in by_question or 5 in by_question:
         times = np.arange(scenario.q4_start_s, scenario.q4_end_s + 1e-9, FRAME_STEP_S)
         views.append(_view("turn", f"Turning around, {scenario.q4_start_s:g} s to {scenario.q4_end_s:g} s "
-                           "(0 s: the head starts the turn)", TurnMotion(sim.geometry, scenario), times, sim))
+                           "(0 s: the head starts the turn)", TurnMotion(sim.geometry, scenario), times, sim,
+                           scenario.turn_radius_m))
     return views
 
 
@@ -180,6 +184,13 @@ def view_figure(view: TopView, bench_names: list[str]) -> dict:
     data = [{"type": "scatter", "x": path[:, 0].tolist(), "y": path[:, 1].tolist(), "mode": "lines",
              "line": {"color": "#bbbbbb", "width": 1}, "name": "head's path", "hoverinfo": "skip",
              "showlegend": False}]
+    if view.circle_m is not None:
+        # (Shapes, not traces: the frames update traces by index.)
+        r = view.circle_m
+        circle = [{"type": "circle", "xref": "x", "yref": "y", "x0": -r, "y0": -r, "x1": r, "y1": r,
+                   "line": {"color": "#2ca02c", "width": 1, "dash": "dash"}, "layer": "below"}]
+    else:
+        circle = []
     for b in range(COLOR_BINS):
         data.append({"type": "scatter", "mode": "lines", "fill": "toself", "fillcolor": colors[b],
                      "line": {"color": "#333333", "width": 0.5}, "hoverinfo": "skip", "showlegend": False,
@@ -206,7 +217,7 @@ def view_figure(view: TopView, bench_names: list[str]) -> dict:
         "title": {"text": view.title}, "hovermode": "closest", "dragmode": "pan",
         "xaxis": {"title": {"text": "x (m)"}, "range": [float(lo[0]), float(hi[0])]},
         "yaxis": {"title": {"text": "y (m)"}, "range": [float(lo[1]), float(hi[1])], "scaleanchor": "x"},
-        "margin": {"t": 50, "b": 40},
+        "margin": {"t": 50, "b": 40}, "shapes": circle,
         "sliders": [{"active": 0, "currentvalue": {"prefix": "t = "}, "pad": {"t": 40}, "steps": steps}],
         "updatemenus": [{"type": "buttons", "showactive": False, "x": 0.0, "y": -0.02, "xanchor": "right",
                          "buttons": [{"label": "play", "method": "animate",
