@@ -102,7 +102,6 @@ def test_figures_draw_the_answers(made, answers, dragon):
     # The curve over the turn reaches the peak the search found, and does not exceed it.
     curve = made["q5_speed_ratio"].axes[0].get_lines()[0].get_ydata()
     assert limit.peak_speed_ratio - 1e-4 < curve.max() <= limit.peak_speed_ratio + 1e-9
-    q4 = _answer(answers, 4)
     lengths = made["q4_turn"].axes[1].get_lines()[0].get_ydata()
     np.testing.assert_allclose(lengths, 13.621245, atol=1e-6)
 
@@ -193,3 +192,10 @@ def test_closest_neighbours_agree_with_the_reference_rectangles(dragon, answers)
             assert abs(dist[0, k] - expected) < 1e-6
             others = [signed_distance(corners[k], corners[m]) for m in range(len(corners)) if abs(m - k) > 1]
             assert abs(min(others) - dist[0, k]) < 1e-6
+
+
+def test_videos_are_linked_relative_to_the_page(tmp_path):
+    out, video = tmp_path / "results", tmp_path / "render" / "coil_top.mp4"
+    section = report._videos_html(out, [video])
+    assert '<video controls preload="metadata" src="../render/coil_top.mp4">' in section
+    assert report._videos_html(out, []) == ""

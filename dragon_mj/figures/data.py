@@ -17,16 +17,16 @@ from ..sim import DragonSim
 from ..turn import TurnMotion
 
 # Pitches (m) whose whole coil-in is scanned for question 3's curve (besides the minimum pitch itself).
-SWEEP_PITCHES_M = (0.44, 0.47, 0.50, 0.55)
+SWEEP_PITCHES_M = (0.44, 0.50, 0.55)
 # Pitches for the final-position-only curve: this many, evenly over the question's pitch range.
 FINAL_ONLY_POINTS = 11
 # Detection distance (m) of the final-position samples (larger clearances read as this).
 FINAL_DETECTION_M = 0.3
 # Step of the head's arc length (m) in the speed-ratio curve over the turn.
-RATIO_STEP_M = 0.25
+RATIO_STEP_M = 0.5
 # ... and around the peak: this step (m) over PEAK_SPAN_M either side.
 PEAK_STEP_M = 0.01
-PEAK_SPAN_M = 5.0
+PEAK_SPAN_M = 3.0
 
 
 @dataclasses.dataclass(frozen=True)

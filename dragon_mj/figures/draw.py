@@ -80,7 +80,8 @@ def draw_dragon(ax: Axes, geometry: DragonGeometry, xy_m: np.ndarray, speed_mps:
 
 def spiral_xy(pitch_m: float, theta_from: float, theta_to: float, rotation_rad: float = 0.0,
               points: int = 2000) -> np.ndarray:
-    """Points (m) of the spiral r = pitch theta / (2 pi), theta in [theta_from, theta_to], turned by ``rotation_rad``."""
+    """Points (m) of the spiral r = pitch theta / (2 pi), theta in [theta_from, theta_to] (rad), turned by
+    ``rotation_rad``."""
     theta = np.linspace(theta_from, theta_to, points)
     r = pitch_m * theta / (2.0 * np.pi)
     return np.column_stack((r * np.cos(theta + rotation_rad), r * np.sin(theta + rotation_rad)))

@@ -24,7 +24,7 @@ LAST_SECONDS_S = 10.0
 # Half side (m) of the contact zooms.
 CONTACT_ZOOM_M = 0.4
 # Question 5's inset shows this many seconds each side of the peak.
-PEAK_ZOOM_S = 5.0
+PEAK_ZOOM_S = 3.0
 PATH_COLOR = "tab:blue"
 SPIRAL_COLOR = "0.75"
 
@@ -203,7 +203,7 @@ def turn(answer, dragon, scenario, lang: str = "en") -> Figure:
 
 
 def speed_ratio(answer, dragon, scenario, lang: str = "en") -> Figure:
-    """Question 5: the largest handle speed ratio against time over the turn, and the ratio along the dragon at its peak."""
+    """Question 5: the largest handle speed ratio against time over the turn, and along the dragon at its peak."""
     from ..turn import TurnMotion
 
     limit = answer.detail
