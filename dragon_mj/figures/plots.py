@@ -60,7 +60,7 @@ def coil_in(answer, dragon, scenario, lang: str = "en") -> Figure:
 def clearance(answer, dragon, scenario, lang: str = "en") -> Figure:
     """Question 2: the clearance against time over the whole coil-in, from the certified scan's samples."""
     term = answer.detail
-    times, values = term.trace
+    times, values = term.trace if len(term.trace) == 2 else (np.empty(0), np.empty(0))
     keep = times < term.time_s
     t, c = np.append(times[keep], term.time_s), np.append(values[keep], 0.0)
     fig = new_figure(8.0, 4.5, (0.08, 0.98, 0.11, 0.93))

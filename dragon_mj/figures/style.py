@@ -1,5 +1,8 @@
 """The figures' look: the Agg canvas, the fonts (a CJK one for Chinese labels), and writing PNG and SVG.
 
+Each figure gets its own Agg canvas (matplotlib's object API, no pyplot), so
+nothing global changes: a notebook keeps its own backend.
+
 Chinese labels need a CJK font. Debian's ``fonts-noto-cjk`` (installed by
 ``scripts/install-system-deps.sh``) is registered with matplotlib's font
 manager by its file path, so no matplotlib configuration is needed.
@@ -13,13 +16,12 @@ from pathlib import Path
 from typing import Iterator
 
 import matplotlib
+import matplotlib.font_manager as font_manager
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")  # no display; the figures are only written to files or returned
-import matplotlib.font_manager as font_manager  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-
-from ..errors import DragonError  # noqa: E402
-from ..files import atomic_path  # noqa: E402
+from ..errors import DragonError
+from ..files import atomic_path
 
 PNG_DPI = 150
 # zlib level of the PNGs: 3 encodes about twice as fast as the default 6, files about 10 % larger.
@@ -65,7 +67,7 @@ def language(lang: str) -> Iterator[None]:
 
 def new_figure(width_in: float, height_in: float, margins: tuple[float, float, float, float],
                wspace: float = 0.2, hspace: float = 0.2) -> Figure:
-    """A figure on the Agg canvas (no pyplot: nothing global is kept), its subplots within ``margins``.
+    """A figure on its own Agg canvas (no pyplot: nothing global is kept), its subplots within ``margins``.
 
     Args:
       width_in, height_in: size (inches).
@@ -76,6 +78,7 @@ def new_figure(width_in: float, height_in: float, margins: tuple[float, float, f
     doubles the time to write a figure).
     """
     fig = Figure(figsize=(width_in, height_in))
+    FigureCanvasAgg(fig)
     left, right, bottom, top = margins
     fig.subplots_adjust(left=left, right=right, bottom=bottom, top=top, wspace=wspace, hspace=hspace)
     return fig
