@@ -33,14 +33,12 @@ def coil_in(answer, dragon, scenario, lang: str = "en") -> Figure:
     """Question 1: the dragon at 0, 100, 200 and 300 s over the spiral, with the head's path so far."""
     state, geometry = answer.detail, dragon.geometry
     pitch = answer.summary["pitch_m"]
-    times = [t for t in Q1_TIMES_S if t <= state.times_s[-1]]
+    columns = [int(np.argmin(np.abs(state.times_s - t))) for t in Q1_TIMES_S if t <= state.times_s[-1]]
     fig = new_figure(9.0, 8.4, (0.07, 0.99, 0.06, 0.93), wspace=0.12, hspace=0.2)
     axes = fig.subplots(2, 2, sharex=True, sharey=True).ravel()
-    reach = float(np.max(np.abs(state.xy_m[:, [int(np.argmin(np.abs(state.times_s - t))) for t in times]]))) + 0.5
-    theta_start = scenario.start_theta_rad
-    spiral = draw.spiral_xy(pitch, 0.0, theta_start + 6 * np.pi, points=4000)
-    for ax, t in zip(axes, times):
-        k = int(np.argmin(np.abs(state.times_s - t)))
+    reach = float(np.max(np.abs(state.xy_m[:, columns]))) + 0.5  # half the side of every panel (m)
+    spiral = draw.spiral_xy(pitch, 0.0, scenario.start_theta_rad + 6 * np.pi, points=4000)
+    for ax, k in zip(axes, columns):
         ax.plot(spiral[:, 0], spiral[:, 1], color=SPIRAL_COLOR, linewidth=0.5, label=text("spiral", lang))
         head = state.xy_m[0, :k + 1]
         ax.plot(head[:, 0], head[:, 1], color=PATH_COLOR, linewidth=1.0, label=text("head_path", lang), zorder=6)
@@ -49,7 +47,7 @@ def coil_in(answer, dragon, scenario, lang: str = "en") -> Figure:
         ax.set_xlim(-reach, reach)
         ax.set_ylim(-reach, reach)
         draw.equal_axes(ax, text("x", lang), text("y", lang))
-    for ax in axes[len(times):]:
+    for ax in axes[len(columns):]:
         ax.set_visible(False)
     axes[0].legend(loc="upper left", fontsize=7)
     draw.speed_colorbar(fig, axes.tolist(), text("speed_colour", lang))
