@@ -111,6 +111,7 @@ def closest_neighbours(sim: DragonSim, xy_m: np.ndarray, detection_m: float = NE
 
 
 def _view(key: str, title: str, motion, times_s: np.ndarray, sim: DragonSim, circle_m: float | None = None) -> TopView:
+    """One motion's :class:`TopView` at ``times_s`` (s): benches, speeds, closest neighbours, the head's path."""
     from .figures.draw import bench_corners
 
     state = motion.states(times_s)
