@@ -108,7 +108,7 @@ def test_figures_draw_the_answers(made, answers, dragon):
 
 def test_pitch_sweep_shows_why_the_final_position_alone_is_wrong(dragon, answers):
     found = _answer(answers, 3).detail
-    sweep = data.pitch_sweep(dragon, SCENARIO, found.pitch_m, found.clearance_m)
+    sweep = data.pitch_sweep(dragon, SCENARIO, found)
     # Above the minimum pitch the whole coil-in is clear, below it a contact is found.
     assert np.all(sweep.smallest_m[sweep.pitch_m > found.pitch_m] > 0)
     assert np.all(sweep.contact[sweep.pitch_m < found.pitch_m])

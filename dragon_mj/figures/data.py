@@ -13,13 +13,17 @@ from .. import chain
 from ..coil import CoilIn
 from ..scenario import Scenario
 from ..search.clearance import CoilScan
+from ..search.pitch import MinPitch
 from ..sim import DragonSim
 from ..turn import TurnMotion
 
-# Pitches (m) whose whole coil-in is scanned for question 3's curve (besides the minimum pitch itself).
-SWEEP_PITCHES_M = (0.44, 0.50, 0.55)
-# Pitches for the final-position-only curve: this many, evenly over the question's pitch range.
-FINAL_ONLY_POINTS = 11
+# Pitches (m) above the minimum whose whole coil-in is scanned for question 3's curve (the minimum pitch
+# itself and the infeasible pitch below it come from question 3's own search).
+SWEEP_PITCHES_M = (0.475, 0.55)
+# Pitches for the final-position-only curve: this many, evenly spaced ...
+FINAL_ONLY_POINTS = 12
+# ... from this far (m) below the minimum pitch (or the bottom of the pitch range) to its top.
+FINAL_ONLY_BELOW_M = 0.07
 # Detection distance (m) of the final-position samples (larger clearances read as this).
 FINAL_DETECTION_M = 0.3
 # Step of the head's arc length (m) in the speed-ratio curve over the turn.
@@ -35,8 +39,8 @@ class PitchSweep:
 
     Attributes:
       pitch_m: scanned pitches (m), increasing.
-      smallest_m: smallest clearance over the whole coil-in at each (m); where a contact
-        was found it is the overlap (<= 0) at the first sample that shows it.
+      smallest_m: smallest clearance over the whole coil-in at each (m); 0 where a contact was found
+        (the smallest is then at or below 0).
       contact: whether a contact was found.
       final_pitch_m: pitches of the final-position curve (m).
       final_m: clearance with the head on the turn-around circle, at the end only (m, at most
@@ -50,28 +54,31 @@ class PitchSweep:
     final_m: np.ndarray
 
 
-def pitch_sweep(sim: DragonSim, scenario: Scenario, min_pitch_m: float, min_clearance_m: float) -> PitchSweep:
-    """Scan the coil-in to the turn-around circle at :data:`SWEEP_PITCHES_M` (and the clearance at its end alone).
+def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSweep:
+    """Question 3's clearance against pitch, and the clearance at the end of the coil-in alone.
 
-    The minimum pitch found by question 3 joins the curve with its own clearance.
+    The curve holds the minimum pitch with its clearance and the pitches its
+    search found infeasible (question 3's :class:`MinPitch`), and the pitches
+    of :data:`SWEEP_PITCHES_M` above it, each scanned over the whole coil-in.
     """
-    pitches, smallest, contact = [min_pitch_m], [min_clearance_m], [False]
+    pitches, smallest, contact = [found.pitch_m], [found.clearance_m], [False]
+    for pitch, feasible in found.scanned:
+        if not feasible:
+            pitches.append(pitch)
+            smallest.append(0.0)
+            contact.append(True)
     for pitch in SWEEP_PITCHES_M:
-        if not scenario.min_pitch_bounds_m[0] <= pitch <= scenario.min_pitch_bounds_m[1]:
+        if not found.pitch_m < pitch <= scenario.min_pitch_bounds_m[1]:
             continue
         coil = CoilIn(sim.geometry, scenario, pitch_m=pitch)
-        end = coil.time_at_head_radius(scenario.turn_radius_m)
-        if not end > 0:
-            continue
-        found = CoilScan(sim, coil).scan(0.0, end, need_root=False)
-        event = found.contact if found.contact is not None else found.closest
+        scan = CoilScan(sim, coil).scan(0.0, coil.time_at_head_radius(scenario.turn_radius_m), need_root=False)
         pitches.append(pitch)
-        smallest.append(min(event.distance_m, 0.0) if found.contact is not None else event.distance_m)
-        contact.append(found.contact is not None)
+        smallest.append(min(scan.contact.distance_m, 0.0) if scan.contact is not None else scan.closest.distance_m)
+        contact.append(scan.contact is not None)
     order = np.argsort(pitches)
     lo, hi = scenario.min_pitch_bounds_m
     final_p, final_v = [], []
-    for pitch in np.linspace(lo, hi, FINAL_ONLY_POINTS):
+    for pitch in np.linspace(max(lo, found.pitch_m - FINAL_ONLY_BELOW_M), hi, FINAL_ONLY_POINTS):
         coil = CoilIn(sim.geometry, scenario, pitch_m=float(pitch))
         end = coil.time_at_head_radius(scenario.turn_radius_m)
         if not end > 0:

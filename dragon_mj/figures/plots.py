@@ -121,11 +121,12 @@ def termination(answer, dragon, scenario, lang: str = "en") -> Figure:
 def min_pitch(answer, dragon, scenario, lang: str = "en") -> Figure:
     """Question 3: the smallest clearance over the whole coil-in against pitch, and the critical moment."""
     found, geometry = answer.detail, dragon.geometry
-    sweep = data.pitch_sweep(dragon, scenario, found.pitch_m, found.clearance_m)
+    sweep = data.pitch_sweep(dragon, scenario, found)
     fig = new_figure(15.0, 5.4, (0.05, 0.99, 0.1, 0.86), wspace=0.2)
     left, right, zoom = fig.subplots(1, 3, width_ratios=(1.0, 1.0, 0.8))
     left.plot(sweep.pitch_m, sweep.smallest_m, "o-", label=text("q3_whole", lang))
-    left.plot(sweep.pitch_m[sweep.contact], sweep.smallest_m[sweep.contact], "x", color="tab:red", markersize=8)
+    left.plot(sweep.pitch_m[sweep.contact], sweep.smallest_m[sweep.contact], "x", color="tab:red", markersize=9,
+              markeredgewidth=2, label=text("q3_contact", lang), zorder=5)
     left.plot(sweep.final_pitch_m, sweep.final_m, "--", color="tab:gray",
               label=text("q3_final", lang, r=scenario.turn_radius_m))
     left.axhline(0.0, color="black", linewidth=0.6)

@@ -24,8 +24,8 @@ from ..errors import DragonError
 from ..files import atomic_path
 
 PNG_DPI = 150
-# zlib level of the PNGs: 3 encodes about twice as fast as the default 6, files about 10 % larger.
-PNG_COMPRESSION = 3
+# zlib level of the PNGs: 1 encodes several times faster than the default 6, files about a third larger.
+PNG_COMPRESSION = 1
 # Where Debian's fonts-noto-cjk puts Noto Sans CJK (the first one found is used).
 CJK_FONT_FILES = (
     "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc",
