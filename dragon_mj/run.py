@@ -53,6 +53,10 @@ def _parser() -> argparse.ArgumentParser:
                         f"{','.join(str(q) for q in sorted(api.QUESTIONS))})")
     p.add_argument("--render", action="store_true",
                    help="also render the default clips (coil-in to termination, turn-around) as MP4s in render/")
+    p.add_argument("--no-figures", action="store_true",
+                   help="do not write the figures (figures/*.png, *.svg) and report.html")
+    p.add_argument("--lang", choices=("en", "zh"), default="en",
+                   help="language of the figures' labels (zh needs Noto Sans CJK; default: %(default)s)")
     add_scenario_flags(p)
     return p
 
@@ -139,13 +143,23 @@ def main(argv: list[str] | None = None) -> int:
             if not args.out.strip():
                 raise UsageError("--out is empty; give a folder")
             model_path = (Path(args.model) if args.model is not None else default_model_path()).resolve()
+            if not args.no_figures:
+                from .figures import check_language  # (imports matplotlib: only when figures are wanted)
+
+                check_language(args.lang)
             dragon = api.load(model_path)
             ignored = ignored_collision_geoms(dragon.model, dragon.geometry)
             if ignored:
                 print(f"warning: {ignored}", file=sys.stderr)
+            videos: list[Path] = []
+            status = 0
             with publish_set(Path(args.out)) as results:
                 answers, seconds = answer_all(dragon, scenario, questions)
                 write_results(results, model_path, dragon.geometry.benches, answers)
+                if args.render:
+                    status = render_default_clips(model_path, scenario, videos)
+                if not args.no_figures:
+                    write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
             print(f"model: {model_path} ({dragon.geometry.benches} benches)")
             for answer in answers:
                 print_report(answer)
@@ -161,9 +175,17 @@ def main(argv: list[str] | None = None) -> int:
             return _stopped("interrupted", results, EXIT_INTERRUPTED)
         except Terminated:
             return _stopped("terminated (SIGTERM)", results, EXIT_TERMINATED)
-    if args.render:
-        return render_default_clips(model_path, scenario)
-    return 0
+    return status
+
+
+def write_figures(results: ResultSet, answers, dragon, scenario: Scenario, lang: str, videos: list[Path],
+                  model_path: Path) -> None:
+    """The figures and report.html, into the set (their links are relative, and the staging folder lies
+    beside the output folder, so they hold once it is published)."""
+    from .report import write_figures_and_report
+
+    for path in write_figures_and_report(results.staging, answers, dragon, scenario, lang, videos, model_path):
+        results.path(Path(path).relative_to(results.staging).as_posix())
 
 
 def _stopped(how: str, results: ResultSet | None, status: int) -> int:
@@ -177,19 +199,21 @@ def _stopped(how: str, results: ResultSet | None, status: int) -> int:
     return status
 
 
-def render_default_clips(model_path: Path, scenario: Scenario) -> int:
-    """Render the default clips (``--render``); the exit status of the run."""
+def render_default_clips(model_path: Path, scenario: Scenario, clips: list[Path] | None = None) -> int:
+    """Render the default clips (``--render``), appending their paths to ``clips``; the exit status of the run."""
     from . import render
 
     try:
-        clips = render.default_clips(model_path, None, scenario)
+        made = render.default_clips(model_path, None, scenario)
     except render.GLUnavailable as err:
         print(f"error: {err}", file=sys.stderr)
         return render.EXIT_CANNOT_RENDER
     except (DragonError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    print("rendered " + ", ".join(str(p) for p in clips))
+    if clips is not None:
+        clips.extend(made)
+    print("rendered " + ", ".join(str(p) for p in made))
     return 0
 
 

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Install the Debian packages that rendering (dragon_mj.render, dragon_mj.view) needs.
+# Install the Debian packages that rendering (dragon_mj.render, dragon_mj.view), the
+# figures' Chinese labels and the report page's browser test need.
 #
 # The GL packages are read from GL_PACKAGES in dragon_mj/render/gl.py (the one list):
 #   libegl1          the EGL loader (libEGL.so.1, glvnd)
@@ -12,6 +13,8 @@
 # and, for the viewer's test on a machine without a display:
 #   xvfb             a virtual X server (Xvfb, xvfb-run)
 #   x11-apps         xwd, to take a screenshot of it
+#   fonts-noto-cjk   Noto Sans CJK, the font of the figures' Chinese labels (--lang zh)
+#   chromium         the headless browser the report page's test drives through Playwright
 #
 #   bash scripts/install-system-deps.sh --list   prints the required, then the optional packages
 #
@@ -28,7 +31,7 @@ print(" ".join(p for b, ps in packages.items() if b not in optional for p in ps)
 print(" ".join(p for b in optional for p in packages[b]))
 PY
 )"
-read -r -a REQUIRED <<< "$(sed -n 1p <<< "$GL_LISTS") xvfb x11-apps"
+read -r -a REQUIRED <<< "$(sed -n 1p <<< "$GL_LISTS") xvfb x11-apps fonts-noto-cjk chromium"
 read -r -a OPTIONAL <<< "$(sed -n 2p <<< "$GL_LISTS")"
 if [ "${1:-}" = "--list" ]; then
   echo "${REQUIRED[*]}"
@@ -45,7 +48,7 @@ for pkg in "${REQUIRED[@]}" "${OPTIONAL[@]}"; do
   installed "$pkg" || missing+=("$pkg")
 done
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-system-deps: rendering packages already installed (${REQUIRED[*]} ${OPTIONAL[*]})"
+  echo "install-system-deps: system packages already installed (${REQUIRED[*]} ${OPTIONAL[*]})"
   exit 0
 fi
 
