@@ -23,8 +23,8 @@ import pandas as pd
 
 from .coil import CoilIn
 from .files import write_text_atomic
-from .render.colors import (SPEED_COLOR_STOPS, bench_speed_ratios, speed_colors, speed_ratio_to_unit,
-                            unit_to_speed_ratio)
+from .figures.colormap import (SPEED_COLOR_STOPS, bench_speed_ratios, speed_colors, speed_ratio_to_unit,
+                               unit_to_speed_ratio)
 from .scenario import Scenario
 from .sim import DragonSim
 from .tables import handle_names

@@ -70,7 +70,7 @@ def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSwe
     for pitch in SWEEP_PITCHES_M:
         if not found.pitch_m < pitch <= scenario.min_pitch_bounds_m[1]:
             continue
-        coil = CoilIn(sim.geometry, scenario, pitch_m=pitch)
+        coil = CoilIn(sim.geometry, dataclasses.replace(scenario, pitch_m=pitch))
         scan = CoilScan(sim, coil).scan(0.0, coil.time_at_head_radius(scenario.turn_radius_m), need_root=False)
         pitches.append(pitch)
         smallest.append(min(scan.contact.distance_m, 0.0) if scan.contact is not None else scan.closest.distance_m)
@@ -79,7 +79,7 @@ def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSwe
     lo, hi = scenario.min_pitch_bounds_m
     final_p, final_v = [], []
     for pitch in np.linspace(max(lo, found.pitch_m - FINAL_ONLY_BELOW_M), hi, FINAL_ONLY_POINTS):
-        coil = CoilIn(sim.geometry, scenario, pitch_m=float(pitch))
+        coil = CoilIn(sim.geometry, dataclasses.replace(scenario, pitch_m=float(pitch)))
         end = coil.time_at_head_radius(scenario.turn_radius_m)
         if not end > 0:
             continue

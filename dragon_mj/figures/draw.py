@@ -12,7 +12,7 @@ from matplotlib.axes import Axes
 from matplotlib.collections import PolyCollection
 
 from ..geometry import DragonGeometry
-from ..render.colors import COLLISION_RGBA, bench_speed_ratios, speed_colors
+from .colormap import CONTACT_RGBA as COLLISION_RGBA, bench_speed_ratios, speed_colors
 
 EDGE_RGBA = (0.15, 0.15, 0.15, 0.9)
 
@@ -113,7 +113,7 @@ def speed_colorbar(fig, axes, label: str):
     from matplotlib.cm import ScalarMappable
     from matplotlib.colors import ListedColormap, Normalize
 
-    from ..render.colors import speed_ratio_to_unit, unit_to_speed_ratio
+    from .colormap import speed_ratio_to_unit, unit_to_speed_ratio
 
     t = np.linspace(-1.0, 1.0, 256)
     cmap = ListedColormap(speed_colors(unit_to_speed_ratio(t))[:, :3])

@@ -9,11 +9,13 @@ scenario; ``lang`` is ``"en"`` or ``"zh"``. Call them inside
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 from matplotlib.figure import Figure
 
 from ..coil import CoilIn
-from ..render.colors import COLLISION_RGBA
+from .colormap import CONTACT_RGBA as COLLISION_RGBA
 from . import data, draw
 from .labels import bench_name, handle_name, text
 from .style import new_figure
@@ -134,7 +136,7 @@ def min_pitch(answer, dragon, scenario, lang: str = "en") -> Figure:
     left.set_xlabel(text("pitch", lang))
     left.set_ylabel(text("clearance", lang))
     left.legend(loc="upper left", fontsize=7)
-    coil = CoilIn(geometry, scenario, pitch_m=found.pitch_m)
+    coil = CoilIn(geometry, dataclasses.replace(scenario, pitch_m=found.pitch_m))
     state = coil.states(np.array([found.time_s]))
     ring = scenario.turn_radius_m * np.exp(1j * np.linspace(0, 2 * np.pi, 400))
     right.plot(ring.real, ring.imag, color="tab:green", linewidth=0.8,
@@ -206,7 +208,7 @@ def speed_ratio(answer, dragon, scenario, lang: str = "en") -> Figure:
     from ..turn import TurnMotion
 
     limit = answer.detail
-    motion = TurnMotion(dragon.geometry, scenario, head_speed_mps=1.0)
+    motion = TurnMotion(dragon.geometry, dataclasses.replace(scenario, head_speed_mps=1.0))
     curve = data.ratio_curve(motion, limit.scan_window_m, limit.peak_head_s_m)
     handles = dragon.geometry.handles
     peak_name = handle_name(limit.peak_handle, handles, lang)
