@@ -19,7 +19,7 @@ import pandas as pd
 
 from . import tables
 from .coil import CoilIn
-from .model import default_model_path
+from .model import DragonDesign, build_spec, default_model_path
 from .scenario import Scenario
 from .sim import DragonSim
 
@@ -51,6 +51,15 @@ class Answer:
 def load(model_path: str | Path | None = None) -> DragonSim:
     """Load a dragon model (default: the packaged bench dragon) and read its geometry."""
     return DragonSim.from_xml_path(default_model_path() if model_path is None else model_path)
+
+
+def from_design(design: DragonDesign = DragonDesign()) -> DragonSim:
+    """Build a dragon of these sizes in memory (MjSpec, no XML file) and read its geometry.
+
+    Raises:
+      ValueError: when the sizes cannot make a dragon (DragonDesign.validate).
+    """
+    return DragonSim(build_spec(design).compile())
 
 
 def question1(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
@@ -173,3 +182,19 @@ def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
 
 QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {
     1: question1, 2: question2, 3: question3, 4: question4, 5: question5}
+
+
+def sweep(axes: dict, questions=(2,), out: str | Path | None = None, workers: int | None = None,
+          scheduler: str | None = None) -> pd.DataFrame:
+    """Answer ``questions`` (of 2, 3, 5) for every combination of ``axes``; one row per configuration.
+
+    ``axes`` maps a flag or column (``"--width"``, ``"body_length"``) to values or
+    their text (``[0.25, 0.3]``, ``"1.8:2.6:0.1"``). With ``out``, results are
+    saved per configuration in ``out/parts`` as they land (a rerun computes only
+    what is missing) and merged into ``out/sweep.parquet`` and ``out/sweep.csv``.
+    Runs on a local Dask cluster of ``workers`` processes, or on ``scheduler``.
+    See :mod:`dragon_mj.sweep`.
+    """
+    from .sweep import run_sweep
+
+    return run_sweep(axes, questions, out=out, workers=workers, scheduler=scheduler).table
