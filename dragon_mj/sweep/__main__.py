@@ -20,7 +20,7 @@ from .task import SWEEP_QUESTIONS
 
 def _parser() -> OneLineParser:
     p = OneLineParser(
-        prog="python -m dragon_mj.sweep",
+        prog="python -m dragon_mj.sweep", allow_abbrev=False,
         description="Answer questions 2, 3 and 5 over the cross product of model and scenario axes, "
                     "on Dask; write DIR/sweep.parquet, DIR/sweep.csv and DIR/figures/.",
         epilog="An axis is a comma list (--width 0.25,0.3) or an inclusive range start:stop:step "
@@ -83,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"internal error (a bug) in configuration {key}:\n{text}", file=sys.stderr)
     tables = " and ".join(str(p) for p in result.files[:2])
     figures = len(result.files) - 2
-    print(f"wrote {tables}" + (f" and {figures} figures in {args.out / 'figures'}" if figures > 0 else "")
+    print(f"wrote {tables}" + (f" and {figures} figure{'s' if figures > 1 else ''} in {args.out / 'figures'}" if figures > 0 else "")
           + f": {len(frame)} configurations, {ok} answered, {len(frame) - ok} with no answer (see status)")
     return 1 if result.internal_errors else 0
 

@@ -15,6 +15,7 @@ import hashlib
 import itertools
 import json
 import math
+import re
 from typing import Iterable, Mapping
 
 from .. import cli
@@ -37,6 +38,7 @@ class Parameter:
       kind: ``model`` or ``scenario``.
       unit: its unit for labels (``m``, ``m/s``, or empty).
       integer: whether it takes whole numbers only (``--benches``).
+      bounds: the allowed (low, high), where the Scenario field states it, else None (positive).
     """
 
     flag: str
@@ -44,6 +46,7 @@ class Parameter:
     kind: str
     unit: str
     integer: bool = False
+    bounds: tuple[float, float] | None = None
 
     @property
     def column(self) -> str:
@@ -76,14 +79,21 @@ def _unit(field: str) -> str:
     return ""
 
 
-def scenario_flags() -> list[tuple[str, str]]:
-    """(flag, Scenario field) of every scenario flag of ``dragon_mj.run``.
+def scenario_parameters() -> list[Parameter]:
+    """Every scenario flag of ``dragon_mj.run`` as a Parameter.
 
-    Read from the Scenario fields' ``metadata["flag"]`` where they carry it,
-    else from :data:`dragon_mj.cli.SCENARIO_FLAGS`.
+    Read from the Scenario fields' ``metadata`` (``flag``, and ``unit`` and
+    ``range`` where given) where they carry it, else from
+    :data:`dragon_mj.cli.SCENARIO_FLAGS` (units from the field names).
     """
-    with_flag = [(f.metadata["flag"], f.name) for f in dataclasses.fields(Scenario) if "flag" in f.metadata]
-    return with_flag or [(entry[0], entry[1]) for entry in getattr(cli, "SCENARIO_FLAGS", ())]
+    out = []
+    for f in dataclasses.fields(Scenario):
+        if "flag" in f.metadata:
+            bounds = f.metadata.get("range")
+            out.append(Parameter(f.metadata["flag"], f.name, "scenario", f.metadata.get("unit", _unit(f.name)),
+                                 bounds=None if bounds is None else tuple(bounds)))
+    return out or [Parameter(entry[0], entry[1], "scenario", _unit(entry[1]))
+                   for entry in getattr(cli, "SCENARIO_FLAGS", ())]
 
 
 def parameters() -> dict[str, Parameter]:
@@ -94,8 +104,8 @@ def parameters() -> dict[str, Parameter]:
         if field not in design_fields:  # pragma: no cover (a renamed DragonDesign field)
             raise RuntimeError(f"DragonDesign has no field {field} for {flag}")
         out[flag] = Parameter(flag, field, "model", _unit(field), integer=field == "benches")
-    for flag, field in scenario_flags():
-        out[flag] = Parameter(flag, field, "scenario", _unit(field))
+    for parameter in scenario_parameters():
+        out[parameter.flag] = parameter
     return out
 
 
@@ -111,14 +121,15 @@ class Axis:
         return self.parameter.column
 
 
+# A number as typed: ASCII decimal notation (``0.55``, ``1e-3``, ``-2``).
+_DECIMAL = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", re.ASCII)
+
+
 def _number(text: str, parameter: Parameter) -> decimal.Decimal:
-    try:
-        value = decimal.Decimal(text.strip())
-    except decimal.InvalidOperation:
-        raise AxisError(f"{parameter.flag}: '{text.strip()}' is not a number") from None
-    if not value.is_finite():
-        raise AxisError(f"{parameter.flag}: '{text.strip()}' is not a finite number")
-    return value
+    text = text.strip()
+    if not _DECIMAL.fullmatch(text):
+        raise AxisError(f"{parameter.flag}: '{text}' is not a number")
+    return decimal.Decimal(text)
 
 
 def parse_values(parameter: Parameter, text: str) -> tuple:
@@ -127,7 +138,8 @@ def parse_values(parameter: Parameter, text: str) -> tuple:
     Raises:
       AxisError: for a non-number, an empty list or range, a step of zero or of the
         wrong sign, a repeated value, a fraction for an integer parameter, or a
-        value that is not positive (every sweepable parameter is a positive quantity).
+        value that is not positive (every sweepable parameter is a positive quantity)
+        or outside the range its Scenario field states.
     """
     text = str(text).strip()
     if ":" in text:
@@ -155,6 +167,10 @@ def parse_values(parameter: Parameter, text: str) -> tuple:
     for v in values:
         if not (math.isfinite(v) and v > 0):
             raise AxisError(f"{parameter.flag} must be positive, got {v:g} in '{text}'")
+        if parameter.bounds is not None and not parameter.bounds[0] <= v <= parameter.bounds[1]:
+            low, high = parameter.bounds
+            raise AxisError(f"{parameter.flag} must be between {low:g} and {high:g}"
+                            f"{' ' + parameter.unit if parameter.unit else ''}, got {v:g} in '{text}'")
     if len(set(values)) != len(values):
         raise AxisError(f"{parameter.flag}: '{text}' repeats a value")
     return tuple(values)

@@ -108,7 +108,7 @@ def dask_client(workers: int | None = None, scheduler: str | None = None) -> Ite
     n = default_workers() if workers is None else workers
     if n < 1:
         raise SweepError(f"--workers must be at least 1, got {n}")
-    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         yield client
 
@@ -170,8 +170,7 @@ def run_sweep(axes: Mapping[str, object], questions=(2,), out: str | Path | None
     n_workers = 0
     if todo:
         with dask_client(workers, scheduler) as client:
-            n_workers = len(client.scheduler_info(n_workers=-1)["workers"]) if scheduler else (
-                default_workers() if workers is None else workers)
+            n_workers = _ready_workers(client, scheduler)
             start = time.perf_counter()
             compute_s, build_s = _compute(client, todo, parts, results, internal,
                                           _progress(len(configs), reused, progress))
@@ -192,6 +191,32 @@ def run_sweep(axes: Mapping[str, object], questions=(2,), out: str | Path | None
     return SweepResult(table=frame, files=files, figures_note=note, computed=len(todo), reused=reused,
                        internal_errors=internal, wall_s=wall_s, compute_s=compute_s, build_s=build_s,
                        workers=n_workers)
+
+
+def _worker_ready() -> str:
+    """Import the task's modules on a worker (so the first task does not pay for it); where dragon_mj is."""
+    import importlib
+
+    for name in ("dragon_mj.sweep.task", "dragon_mj.search.termination", "dragon_mj.search.pitch",
+                 "dragon_mj.search.speed", "dragon_mj.turn"):
+        module = importlib.import_module(name)
+    return str(Path(module.__file__).parents[1])
+
+
+def _ready_workers(client, scheduler: str | None) -> int:
+    """Wait for the workers to start and import dragon_mj; their number."""
+    if scheduler:
+        try:
+            client.wait_for_workers(1, timeout=60)
+        except TimeoutError:
+            raise SweepError(f"the Dask scheduler at {scheduler} has no workers; start one with "
+                             f"'dask worker {scheduler}'") from None
+    try:
+        ready = client.run(_worker_ready)
+    except ImportError as err:
+        raise SweepError(f"a Dask worker cannot import dragon_mj ({one_line(err)}); "
+                         "install it where the workers run") from None
+    return len(ready)
 
 
 def _compute(client, todo, parts: Parts, results: dict, internal: dict, bar) -> tuple[float, float]:

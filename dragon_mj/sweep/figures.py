@@ -33,6 +33,8 @@ FIGURE_SIZE_PX = (720, 540)
 # Most maps drawn per answer when more than two axes are swept.
 MAX_MAPS = 24
 MAX_TICKS = 10
+# Cells are labelled with their value up to this many rows and columns.
+MAX_ANNOTATED = 12
 NO_ANSWER_COLOR = "0.82"
 
 
@@ -83,6 +85,11 @@ def heat_map(frame: pd.DataFrame, y_axis: Axis, x_axis: Axis, question: int, fix
                       interpolation="nearest")
     fig.colorbar(image, ax=ax, label=label)
     handles = []
+    if ny <= MAX_ANNOTATED and nx <= MAX_ANNOTATED:
+        middle = np.nanmean(grid) if np.isfinite(grid).any() else 0.0
+        for i, j in zip(*np.nonzero(np.isfinite(grid))):
+            ax.text(j, i, f"{grid[i, j]:.4g}", ha="center", va="center", fontsize=7,
+                    color="black" if grid[i, j] > middle else "white")
     for i, j in zip(*np.nonzero(failed)):
         ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, facecolor=NO_ANSWER_COLOR, edgecolor="0.5",
                                hatch="xx", linewidth=0.5, gid="no_answer"))
@@ -92,8 +99,9 @@ def heat_map(frame: pd.DataFrame, y_axis: Axis, x_axis: Axis, question: int, fix
     dx, dy = _position(x_axis.values, defaults[x_axis.column]), _position(y_axis.values, defaults[y_axis.column])
     title = f"Question {question}: {label}"
     if dx is not None and dy is not None:
+        names = " and ".join(a.parameter.label.split(" (")[0] for a in (y_axis, x_axis))
         (marker,) = ax.plot([dx], [dy], marker="*", markersize=16, color="white", markeredgecolor="black",
-                            linestyle="none", label="default configuration", gid="default")
+                            linestyle="none", label=f"default {names}", gid="default")
         handles.append(marker)
     else:
         title += " (default configuration outside the map)"

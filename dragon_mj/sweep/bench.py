@@ -1,0 +1,57 @@
+"""Sweep throughput: ``python -m dragon_mj.sweep.bench [--json]``.
+
+Runs one grid of 16 configurations of question 2 (the full dragon, width by
+body length, so every configuration builds its own model) on a LocalCluster
+of one worker and of two, each into a fresh folder, and reports the speed-up
+and the per-configuration overhead: the workers' wall time not spent
+answering (model building, scheduling, transfer, writing, idle workers),
+as a fraction of the time spent answering. Goals (issue 12): speed-up at least
+1.7 with two workers, overhead under 20%. Cluster start-up is reported apart.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+
+from .engine import run_sweep
+
+GRID = {"--width": "0.26:0.35:0.03", "--body-length": "2.0:2.6:0.2"}
+
+
+def measure(workers: int, axes=GRID, questions=(2,)) -> dict:
+    """One sweep on a fresh LocalCluster of ``workers``: wall, answering and building seconds."""
+    with tempfile.TemporaryDirectory() as out:
+        start = time.perf_counter()
+        result = run_sweep(axes, questions, out=out, workers=workers, figures=False)
+        total = time.perf_counter() - start
+    answering = result.compute_s - result.build_s
+    return {"workers": workers, "configurations": len(result.table), "wall_s": result.wall_s,
+            "with_cluster_start_s": total, "answering_s": answering, "building_s": result.build_s,
+            "overhead_fraction": (result.wall_s * workers - answering) / answering,
+            "building_fraction": result.build_s / answering}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m dragon_mj.sweep.bench", description=__doc__.splitlines()[0])
+    p.add_argument("--json", action="store_true", help="print the figures as JSON")
+    args = p.parse_args(argv)
+    one, two = measure(1), measure(2)
+    report = {"one_worker": one, "two_workers": two, "speedup": one["wall_s"] / two["wall_s"]}
+    if args.json:
+        print(json.dumps(report, indent=2))
+        return 0
+    for m in (one, two):
+        print(f"{m['workers']} worker(s): {m['configurations']} configurations in {m['wall_s']:.2f} s "
+              f"({m['with_cluster_start_s']:.2f} s with the cluster's start); answering {m['answering_s']:.2f} s, "
+              f"building {m['building_s']:.2f} s; overhead {100 * m['overhead_fraction']:.0f}% of answering "
+              f"(building alone {100 * m['building_fraction']:.0f}%)")
+    print(f"speed-up with two workers: {report['speedup']:.2f}x")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

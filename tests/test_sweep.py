@@ -1,0 +1,224 @@
+"""Design sweeps: axes, the same numbers as the API, resuming, a killed worker, failures as rows, figures.
+
+Cheap on purpose: small dragons (50 benches; question 2's answer depends on
+the head's neighbourhood only), question 2 mostly, a LocalCluster of two
+worker processes shared by the tests that do not kill one.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import signal
+import threading
+import time
+
+import pandas as pd
+import pytest
+
+from dragon_mj import api
+from dragon_mj.model import DragonDesign
+from dragon_mj.scenario import Scenario
+from dragon_mj.sweep import AxisError, SweepError, run_sweep
+from dragon_mj.sweep.__main__ import main
+from dragon_mj.sweep.axes import configuration, parameters, parse_axes
+from dragon_mj.sweep.engine import MAX_CONFIGURATIONS
+
+distributed = pytest.importorskip("distributed")
+
+BENCHES = 50
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
+                                  silence_logs=logging.ERROR) as c:
+        yield c
+
+
+def _reference(design: dict, scenario: dict, question: int) -> dict:
+    """One single API call, as ``run`` makes it."""
+    return api.QUESTIONS[question](api.from_design(DragonDesign(**design)), Scenario(**scenario)).summary
+
+
+# -- axes -------------------------------------------------------------------------------------------
+
+
+def test_ranges_are_inclusive_and_decimal():
+    (axis,) = parse_axes({"--body-length": "1.8:2.6:0.1"})
+    assert axis.values == (1.8, 1.9, 2.0, 2.1, 2.2, 2.3, 2.4, 2.5, 2.6)
+    (axis,) = parse_axes({"width": "0.35:0.25:-0.05"})
+    assert axis.values == (0.35, 0.3, 0.25)
+    (axis,) = parse_axes({"--benches": "40:60:10"})
+    assert axis.values == (40, 50, 60) and all(isinstance(v, int) for v in axis.values)
+    assert parse_axes({"--pitch": [0.5, 0.55]})[0].values == (0.5, 0.55)
+
+
+@pytest.mark.parametrize("axes, words", [
+    ({"--colour": "1,2"}, "unknown axis"),
+    ({"--width": "0.3:0.2:0.05"}, "wrong sign"),
+    ({"--width": "0.2:0.3:-0.05"}, "wrong sign"),
+    ({"--width": "0.2:0.3:0"}, "zero"),
+    ({"--width": ""}, "no values"),
+    ({"--width": "0.2,abc"}, "not a number"),
+    ({"--width": "0.2:0.3"}, "start:stop:step"),
+    ({"--benches": "40.5"}, "whole numbers"),
+    ({"--pitch": "-0.5,0.5"}, "positive"),
+    ({"--pitch": "nan"}, "not a number"),
+    ({"--pitch": "١"}, "not a number"),
+    ({"--pitch": "0.5,0.5"}, "repeats"),
+])
+def test_bad_axes_are_named(axes, words):
+    with pytest.raises(AxisError, match=words):
+        parse_axes(axes)
+
+
+def test_every_model_and_scenario_flag_is_an_axis():
+    flags = set(parameters())
+    assert {"--benches", "--head-length", "--body-length", "--tail-length", "--width", "--hole-offset",
+            "--pitch", "--head-speed", "--start-turn", "--turn-pitch", "--turn-diameter", "--radius-ratio",
+            "--speed-limit"} <= flags
+
+
+def test_tail_follows_body_unless_given():
+    assert configuration({"body_length": 2.0}).design["tail_length_m"] == 2.0
+    assert configuration({"body_length": 2.0, "tail_length": 2.4}).design["tail_length_m"] == 2.4
+    assert configuration({"pitch": 0.5}).scenario["pitch_m"] == 0.5
+
+
+def _exit_status(argv: list[str]) -> int:
+    try:
+        return main(argv)
+    except SystemExit as stop:  # argparse's errors
+        return stop.code
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--width", "0.3:0.2:0.05"], "wrong sign"),
+    (["--width", "0.2,x"], "not a number"),
+    (["--colour", "1"], "unrecognized arguments"),
+    (["--questions", "1"], "not '1'"),
+    (["--benches", f"2:{MAX_CONFIGURATIONS + 1}:1", "--pitch", "0.5,0.55"], "--yes"),
+])
+def test_cli_rejects_bad_axes_in_one_line_before_any_work(tmp_path, capsys, argv, words):
+    out = tmp_path / "sweep"
+    status = _exit_status(["--out", str(out), *argv])
+    err = capsys.readouterr().err
+    assert status == 2
+    assert err.count("\n") == 1 and err.startswith("error:") and words in err
+    assert not out.exists()
+
+
+# -- results ----------------------------------------------------------------------------------------
+
+
+def test_two_by_two_sweep_equals_four_api_calls(cluster):
+    axes = {"--benches": str(BENCHES), "--width": "0.28,0.32", "--pitch": "0.5,0.55"}
+    result = run_sweep(axes, "2,5", scheduler=cluster.scheduler_address)
+    frame = result.table
+    assert list(frame.columns[:3]) == ["benches", "width", "pitch"]
+    assert len(frame) == 4 and (frame["status"] == "ok").all()
+    for _, row in frame.iterrows():
+        config = configuration({"benches": BENCHES, "width": row["width"], "pitch": row["pitch"]})
+        q2, q5 = (_reference(config.design, config.scenario, q) for q in (2, 5))
+        assert row["termination_time_s"] == q2["termination_time_s"]  # every digit
+        assert row["touching_benches"] == str(q2["benches"])
+        assert row["max_head_speed_mps"] == q5["max_head_speed_mps"]
+        assert row["peak_handle_label"] == q5["peak_handle_label"]
+    # The sweep's axes really change the answer: four different termination times.
+    assert frame["termination_time_s"].nunique() == 4
+
+
+def test_resumed_sweep_computes_only_what_is_missing(cluster, tmp_path):
+    axes = {"--benches": str(BENCHES), "--body-length": "2.0,2.4", "--pitch": "0.5,0.55"}
+    first = run_sweep(axes, [2], out=tmp_path, scheduler=cluster.scheduler_address, figures=False)
+    assert first.computed == 4
+    parts = sorted((tmp_path / "parts").glob("*.json"))
+    assert len(parts) == 4
+    # A sweep killed after two configurations: their parts are there, the others are not.
+    for lost in parts[2:]:
+        lost.unlink()
+    kept = {p: (p.read_bytes(), p.stat().st_mtime_ns) for p in parts[:2]}
+    lines = []
+    again = run_sweep(axes, [2], out=tmp_path, scheduler=cluster.scheduler_address, figures=False,
+                      log=lines.append)
+    assert (again.computed, again.reused) == (2, 2)
+    assert lines == [f"resuming {tmp_path}: 2 of 4 configurations already saved, computing 2"]
+    assert all((p.read_bytes(), p.stat().st_mtime_ns) == saved for p, saved in kept.items())
+    stored = pd.read_parquet(tmp_path / "sweep.parquet")
+    answers = [c for c in first.table.columns if c != "seconds"]
+    pd.testing.assert_frame_equal(stored[answers], first.table[answers])
+    assert pd.read_csv(tmp_path / "sweep.csv")["termination_time_s"].tolist() == \
+        first.table["termination_time_s"].tolist()
+    # Nothing left: a third run computes nothing.
+    assert run_sweep(axes, [2], out=tmp_path, scheduler=cluster.scheduler_address, figures=False).computed == 0
+
+
+def test_killed_worker_still_yields_every_row(tmp_path):
+    axes = {"--benches": str(BENCHES), "--width": "0.28,0.3,0.32", "--pitch": "0.5,0.55"}
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
+                                  silence_logs=logging.CRITICAL) as local, distributed.Client(local) as client:
+        pids = client.run(os.getpid)
+        outcome = {}
+        sweep = threading.Thread(target=lambda: outcome.update(result=run_sweep(
+            axes, [2], out=tmp_path, scheduler=local.scheduler_address, figures=False)))
+        sweep.start()
+        killed = None
+        deadline = time.monotonic() + 60
+        while killed is None and sweep.is_alive() and time.monotonic() < deadline:
+            busy = [w for w, keys in client.processing().items() if keys and w in pids]
+            if busy:
+                killed = pids[busy[0]]
+                os.kill(killed, signal.SIGKILL)
+            time.sleep(0.02)
+        sweep.join(120)
+    assert killed is not None, "the sweep ended before a worker could be killed"
+    with pytest.raises(ProcessLookupError):
+        os.kill(killed, 0)
+    frame = outcome["result"].table
+    assert len(frame) == 6 and (frame["status"] == "ok").all(), frame["status"].tolist()
+    assert not outcome["result"].internal_errors
+    for _, row in frame.iterrows():
+        config = configuration({"benches": BENCHES, "width": row["width"], "pitch": row["pitch"]})
+        assert row["termination_time_s"] == _reference(config.design, config.scenario, 2)["termination_time_s"]
+
+
+def test_infeasible_configurations_are_rows_with_reasons_and_the_heat_map(tmp_path, capsys):
+    """The command on its own LocalCluster: no termination and bad geometry are rows; a PNG heat map."""
+    from PIL import Image
+
+    from dragon_mj.sweep.figures import FIGURE_SIZE_PX, heat_map
+
+    out = tmp_path / "sweep"
+    status = main(["--out", str(out), "--workers", "1", "--benches", str(BENCHES), "--width", "0.25",
+                   "--body-length", "1.8,2.2", "--hole-offset", "0.275,1.2"])
+    captured = capsys.readouterr()
+    assert status == 0, captured.err
+    assert captured.out.startswith(f"wrote {out / 'sweep.parquet'} and {out / 'sweep.csv'}")
+    frame = pd.read_parquet(out / "sweep.parquet").set_index(["body_length", "hole_offset"])
+    assert frame.loc[(2.2, 0.275), "status"] == "ok"
+    assert "no termination" in frame.loc[(1.8, 0.275), "status"]
+    for body in (1.8, 2.2):
+        assert "too short for two holes" in frame.loc[(body, 1.2), "status"]
+        assert pd.isna(frame.loc[(body, 1.2), "termination_time_s"])
+
+    png = out / "figures" / "heatmap_termination_time_s.png"
+    with Image.open(png) as image:
+        assert image.format == "PNG" and image.size == FIGURE_SIZE_PX
+    axes = parse_axes({"--benches": str(BENCHES), "--width": "0.25", "--body-length": "1.8,2.2",
+                       "--hole-offset": "0.275,1.2"})
+    fig = heat_map(pd.read_parquet(out / "sweep.parquet"), axes[2], axes[3], 2)
+    ax = fig.axes[0]
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("hole offset (m)", "body length (m)")
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["0.275", "1.2"]
+    assert [t.get_text() for t in ax.get_yticklabels()] == ["1.8", "2.2"]
+    assert fig.axes[1].get_ylabel() == "termination time (s)"  # the colour bar
+    no_answer = sorted((p.get_x() + 0.5, p.get_y() + 0.5) for p in ax.patches if p.get_gid() == "no_answer")
+    assert no_answer == [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)]
+    (default,) = [line for line in ax.lines if line.get_gid() == "default"]
+    assert (list(default.get_xdata()), list(default.get_ydata())) == ([0.0], [1.0])  # hole 0.275, body 2.2
+
+
+def test_sweep_questions_are_checked():
+    with pytest.raises(SweepError, match="not '4'"):
+        run_sweep({"--pitch": "0.5"}, "2,4")
