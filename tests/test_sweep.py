@@ -215,8 +215,8 @@ def test_infeasible_configurations_are_rows_with_reasons_and_the_heat_map(tmp_pa
     assert fig.axes[1].get_ylabel() == "termination time (s)"  # the colour bar
     no_answer = sorted((p.get_x() + 0.5, p.get_y() + 0.5) for p in ax.patches if p.get_gid() == "no_answer")
     assert no_answer == [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)]
-    (default,) = [line for line in ax.lines if line.get_gid() == "default"]
-    assert (list(default.get_xdata()), list(default.get_ydata())) == ([0.0], [1.0])  # hole 0.275, body 2.2
+    (default,) = [p for p in ax.patches if p.get_gid() == "default"]
+    assert (default.get_x() + 0.5, default.get_y() + 0.5) == (0.0, 1.0)  # the cell of hole 0.275, body 2.2
 
 
 def test_sweep_questions_are_checked():

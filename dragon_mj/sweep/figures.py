@@ -4,7 +4,8 @@ Axes of one value are fixed parameters, named in the title. With two swept
 axes there is one heat map per answer; with one, a line plot; with more, one
 map of the first two per combination of the others' values (up to
 :data:`MAX_MAPS` per answer). Configurations with no answer are marked, and
-so is the default configuration (the problem's dragon and scenario).
+so are the default values of the two axes (the problem's): their cell
+outlined in red, or a star where they fall between cells.
 """
 
 from __future__ import annotations
@@ -100,8 +101,12 @@ def heat_map(frame: pd.DataFrame, y_axis: Axis, x_axis: Axis, question: int, fix
     title = f"Question {question}: {label}"
     if dx is not None and dy is not None:
         names = " and ".join(a.parameter.label.split(" (")[0] for a in (y_axis, x_axis))
-        (marker,) = ax.plot([dx], [dy], marker="*", markersize=16, color="white", markeredgecolor="black",
-                            linestyle="none", label=f"default {names}", gid="default")
+        if dx == round(dx) and dy == round(dy):  # a cell of the grid: outline it
+            marker = ax.add_patch(Rectangle((dx - 0.5, dy - 0.5), 1, 1, fill=False, edgecolor="red",
+                                            linewidth=2.5, label=f"default {names}", gid="default"))
+        else:  # between cells: a star where it falls
+            (marker,) = ax.plot([dx], [dy], marker="*", markersize=14, color="white", markeredgecolor="red",
+                                linestyle="none", label=f"default {names}", gid="default")
         handles.append(marker)
     else:
         title += " (default configuration outside the map)"

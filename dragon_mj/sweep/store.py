@@ -82,7 +82,7 @@ def table(axes: list[Axis], configs: list[Configuration], results: dict[str, dic
     the dragon and answer these questions.
     """
     rows = []
-    answer_columns: list[str] = [HEADLINE[q][0] for q in questions]
+    by_question: dict[int, list[str]] = {q: [HEADLINE[q][0]] for q in questions}
     for config in configs:
         result = results[config.key]
         row = dict(config.values)
@@ -95,13 +95,13 @@ def table(axes: list[Axis], configs: list[Configuration], results: dict[str, dic
                 reasons.append(answer["status"] if len(questions) == 1 else f"question {q}: {answer['status']}")
             for key, value in answer["summary"].items():
                 name = RENAMED.get(key, key)
-                if name not in answer_columns:
-                    answer_columns.append(name)
+                if name not in by_question[q]:
+                    by_question[q].append(name)
                 row[name] = _cell(value)
         row["status"] = "ok" if not reasons else "; ".join(reasons)
         row["seconds"] = seconds
         rows.append(row)
-    columns = [a.column for a in axes] + answer_columns + ["status", "seconds"]
+    columns = [a.column for a in axes] + [c for q in questions for c in by_question[q]] + ["status", "seconds"]
     return pd.DataFrame(rows, columns=columns)
 
 
