@@ -114,8 +114,7 @@ def test_cli_rejects_bad_axes_in_one_line_before_any_work(tmp_path, capsys, argv
 
 def test_two_by_two_sweep_equals_four_api_calls(cluster):
     axes = {"--benches": str(BENCHES), "--width": "0.28,0.32", "--pitch": "0.5,0.55"}
-    result = run_sweep(axes, "2,5", scheduler=cluster.scheduler_address)
-    frame = result.table
+    frame = api.sweep(axes, [2, 5], scheduler=cluster.scheduler_address)
     assert list(frame.columns[:3]) == ["benches", "width", "pitch"]
     assert len(frame) == 4 and (frame["status"] == "ok").all()
     for _, row in frame.iterrows():
@@ -222,3 +221,37 @@ def test_infeasible_configurations_are_rows_with_reasons_and_the_heat_map(tmp_pa
 def test_sweep_questions_are_checked():
     with pytest.raises(SweepError, match="not '4'"):
         run_sweep({"--pitch": "0.5"}, "2,4")
+
+
+def test_a_reused_dragon_answers_as_a_fresh_one():
+    """A worker keeps its last dragon for the next configuration of the same design: same numbers."""
+    from dragon_mj.sweep import task
+
+    first, second = (configuration({"benches": BENCHES, "pitch": p}) for p in (0.55, 0.5))
+    task.answer_configuration(first.design, first.scenario, [2])
+    dragon = task._last.dragon[1]
+    reused = task.answer_configuration(second.design, second.scenario, [2])
+    assert task._last.dragon[1] is dragon  # no new model
+    assert reused["answers"][2]["summary"] == _reference(second.design, second.scenario, 2)
+
+
+def test_one_axis_is_a_line_plot_and_three_axes_one_map_per_value(tmp_path):
+    """The figures of a made-up table (no computing): what is drawn for one and for three swept axes."""
+    from dragon_mj.sweep.figures import draw, line_plot
+
+    axes = parse_axes({"--pitch": "0.45,0.5,0.55"})
+    frame = pd.DataFrame({"pitch": [0.45, 0.5, 0.55], "termination_time_s": [200.0, None, 412.0],
+                          "status": ["ok", "no termination", "ok"]})
+    files, note = draw(tmp_path / "one", axes, frame, [2])
+    assert [f.name for f in files] == ["line_termination_time_s.png"] and "--pitch" in note
+    ax = line_plot(frame, axes[0], 2).axes[0]
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("pitch (m)", "termination time (s)")
+    (no_answer,) = [line for line in ax.lines if line.get_gid() == "no_answer"]
+    assert list(no_answer.get_xdata()) == [0.5]
+
+    axes = parse_axes({"--width": "0.25,0.3", "--body-length": "2.0,2.2", "--pitch": "0.5,0.55"})
+    rows = [{"width": w, "body_length": b, "pitch": p, "min_pitch_m": w + b + p, "status": "ok"}
+            for w in (0.25, 0.3) for b in (2.0, 2.2) for p in (0.5, 0.55)]
+    files, note = draw(tmp_path / "three", axes, pd.DataFrame(rows), [3])
+    assert sorted(f.name for f in files) == ["heatmap_min_pitch_m_pitch=0.5.png", "heatmap_min_pitch_m_pitch=0.55.png"]
+    assert note.startswith("2 heat maps per answer of --width by --body-length, one per value of --pitch")

@@ -7,6 +7,7 @@ and the per-configuration overhead: the workers' wall time not spent
 answering (model building, scheduling, transfer, writing, idle workers),
 as a fraction of the time spent answering. Goals (issue 12): speed-up at least
 1.7 with two workers, overhead under 20%. Cluster start-up is reported apart.
+``--grid scenario`` sweeps pitch by head speed instead, one dragon per worker.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ import time
 from .engine import run_sweep
 
 GRID = {"--width": "0.26:0.35:0.03", "--body-length": "2.0:2.6:0.2"}
+# The same size of grid over scenario axes only: a worker builds the dragon once and reuses it.
+SCENARIO_GRID = {"--pitch": "0.45:0.6:0.05", "--head-speed": "0.5:2:0.5"}
 
 
 def measure(workers: int, axes=GRID, questions=(2,)) -> dict:
@@ -38,18 +41,37 @@ def measure(workers: int, axes=GRID, questions=(2,)) -> dict:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m dragon_mj.sweep.bench", description=__doc__.splitlines()[0])
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
+    p.add_argument("--grid", choices=("model", "scenario"), default="model",
+                   help="model: width by body length (a dragon built per configuration); scenario: pitch by "
+                        "head speed (one dragon per worker) (default: %(default)s)")
+    p.add_argument("--rounds", type=int, default=3,
+                   help="alternate one and two workers this many times and keep each one's fastest run, the "
+                        "least disturbed by other work on the machine (default: %(default)s)")
     args = p.parse_args(argv)
-    one, two = measure(1), measure(2)
-    report = {"one_worker": one, "two_workers": two, "speedup": one["wall_s"] / two["wall_s"]}
+    axes = GRID if args.grid == "model" else SCENARIO_GRID
+    runs = {1: [], 2: []}
+    for _ in range(max(1, args.rounds)):
+        for workers in (1, 2):
+            runs[workers].append(measure(workers, axes))
+    one, two = (min(runs[w], key=lambda m: m["wall_s"]) for w in (1, 2))
+    report = {"grid": axes, "rounds": len(runs[1]), "one_worker": one, "two_workers": two,
+              "walls_s": {str(w): [m["wall_s"] for m in runs[w]] for w in runs},
+              "speedup": one["wall_s"] / two["wall_s"],
+              # How much slower each configuration ran with two workers (other load on the cores shows here).
+              "answering_slowdown": two["answering_s"] / one["answering_s"]}
     if args.json:
         print(json.dumps(report, indent=2))
         return 0
+    print("grid: " + " ".join(f"{k} {v}" for k, v in axes.items()) + f"; fastest of {len(runs[1])} rounds")
+    for w in runs:
+        print(f"  {w} worker(s), every round: " + ", ".join(f"{m['wall_s']:.2f} s" for m in runs[w]))
     for m in (one, two):
         print(f"{m['workers']} worker(s): {m['configurations']} configurations in {m['wall_s']:.2f} s "
               f"({m['with_cluster_start_s']:.2f} s with the cluster's start); answering {m['answering_s']:.2f} s, "
               f"building {m['building_s']:.2f} s; overhead {100 * m['overhead_fraction']:.0f}% of answering "
               f"(building alone {100 * m['building_fraction']:.0f}%)")
-    print(f"speed-up with two workers: {report['speedup']:.2f}x")
+    print(f"speed-up with two workers: {report['speedup']:.2f}x; each configuration's answer took "
+          f"{report['answering_slowdown']:.2f}x as long as with one (cores shared with other work show here)")
     return 0
 
 

@@ -135,7 +135,8 @@ def line_plot(frame: pd.DataFrame, axis: Axis, question: int, fixed_text: str = 
                 transform=ax.get_xaxis_transform(), clip_on=False, label="no answer (see status)", gid="no_answer")
     default = default_values()[axis.column]
     if xs.min() <= default <= xs.max():
-        ax.axvline(default, color="0.4", linestyle="--", label="default configuration", gid="default")
+        name = axis.parameter.label.split(" (")[0]
+        ax.axvline(default, color="0.4", linestyle="--", label=f"default {name}", gid="default")
     ax.set_xlabel(axis.parameter.label)
     ax.set_ylabel(label)
     ax.grid(alpha=0.3)

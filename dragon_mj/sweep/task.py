@@ -8,6 +8,7 @@ through :mod:`dragon_mj.api`, the functions behind ``python -m dragon_mj.run``.
 
 from __future__ import annotations
 
+import threading
 import time
 
 from .. import api
@@ -18,17 +19,18 @@ from ..scenario import Scenario
 # Questions a sweep answers: those with one number per configuration.
 SWEEP_QUESTIONS = (2, 3, 5)
 
-_last_dragon: tuple[DragonDesign, object] | None = None
+# The last dragon built by each worker thread (a DragonSim holds mutable MuJoCo data: one per thread).
+_last = threading.local()
 
 
 def _dragon(design: DragonDesign):
-    """The dragon of ``design``, reused when the worker's previous configuration had the same design."""
-    global _last_dragon
-    if _last_dragon is not None and _last_dragon[0] == design:
-        return _last_dragon[1]
-    _last_dragon = None
+    """The dragon of ``design``, reused when this thread's previous configuration had the same design."""
+    cached = getattr(_last, "dragon", None)
+    if cached is not None and cached[0] == design:
+        return cached[1]
+    _last.dragon = None
     dragon = api.from_design(design)
-    _last_dragon = (design, dragon)
+    _last.dragon = (design, dragon)
     return dragon
 
 
