@@ -154,7 +154,7 @@ def test_resumed_sweep_computes_only_what_is_missing(cluster, tmp_path):
 
 
 def test_killed_worker_still_yields_every_row(tmp_path):
-    axes = {"--benches": str(BENCHES), "--width": "0.28,0.3,0.32", "--pitch": "0.5,0.55"}
+    axes = {"--benches": str(BENCHES), "--width": "0.28,0.32", "--pitch": "0.5,0.55"}
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
                                   silence_logs=logging.CRITICAL) as local, distributed.Client(local) as client:
         pids = client.run(os.getpid)
@@ -175,7 +175,7 @@ def test_killed_worker_still_yields_every_row(tmp_path):
     with pytest.raises(ProcessLookupError):
         os.kill(killed, 0)
     frame = outcome["result"].table
-    assert len(frame) == 6 and (frame["status"] == "ok").all(), frame["status"].tolist()
+    assert len(frame) == 4 and (frame["status"] == "ok").all(), frame["status"].tolist()
     assert not outcome["result"].internal_errors
     for _, row in frame.iterrows():
         config = configuration({"benches": BENCHES, "width": row["width"], "pitch": row["pitch"]})

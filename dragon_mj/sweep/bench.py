@@ -2,11 +2,15 @@
 
 Runs one grid of 16 configurations of question 2 (the full dragon, width by
 body length, so every configuration builds its own model) on a LocalCluster
-of one worker and of two, each into a fresh folder, and reports the speed-up
-and the per-configuration overhead: the workers' wall time not spent
-answering (model building, scheduling, transfer, writing, idle workers),
-as a fraction of the time spent answering. Goals (issue 12): speed-up at least
-1.7 with two workers, overhead under 20%. Cluster start-up is reported apart.
+of one worker and of two, each into a fresh folder, alternating for a few
+rounds and keeping each one's fastest run. It reports the speed-up and the
+per-configuration overhead: the workers' wall time not spent answering, as
+a fraction of the time spent answering, split into building the dragons and
+the rest (scheduling, transfer, writing, idle workers). Cluster start-up is
+reported apart. On cores shared with other work the wall-clock speed-up
+says little; the ratio of workers kept busy on average, two against one, is
+the speed-up on cores of its own. Goals (issue 12): speed-up at least 1.7
+with two workers, overhead under 20%.
 ``--grid scenario`` sweeps pitch by head speed instead, one dragon per worker.
 """
 
@@ -35,7 +39,9 @@ def measure(workers: int, axes=GRID, questions=(2,)) -> dict:
     return {"workers": workers, "configurations": len(result.table), "wall_s": result.wall_s,
             "with_cluster_start_s": total, "answering_s": answering, "building_s": result.build_s,
             "overhead_fraction": (result.wall_s * workers - answering) / answering,
-            "building_fraction": result.build_s / answering}
+            "building_fraction": result.build_s / answering,
+            "engine_fraction": (result.wall_s * workers - result.compute_s) / answering,
+            "busy_workers": result.compute_s / result.wall_s}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -57,6 +63,8 @@ def main(argv: list[str] | None = None) -> int:
     report = {"grid": axes, "rounds": len(runs[1]), "one_worker": one, "two_workers": two,
               "walls_s": {str(w): [m["wall_s"] for m in runs[w]] for w in runs},
               "speedup": one["wall_s"] / two["wall_s"],
+              # Workers kept busy with two over with one: the speed-up on cores not shared with other work.
+              "busy_ratio": two["busy_workers"] / one["busy_workers"],
               # How much slower each configuration ran with two workers (other load on the cores shows here).
               "answering_slowdown": two["answering_s"] / one["answering_s"]}
     if args.json:
@@ -68,10 +76,12 @@ def main(argv: list[str] | None = None) -> int:
     for m in (one, two):
         print(f"{m['workers']} worker(s): {m['configurations']} configurations in {m['wall_s']:.2f} s "
               f"({m['with_cluster_start_s']:.2f} s with the cluster's start); answering {m['answering_s']:.2f} s, "
-              f"building {m['building_s']:.2f} s; overhead {100 * m['overhead_fraction']:.0f}% of answering "
-              f"(building alone {100 * m['building_fraction']:.0f}%)")
+              f"building {m['building_s']:.2f} s; overhead {100 * m['overhead_fraction']:.0f}% of answering: "
+              f"building {100 * m['building_fraction']:.0f}%, scheduling, transfer, writing and idle workers "
+              f"{100 * m['engine_fraction']:.0f}%; {m['busy_workers']:.2f} workers busy on average")
     print(f"speed-up with two workers: {report['speedup']:.2f}x; each configuration's answer took "
-          f"{report['answering_slowdown']:.2f}x as long as with one (cores shared with other work show here)")
+          f"{report['answering_slowdown']:.2f}x as long as with one (cores shared with other work show here); "
+          f"busy workers {report['busy_ratio']:.2f}x (the speed-up on cores of its own)")
     return 0
 
 
