@@ -142,7 +142,8 @@ def test_resumed_sweep_computes_only_what_is_missing(cluster, tmp_path):
     again = run_sweep(axes, [2], out=tmp_path, scheduler=cluster.scheduler_address, figures=False,
                       log=lines.append)
     assert (again.computed, again.reused) == (2, 2)
-    assert lines == [f"resuming {tmp_path}: 2 of 4 configurations already saved, computing 2"]
+    assert lines[0] == f"resuming {tmp_path}: 2 of 4 configurations already saved, computing 2"
+    assert lines[1].startswith("sweep: 2 configurations to compute, questions 2, on 2 workers")
     assert all((p.read_bytes(), p.stat().st_mtime_ns) == saved for p, saved in kept.items())
     stored = pd.read_parquet(tmp_path / "sweep.parquet")
     answers = [c for c in first.table.columns if c != "seconds"]

@@ -46,6 +46,10 @@ def _parser() -> OneLineParser:
     return p
 
 
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}{'' if n == 1 else 's'}"
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     axes = {flag: getattr(args, f"axis_{p.column}") for flag, p in parameters().items()
@@ -54,10 +58,6 @@ def main(argv: list[str] | None = None) -> int:
         _, questions, configs = plan(axes, args.questions, args.yes)
         if args.workers is not None and args.workers < 1:
             raise SweepError(f"--workers must be at least 1, got {args.workers}")
-        where = f"the Dask scheduler at {args.scheduler}" if args.scheduler else (
-            f"{args.workers or default_workers()} local worker processes")
-        print(f"sweep: {len(configs)} configurations, questions {','.join(map(str, questions))}, on {where}",
-              file=sys.stderr)
         result = run_sweep(axes, questions, out=args.out, workers=args.workers, scheduler=args.scheduler,
                            confirm=args.yes, progress=None, figures=not args.no_figures,
                            log=lambda line: print(line, file=sys.stderr))
@@ -75,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
     else:
         per = result.compute_s / result.computed
-        print(f"computed {result.computed} configurations in {result.wall_s:.1f} s on {result.workers} workers "
+        print(f"computed {result.computed} configuration{'s' if result.computed > 1 else ''} in {result.wall_s:.1f} s on {_count(result.workers, 'worker')} "
               f"({per:.3f} s of worker time each)", file=sys.stderr)
     if result.figures_note:
         print(f"figures: {result.figures_note}", file=sys.stderr)
@@ -84,7 +84,7 @@ def main(argv: list[str] | None = None) -> int:
     tables = " and ".join(str(p) for p in result.files[:2])
     figures = len(result.files) - 2
     print(f"wrote {tables}" + (f" and {figures} figure{'s' if figures > 1 else ''} in {args.out / 'figures'}" if figures > 0 else "")
-          + f": {len(frame)} configurations, {ok} answered, {len(frame) - ok} with no answer (see status)")
+          + f": {_count(len(frame), 'configuration')}, {ok} answered, {len(frame) - ok} with no answer (see status)")
     return 1 if result.internal_errors else 0
 
 

@@ -147,7 +147,7 @@ def run_sweep(axes: Mapping[str, object], questions=(2,), out: str | Path | None
       confirm: allow more than :data:`MAX_CONFIGURATIONS` configurations.
       progress: show a progress bar (None: when stderr is a terminal).
       figures: draw the figures into ``out/figures``.
-      log: a function taking a line of text (what is being resumed), or None.
+      log: a function taking a line of text (what is resumed, what is computed where), or None.
 
     Raises:
       AxisError, SweepError: bad axes or questions, before any work.
@@ -171,6 +171,9 @@ def run_sweep(axes: Mapping[str, object], questions=(2,), out: str | Path | None
     if todo:
         with dask_client(workers, scheduler) as client:
             n_workers = _ready_workers(client, scheduler)
+            where = f"the Dask scheduler at {scheduler}" if scheduler else "a local cluster"
+            say(f"sweep: {len(todo)} configuration{'s' if len(todo) > 1 else ''} to compute, questions "
+                f"{','.join(map(str, qs))}, on {n_workers} worker{'s' if n_workers > 1 else ''} of {where}")
             start = time.perf_counter()
             compute_s, build_s = _compute(client, todo, parts, results, internal,
                                           _progress(len(configs), reused, progress))
