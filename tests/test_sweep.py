@@ -256,3 +256,20 @@ def test_one_axis_is_a_line_plot_and_three_axes_one_map_per_value(tmp_path):
     files, note = draw(tmp_path / "three", axes, pd.DataFrame(rows), [3])
     assert sorted(f.name for f in files) == ["heatmap_min_pitch_m_pitch=0.5.png", "heatmap_min_pitch_m_pitch=0.55.png"]
     assert note.startswith("2 heat maps per answer of --width by --body-length, one per value of --pitch")
+
+
+def test_the_default_configuration_is_the_default_model():
+    """With no axis, a configuration is the problem's dragon: the answers of models/bench_dragon.xml.
+
+    The in-memory model and the XML file differ by the XML text's rounding of
+    body positions (below 1e-12 m), so the answers agree far inside 1e-6.
+    """
+    from dragon_mj.sweep.task import answer_configuration
+
+    config = configuration({})
+    swept = answer_configuration(config.design, config.scenario, [2, 5])["answers"]
+    dragon = api.load()
+    q2, q5 = api.question2(dragon).summary, api.question5(dragon).summary
+    assert swept[2]["summary"]["benches"] == q2["benches"]
+    assert swept[2]["summary"]["termination_time_s"] == pytest.approx(q2["termination_time_s"], abs=1e-9)
+    assert swept[5]["summary"]["max_head_speed_mps"] == pytest.approx(q5["max_head_speed_mps"], abs=1e-9)

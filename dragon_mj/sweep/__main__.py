@@ -65,8 +65,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
-        print(f"\ninterrupted: the results so far are in {args.out / 'parts'}; "
-              "run the same command again to finish", file=sys.stderr)
+        print(("\n" if sys.stderr.isatty() else "")  # end the progress bar's line
+              + f"interrupted: the results so far are in {args.out / 'parts'}; run the same command again to finish",
+              file=sys.stderr)
         return 130
     frame = result.table
     ok = int((frame["status"] == "ok").sum())
