@@ -76,16 +76,16 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
     else:
         per = result.compute_s / result.computed
-        print(f"computed {result.computed} configuration{'s' if result.computed > 1 else ''} in {result.wall_s:.1f} s on {_count(result.workers, 'worker')} "
-              f"({per:.3f} s of worker time each)", file=sys.stderr)
+        print(f"computed {_count(result.computed, 'configuration')} in {result.wall_s:.1f} s on "
+              f"{_count(result.workers, 'worker')} ({per:.3f} s of worker time each)", file=sys.stderr)
     if result.figures_note:
         print(f"figures: {result.figures_note}", file=sys.stderr)
     for key, text in list(result.internal_errors.items())[:1]:
         print(f"internal error (a bug) in configuration {key}:\n{text}", file=sys.stderr)
     tables = " and ".join(str(p) for p in result.files[:2])
     figures = len(result.files) - 2
-    print(f"wrote {tables}" + (f" and {figures} figure{'s' if figures > 1 else ''} in {args.out / 'figures'}" if figures > 0 else "")
-          + f": {_count(len(frame), 'configuration')}, {ok} answered, {len(frame) - ok} with no answer (see status)")
+    drawn = f" and {_count(figures, 'figure')} in {args.out / 'figures'}" if figures > 0 else ""
+    print(f"wrote {tables}{drawn}: {_count(len(frame), 'configuration')}, {ok} answered, {len(frame) - ok} with no answer (see status)")
     return 1 if result.internal_errors else 0
 
 
