@@ -85,7 +85,8 @@ def main(argv: list[str] | None = None) -> int:
     tables = " and ".join(str(p) for p in result.files[:2])
     figures = len(result.files) - 2
     drawn = f" and {_count(figures, 'figure')} in {args.out / 'figures'}" if figures > 0 else ""
-    print(f"wrote {tables}{drawn}: {_count(len(frame), 'configuration')}, {ok} answered, {len(frame) - ok} with no answer (see status)")
+    print(f"wrote {tables}{drawn}: {_count(len(frame), 'configuration')}, {ok} answered, "
+          f"{len(frame) - ok} with no answer (see status)")
     return 1 if result.internal_errors else 0
 
 
