@@ -95,6 +95,8 @@ def table(axes: list[Axis], configs: list[Configuration], results: dict[str, dic
                 reasons.append(answer["status"] if len(questions) == 1 else f"question {q}: {answer['status']}")
             for key, value in answer["summary"].items():
                 name = RENAMED.get(key, key)
+                if any(name in names for other, names in by_question.items() if other != q) or name in row:
+                    name = f"q{q}_{name}"  # two questions (or an axis) with one name: keep both
                 if name not in by_question[q]:
                     by_question[q].append(name)
                 row[name] = _cell(value)
