@@ -219,7 +219,26 @@ def _place_with_frame(path: Path, head_u: np.ndarray, distances_m: np.ndarray):
     if not _verified(path, u, frame[0], frame[1], distances_m):
         u = place_handles_reference(path, head_u, distances_m)
         frame = _frame_in_blocks(path, u)
+    elif hasattr(path, "tangent_spread"):
+        # On a composite path (the turn-around) a bench on a tight arc can have another root nearer than
+        # the one the fast path converged to: where the nearest root is not proved, solve safely.
+        bad = ~_nearest_proved(path, u, distances_m)
+        if np.any(bad):
+            u[:, bad] = place_handles_reference(path, head_u[bad], distances_m)
+            frame = _frame_in_blocks(path, u)
     return u, frame
+
+
+def _nearest_proved(path, u: np.ndarray, distances_m: np.ndarray) -> np.ndarray:
+    """For each time (column), whether every rear handle is proved the nearest root behind its front one."""
+    from .nearest import nearest_root_proved, stretch_certified
+
+    ok = stretch_certified(path, u[1:], u[:-1])
+    rows, cols = np.nonzero(~ok)
+    if rows.size:
+        ok[rows, cols] = nearest_root_proved(path, u[rows, cols], u[rows + 1, cols], distances_m[rows],
+                                             path.max_curvature_per_m())
+    return np.all(ok, axis=0)
 
 
 def _row_blocks(rows: int, columns: int):

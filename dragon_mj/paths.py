@@ -326,6 +326,34 @@ class CompositePath(Path):
             self._offsets = np.array(offsets)
         return self._offsets
 
+    def max_curvature_per_m(self) -> float:
+        """The largest curvature of the path (1/m); inf where a piece reaches its centre.
+
+        In polar form rho(phi) with rho' = d rho / d phi constant, the curvature
+        is (rho^2 + 2 rho'^2) / (rho^2 + rho'^2)^1.5, which falls as rho grows;
+        so each piece's largest is at its smallest rho, an end of its stretch.
+        """
+        if getattr(self, "_max_curvature", None) is None:
+            if self._polar is None:
+                raise NotImplementedError("max_curvature_per_m needs every piece in polar form")
+            ends = np.concatenate(([-np.inf], self.joint_u, [np.inf]))
+            best = 0.0
+            for k in range(len(self.pieces)):
+                _, _, r0, r1, _, p1 = self._polar[:, k]
+                lo, hi = ends[k], ends[k + 1]
+                u = lo if r1 > 0 else hi            # where rho is smallest on the stretch
+                if not np.isfinite(u):
+                    if r1 != 0:
+                        return float("inf")
+                    u = 0.0
+                rho = r0 + r1 * u
+                if not rho > 0:
+                    return float("inf")
+                slope = r1 / p1
+                best = max(best, (rho * rho + 2 * slope * slope) / (rho * rho + slope * slope) ** 1.5)
+            self._max_curvature = float(best)
+        return self._max_curvature
+
     def tangent_spread(self, u_lo: np.ndarray, u_hi: np.ndarray) -> np.ndarray:
         """Width (rad) of the range of tangent directions over each interval [u_lo, u_hi] of the path.
 

@@ -191,5 +191,6 @@ def test_an_impossible_s_curve_is_one_line_and_quick(tmp_path, args, words):
                            *args], capture_output=True, text=True, timeout=60)
     assert done.returncode == 2
     lines = done.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: the turn-around is infeasible") and words in lines[0]
+    assert len(lines) == 1 and lines[0].startswith("error: question 5: the turn-around is infeasible"), lines
+    assert words in lines[0]
     assert not (tmp_path / "r").exists()

@@ -51,12 +51,9 @@ import math
 import numpy as np
 
 from .. import chain
-from ..paths import CircularArc, CompositePath
+from ..nearest import nearest_root_proved, stretch_certified
+from ..paths import CompositePath
 
-# Tangent-cone test: the spread of tangent directions must stay below this (rad).
-CONE_LIMIT_RAD = 0.5 * math.pi - 1e-9
-# The same for a stretch on one circular arc (rad).
-ARC_LIMIT_RAD = math.pi - 1e-9
 # First samples: this fraction of the shortest bench apart (m of head arc length).
 STEP_FRACTION = 0.25
 # The fallback test (moments and continuation) is used only on intervals at most this fraction of the
@@ -64,10 +61,6 @@ STEP_FRACTION = 0.25
 FALLBACK_FRACTION = 1.0 / 64.0
 # Intervals are split down to this (m of head arc length); a failure there is a discontinuity.
 RESOLUTION_M = 1e-10
-# The nearest-root proof splits the path between two handles this many ways, then each stretch it
-# cannot prove again, this many rounds at most.
-PROOF_SPLIT = 16
-PROOF_ROUNDS = 8
 # A rear handle's displacement may differ from the trapezoid rule of its speed by this share.
 TRAPEZOID_SHARE = 0.25
 # A discontinuity whose fold margin just before it is below this is reported as a fold.
@@ -169,70 +162,6 @@ def fold_margins(path: CompositePath, u: np.ndarray) -> np.ndarray:
     return (ex * dx[1:] + ey * dy[1:]) / (np.hypot(ex, ey) * np.hypot(dx[1:], dy[1:]))
 
 
-def nearest_root_proved(path: CompositePath, front_u: np.ndarray, rear_u: np.ndarray, distance_m: np.ndarray,
-                        kappa_per_m: float) -> np.ndarray:
-    """Whether each rear handle is proved the nearest, simple root behind its front handle (bool array).
-
-    The squared distance G(sigma) = |P - front|^2 along the path (sigma = arc
-    length) has G'' = 2 + 2 (P - front) . kappa N <= 2 (1 + F kappa), F an
-    upper bound of the distance on the stretch. So on a stretch of length l
-    between two samples, G <= (G_a + G_b) / 2 + |G_b - G_a| / 2 + (1 + F kappa) l^2 / 4;
-    within sigma0 = 2 d mu / (1 + d kappa) of the rear handle G < d^2 by the
-    same bound from the rear handle (mu > 0 the fold margin). Stretches not
-    proved are split ``PROOF_SPLIT`` ways, ``PROOF_ROUNDS`` times at most; a
-    sample at or beyond d disproves it.
-
-    Args:
-      path: the path.
-      front_u, rear_u: the handles' parameters, same shape.
-      distance_m: each bench's handle distance (m), broadcastable to that shape.
-      kappa_per_m: the largest curvature of the path (1/m).
-    """
-    front_u, rear_u = np.broadcast_arrays(np.asarray(front_u, float), np.asarray(rear_u, float))
-    shape = front_u.shape
-    fu, ru = front_u.ravel(), rear_u.ravel()
-    d = np.broadcast_to(np.asarray(distance_m, dtype=float), shape).ravel()
-    fx, fy, _, _ = path.frame_at(fu)
-    rx, ry, tx, ty = path.frame_at(ru)
-    mu = ((fx - rx) * tx + (fy - ry) * ty) / (np.hypot(fx - rx, fy - ry) * np.hypot(tx, ty))
-    sigma0 = 2.0 * d * mu / (1.0 + d * kappa_per_m)
-    rear_s = path.arclength(ru)
-    bad = ~(mu > 0)
-    # Stretches still to prove: (case, u at both ends); the first split is even in u.
-    case = np.repeat(np.flatnonzero(~bad), PROOF_SPLIT)
-    w = np.arange(PROOF_SPLIT) / PROOF_SPLIT
-    lo = np.tile(w, case.size // PROOF_SPLIT) if case.size else np.empty(0)
-    lo_u = ru[case] + lo * (fu[case] - ru[case])
-    hi_u = ru[case] + (lo + 1.0 / PROOF_SPLIT) * (fu[case] - ru[case])
-    for _ in range(PROOF_ROUNDS):
-        if case.size == 0:
-            break
-        ends = np.concatenate((lo_u, hi_u))
-        x, y, _, _ = path.frame_at(ends)
-        g = (x - np.tile(fx[case], 2)) ** 2 + (y - np.tile(fy[case], 2)) ** 2
-        arc = path.arclength(ends)
-        n = case.size
-        ga, gb, sa, sb = g[:n], g[n:], arc[:n], arc[n:]
-        d2 = d[case] ** 2
-        # A sample (other than the rear handle itself) at or beyond d: a nearer root exists.
-        beyond = ((ga >= d2) & (lo_u > ru[case])) | ((gb >= d2) & (hi_u > ru[case]))
-        bad[case[beyond]] = True
-        length = sb - sa
-        reach = 0.5 * (np.sqrt(ga) + np.sqrt(gb) + length)
-        bound = 0.5 * (ga + gb) + 0.5 * np.abs(gb - ga) + 0.25 * (1.0 + reach * kappa_per_m) * length ** 2
-        proved = (bound < d2) | (sb - rear_s[case] < sigma0[case])
-        keep = ~proved & ~bad[case]
-        case, lo_u, hi_u = case[keep], lo_u[keep], hi_u[keep]
-        if case.size:
-            w = np.arange(PROOF_SPLIT) / PROOF_SPLIT
-            span = (hi_u - lo_u)[:, None]
-            new_lo = (lo_u[:, None] + w[None, :] * span).ravel()
-            new_hi = (lo_u[:, None] + (w[None, :] + 1.0 / PROOF_SPLIT) * span).ravel()
-            case, lo_u, hi_u = np.repeat(case, PROOF_SPLIT), new_lo, new_hi
-    bad[case] = True  # not proved within the rounds
-    return ~bad.reshape(shape)
-
-
 def check_continuity(path: CompositePath, distances_m: np.ndarray, start_m: float, end_m: float,
                      kappa_per_m: float) -> Continuity:
     """Prove that every handle follows ``path`` continuously while the head walks [start_m, end_m].
@@ -299,11 +228,6 @@ def check_continuity(path: CompositePath, distances_m: np.ndarray, start_m: floa
 _UNKNOWN, _PASSED, _FAILED = 0, 1, 2
 
 
-def _arc_pieces(path: CompositePath) -> np.ndarray:
-    """Which pieces of the path are circular arcs."""
-    return np.array([isinstance(p, CircularArc) for p in path.pieces])
-
-
 def _after_split(old_s: np.ndarray, state: np.ndarray, bench: np.ndarray, new_s: np.ndarray):
     """Interval states after inserting samples: an interval that gained a sample is to be judged again."""
     left = np.searchsorted(old_s, new_s[:-1], side="right") - 1
@@ -323,11 +247,7 @@ def _judge(samples: _Samples, intervals: np.ndarray, d: np.ndarray, kappa: float
     a, b = intervals, intervals + 1
     # The cone argument needs every handle to move forward over the interval.
     forward = np.all(u[:, b] >= u[:, a], axis=0)
-    spread = path.tangent_spread(u[1:, a], u[:-1, b])          # (benches, intervals)
-    # On one circular arc the distance from a point grows until the diameter: turning below pi.
-    piece = path.piece_index(u[1:, a])
-    one_arc = _arc_pieces(path)[piece] & (piece == path.piece_index(u[:-1, b]))
-    ok = (spread < np.where(one_arc, ARC_LIMIT_RAD, CONE_LIMIT_RAD)) & forward[None, :]
+    ok = stretch_certified(path, u[1:, a], u[:-1, b]) & forward[None, :]
     h = samples.s[b] - samples.s[a]
     rows, cols = np.nonzero(~ok & (h <= fallback_h)[None, :])
     if rows.size:
