@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 import pytest
 
-import scalar_chain
+from reference import scalar_chain
 from dragon_mj import chain, model as gen
 from dragon_mj.coil import CoilIn
 from dragon_mj.geometry import read_geometry

@@ -15,8 +15,8 @@ from dragon_mj import api, figures, report, run
 from dragon_mj.figures import data, draw, style
 from dragon_mj.scenario import Scenario
 
-from rect_reference import bench_corners as reference_corners
-from rect_reference import signed_distance
+from reference.rectangles import bench_corners as reference_corners
+from reference.rectangles import signed_distance
 
 SCENARIO = Scenario()
 

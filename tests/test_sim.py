@@ -7,7 +7,7 @@ import pytest
 
 from dragon_mj.coil import CoilIn
 from dragon_mj.scenario import Scenario
-from rect_reference import bench_corners, signed_distance
+from reference.rectangles import bench_corners, signed_distance
 
 
 def _place_two(dragon, i: int, j: int, pose_i, pose_j) -> tuple[np.ndarray, np.ndarray]:

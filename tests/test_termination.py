@@ -14,7 +14,7 @@ from dragon_mj.scenario import Scenario
 from dragon_mj.search import bounds, clearance
 from dragon_mj.search.termination import NoTerminationError, find_termination
 from dragon_mj.sim import DragonSim
-from scalar_chain import chain_points
+from reference.scalar_chain import chain_points
 
 PUBLISHED_TIME_S = 412.473838
 PUBLISHED_HEAD_XY = (1.209931, 1.942784)

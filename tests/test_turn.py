@@ -10,6 +10,7 @@ import pytest
 from dragon_mj import chain
 from dragon_mj.scenario import Scenario
 from dragon_mj.turn import TurnError, TurnMotion, build_turn, lengths_by_ratio, turn_path
+from reference import march
 
 SCENARIO = Scenario()
 
@@ -183,29 +184,8 @@ def test_other_head_speed_scales_time(geometry):
     np.testing.assert_allclose(a.speed_mps, 2.0 * b.speed_mps, rtol=1e-12)
 
 
-def march_chain(path, head_s: float, distances) -> np.ndarray:
-    """Independent of dragon_mj.chain: each handle found by stepping back along the arc length (1 cm steps)
-    to the first point farther than the handle distance, then bisecting in arc length."""
-    points, s = [path.point(np.array(head_s))], head_s
-    for d in distances:
-        ahead = points[-1]
-        steps = s - np.arange(1, int(3 * d / 0.01) + 2) * 0.01
-        far = np.linalg.norm(path.point(steps) - ahead, axis=-1) > d
-        k = int(np.argmax(far))
-        lo, hi = steps[k], steps[k] + 0.01  # chord(lo) > d >= chord(hi)
-        for _ in range(60):
-            mid = 0.5 * (lo + hi)
-            if np.linalg.norm(path.point(np.array(mid)) - ahead) > d:
-                lo = mid
-            else:
-                hi = mid
-        s = 0.5 * (lo + hi)
-        points.append(path.point(np.array(s)))
-    return np.array(points)
-
-
 @pytest.mark.parametrize("column", [112, 200])
 def test_chain_matches_an_independent_arc_length_march(q4, geometry, column):
     motion, st = q4
-    ref = march_chain(motion.path, float(motion.head_s(st.times_s[column])), geometry.handle_distance_m)
+    ref = march.march_chain(motion.path, float(motion.head_s(st.times_s[column])), geometry.handle_distance_m)
     assert np.max(np.abs(ref - st.xy_m[:, column])) <= 1e-9

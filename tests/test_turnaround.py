@@ -10,7 +10,7 @@ import sys
 import numpy as np
 import pytest
 
-import rect_reference
+from reference import rectangles as rect_reference
 from dragon_mj import api, chain
 from dragon_mj.model import DragonDesign, build_spec
 from dragon_mj.scenario import Scenario

@@ -16,13 +16,13 @@ import numpy as np
 import openpyxl
 import pytest
 
-import rect_reference
-import scalar_chain
 from conftest import DEFAULT_MODEL, REPO
-from test_turn import march_chain
 from dragon_mj.geometry import read_geometry
 from dragon_mj.scenario import Scenario
 from dragon_mj.turn import TurnMotion
+from reference import rectangles as rect_reference
+from reference import scalar_chain
+from reference.march import march_chain
 
 # Rounded cells (6 decimals) against a reference good to 1e-9.
 CELL_TOL = 5e-7 + 1e-9
