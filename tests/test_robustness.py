@@ -28,7 +28,8 @@ from dragon_mj.files import MANIFEST, PREVIOUS
 from dragon_mj.scenario import Scenario, ScenarioError, flag_fields
 
 LIMIT_S = 10
-COMMAND = [sys.executable, "-m", "dragon_mj.run"]
+# The result-set mechanics are the same with figures; without them each run is seconds shorter.
+COMMAND = [sys.executable, "-m", "dragon_mj.run", "--no-figures"]
 
 
 def dragon_run(*args: str, cwd: Path, **kwargs) -> subprocess.CompletedProcess:
@@ -235,7 +236,7 @@ def test_an_unreadable_model_says_permission_denied(tmp_path):
 def earlier_set(tmp_path_factory) -> Path:
     """A results folder of an earlier run: questions 1, 2 and 4."""
     out = tmp_path_factory.mktemp("earlier") / "results"
-    assert run.main(["--questions", "1,2,4", "--out", str(out)]) == 0
+    assert run.main(["--no-figures", "--questions", "1,2,4", "--out", str(out)]) == 0
     return out
 
 
@@ -301,7 +302,7 @@ def test_a_run_that_rewrites_part_of_an_earlier_set_moves_that_set_aside_whole(r
     assert sorted(os.listdir(results)) == [MANIFEST, PREVIOUS, "result1.xlsx", "summary.json"]
     assert "q2" not in json.loads((results / "summary.json").read_text()) and run_id != old_id
     # A full rewrite replaces the set and keeps what previous/ holds.
-    assert run.main(["--questions", "1", "--out", str(results)]) == 0
+    assert run.main(["--no-figures", "--questions", "1", "--out", str(results)]) == 0
     assert snapshot(moved) == before and os.listdir(results / PREVIOUS) == [old_id]
 
 

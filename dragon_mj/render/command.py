@@ -10,6 +10,7 @@ output path, not even a temporary one.
 from __future__ import annotations
 
 import argparse
+import ctypes
 import signal
 import sys
 from pathlib import Path
@@ -108,7 +109,13 @@ def main(argv: Sequence[str] | None = None) -> int:
                     width=args.width, height=args.height, camera=args.camera, out=args.out, hold_s=args.hold)
     try:
         scenario = scenario_from_args(args)
-        result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
+        try:
+            result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
+        except ctypes.ArgumentError as err:
+            # A signal that arrives while ctypes converts a GL call's arguments (EGL) surfaces wrapped.
+            if isinstance(err.__context__, KeyboardInterrupt):
+                raise err.__context__ from None
+            raise
     except (GLUnavailable, EncodeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_CANNOT_RENDER
