@@ -65,8 +65,6 @@ class TurnGeometry:
       entry_theta_rad: polar angle theta of the spirals (before rotation) at the entry and exit (rad).
       entry_xy_m: entry point A, on the coil-in spiral (m).
       exit_xy_m: exit point B, on the coil-out spiral (m).
-      tangent: the common unit tangent at A and B, in the walking direction.
-      normal: unit normal of ``tangent`` pointing from A towards B's side.
       radii_m: (r1, r2), the arc radii (m).
       centres_m: ((x, y) of arc 1's centre, (x, y) of arc 2's centre) (m).
       tangent_point_m: where the arcs touch (m).
@@ -82,8 +80,6 @@ class TurnGeometry:
     entry_theta_rad: float
     entry_xy_m: tuple[float, float]
     exit_xy_m: tuple[float, float]
-    tangent: tuple[float, float]
-    normal: tuple[float, float]
     radii_m: tuple[float, float]
     centres_m: tuple[tuple[float, float], tuple[float, float]]
     tangent_point_m: tuple[float, float]
@@ -223,7 +219,7 @@ def build_turn(pitch_m: float, radius_m: float, ratio: float) -> TurnGeometry:
     lengths = (r1 * swept1, r2 * swept2)
     return TurnGeometry(
         pitch_m=float(pitch_m), radius_m=float(radius_m), ratio=float(ratio), entry_theta_rad=float(theta),
-        entry_xy_m=_pair(a), exit_xy_m=_pair(b), tangent=_pair(t), normal=_pair(n), radii_m=(r1, r2),
+        entry_xy_m=_pair(a), exit_xy_m=_pair(b), radii_m=(r1, r2),
         centres_m=(_pair(c1), _pair(c2)), tangent_point_m=_pair(touch), turns=(turn1, -turn1),
         swept_rad=(swept1, swept2), arc_lengths_m=lengths, length_m=lengths[0] + lengths[1])
 

@@ -71,8 +71,6 @@ class SpeedLimit:
       tied_handles: every handle whose ratio equals the peak to 1e-9 relative there.
       where: the path piece holding the peak handle at the peak.
       scan_window_m: (start, end) of the head's arc length scanned (m).
-      scan_points: head positions in the coarse scan of the whole window.
-      candidates: peaks refined by golden sections after the fine scan.
     """
 
     speed_limit_mps: float
@@ -86,8 +84,6 @@ class SpeedLimit:
     tied_handles: tuple[int, ...]
     where: str
     scan_window_m: tuple[float, float]
-    scan_points: int
-    candidates: int
 
     def summary(self) -> dict:
         """Plain data for printing and summary.json: ``max_head_speed_mps``, ``peak_speed_ratio`` and where."""
@@ -232,7 +228,7 @@ def find_speed_limit(geometry: DragonGeometry, scenario: Scenario) -> SpeedLimit
     """
     motion = unit_speed_motion(geometry, scenario)
     start, end = scan_window_m(motion)
-    handle, lo, hi, scanned = _scan(motion, start, end)
+    handle, lo, hi = _scan(motion, start, end)
     best_s, best_ratio = _maximise(motion, handle, lo, hi)
     pick = int(np.argmax(best_ratio))
     peak, peak_s = float(best_ratio[pick]), float(best_s[pick])
@@ -242,21 +238,20 @@ def find_speed_limit(geometry: DragonGeometry, scenario: Scenario) -> SpeedLimit
         speed_limit_mps=scenario.speed_limit_mps, max_head_speed_mps=v_max, peak_speed_ratio=peak,
         peak_head_s_m=peak_s, peak_time_unit_speed_s=peak_s, peak_time_s=peak_s / v_max,
         peak_handle=tied[0], peak_handle_label=tables.handle_names(geometry.handles)[tied[0]],
-        tied_handles=tied, where=PIECE_NAMES[piece], scan_window_m=(start, end), scan_points=scanned,
-        candidates=len(handle))
+        tied_handles=tied, where=PIECE_NAMES[piece], scan_window_m=(start, end))
 
 
 def _scan(motion: TurnMotion, start: float, end: float):
     """The coarse scan of every handle over [start, end] (m), then the fine scan of each candidate bracket.
 
-    Returns (candidate handles, their brackets' lower and upper ends (m), coarse scan points).
+    Returns (candidate handles, their brackets' lower and upper ends (m)).
     """
     step = float(np.min(motion.geometry.handle_distance_m)) * _SCAN_STEP_FRACTION
     count = int(math.ceil((end - start) / step)) + 1
     handle, lo, hi = _refine(motion, np.array([start]), np.array([end]), motion.geometry.handles, count)
     blocks = np.unique(np.stack((lo, hi), axis=-1), axis=0)
     handle, lo, hi = _refine(motion, blocks[:, 0], blocks[:, 1], int(handle.max()) + 1, _FINE_SAMPLES)
-    return handle, lo, hi, count
+    return handle, lo, hi
 
 
 def _maximise(motion: TurnMotion, handle: np.ndarray, lo: np.ndarray, hi: np.ndarray):
