@@ -98,7 +98,6 @@ def test_rate_bound_holds_along_the_coil(dragon):
     coil = CoilIn(dragon.geometry, Scenario())
     times = np.linspace(0.0, 412.0, 60)
     dt = 1e-3
-    scan = clearance.CoilScan(dragon, coil)
     state = coil.states(np.concatenate((times, times + dt)))
     poses = dragon.bench_poses(state.xy_m, state.velocity_mps)
     rates = bounds.rate_bound(dragon.geometry, state.xy_m, poses, dt)[: times.size]
@@ -142,7 +141,6 @@ def test_rate_bound_varies_slowly_within_a_step(dragon):
     starts = np.arange(0.0, 412.0 - step, 7.0)
     inner = np.linspace(0.0, step, 11)
     times = (starts[:, None] + inner[None, :]).ravel()
-    scan = clearance.CoilScan(dragon, coil)
     state = coil.states(times)
     poses = dragon.bench_poses(state.xy_m, state.velocity_mps)
     rates = bounds.rate_bound(dragon.geometry, state.xy_m, poses, step).reshape(starts.size, inner.size)

@@ -43,16 +43,15 @@ contact can hide between two samples:
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
 
 from .. import chain
 from ..coil import CoilIn
-from ..errors import DragonError
 from ..sim import DragonSim
 from .bounds import rate_bound
+from .certify import PAIR_KEY, Dip, Event, PairTask, ScanError, ScanResult, WholeSample, until_overlap
 from .numerics import brent_root
 
 # Relative allowance for the change of the rate bound within one interval
@@ -83,12 +82,6 @@ STEP_SHARE = 0.9
 DETECTION_SHARE = 0.55
 # An interval with more failing pairs than this gets a whole sample in its middle.
 MAX_FAILING_PAIRS = 64
-# Pair level: the most points put in one interval per round.
-SUBDIVIDE_MAX = 16
-# Pair level: an interval shorter than this (s) is accepted unsplit; a contact
-# hidden in it would be shallower than (rate bound) * RESOLUTION_S / 2 and
-# last less than RESOLUTION_S.
-RESOLUTION_S = 1e-9
 # Roots: located to ROOT_TOL_S (Brent's method); the
 # left side of the first root is covered up to COVER_TOL_S before it, with
 # at most MAX_COVER samples.
@@ -100,208 +93,6 @@ ZOOM_POINTS = 13
 ZOOM_TOL_S = 1e-6
 # Distances above this (m) are reported as this by mj_geomDistance (a lower bound).
 PAIR_DISTMAX_M = 1.0
-
-
-class ScanError(DragonError, RuntimeError):
-    """The scan could not certify an interval (a safeguard count was exceeded)."""
-
-
-@dataclasses.dataclass(frozen=True)
-class Event:
-    """A moment of the scan: a contact or the closest approach.
-
-    Attributes:
-      time_s: the time (s).
-      benches: the 0-based bench pair (i, j), i < j - 1.
-      distance_m: their signed distance then (m); 0 at a contact's first moment.
-    """
-
-    time_s: float
-    benches: tuple[int, int]
-    distance_m: float
-
-
-@dataclasses.dataclass(frozen=True)
-class Dip:
-    """A close approach of one pair, proved free over a window by local minimisation.
-
-    Attributes:
-      benches: the 0-based pair (i, j).
-      lo_s, hi_s: the window (s).
-      distance_m: the pair's smallest distance found in it (m), positive.
-    """
-
-    benches: tuple[int, int]
-    lo_s: float
-    hi_s: float
-    distance_m: float
-
-
-@dataclasses.dataclass(frozen=True)
-class ScanResult:
-    """What a scan of [start, end] found.
-
-    Attributes:
-      contact: the first contact (the first root of the clearance), or None when
-        the benches stay apart over the whole range.
-      closest: the smallest clearance seen up to the contact or the end.
-      whole_samples: samples of the whole dragon (MuJoCo collision runs).
-      pair_samples: moments at which single pairs were evaluated.
-      trace: (times_s, clearance_m) of the whole-dragon samples, sorted by time (s, m); each clearance
-        is clamped at that sample's detection distance (a pair farther apart is not listed).
-    """
-
-    contact: Event | None
-    closest: Event | None
-    whole_samples: int
-    pair_samples: int
-    trace: tuple[np.ndarray, np.ndarray] = ()
-
-
-@dataclasses.dataclass
-class _Whole:
-    """One sample of the whole dragon (the contact buffer)."""
-
-    time_s: float
-    rate: float                 # rate bound (m/s)
-    detection_m: float
-    pairs: np.ndarray           # (n, 2) 0-based, sorted by distance
-    distance_m: np.ndarray      # (n,)
-    exact: np.ndarray           # (n,): whether distance_m is the distance (else a lower bound)
-
-    @property
-    def value(self) -> float:
-        """Clearance, clamped at the detection distance (m)."""
-        return float(self.distance_m[0]) if self.distance_m.size else self.detection_m
-
-    def bulk(self, rank: int) -> float:
-        """The rank-th smallest pair distance, or the detection distance (m)."""
-        return float(self.distance_m[rank - 1]) if self.distance_m.size >= rank else self.detection_m
-
-    def lookup(self, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Each pair's listed distance, or the detection distance (a lower bound) when not listed (m),
-        and whether that is its distance."""
-        out = np.full(len(pairs), self.detection_m)
-        exact = np.zeros(len(pairs), dtype=bool)
-        if self.pairs.size and len(pairs):
-            key = self.pairs[:, 0] * _KEY + self.pairs[:, 1]
-            want = pairs[:, 0] * _KEY + pairs[:, 1]
-            order = np.argsort(key)
-            pos = np.clip(np.searchsorted(key[order], want), 0, len(key) - 1)
-            hit = key[order][pos] == want
-            out[hit] = self.distance_m[order][pos[hit]]
-            exact[hit] = self.exact[order][pos[hit]]
-        return out, exact
-
-
-_KEY = 1 << 20
-
-
-class _Task:
-    """One interval [a, b] between whole samples, resolved for its few failing pairs.
-
-    A small state machine driven by :meth:`CoilScan._run_tasks`: it asks for
-    the times at which its pairs must be evaluated next (Lipschitz
-    subdivision), and ends ``free`` (no contact in [a, b]), with a bracket
-    [lo, hi] of its first sign change (every interval before lo certified),
-    or, when no root is needed, with the first sample that overlaps.
-
-    Args:
-      pairs: 0-based pairs, shape (P, 2).
-      a, b: the interval (s); a is known free.
-      va, vb: each pair's distance at a and b, or a lower bound (m), shape (P,).
-      rate: bound on the rate of change of every pair distance on [a, b] (m/s).
-    """
-
-    def __init__(self, pairs, a, b, va, vb, rate, dips=(), ends_exact=False):
-        # va, vb may be lower bounds: then the first request evaluates both ends exactly.
-        self._ends_exact = ends_exact
-        self.pairs = pairs
-        self.times = np.array([a, b], dtype=float)
-        self.values = np.vstack((va, vb)).astype(float)
-        self.done = np.zeros(1, dtype=bool)
-        self.rate = rate
-        self.dips = [d for d in dips if d.lo_s < b and d.hi_s > a]
-        self.outcome: str | None = None      # "free" or "bracket"
-        self.bracket: tuple[int, int] | None = None
-        self._pending = None
-
-    def _passed(self) -> np.ndarray:
-        """Per interval and pair, whether the pair is certified there, shape (T-1, P)."""
-        h = np.diff(self.times)[:, None]
-        passed = self.done[:, None] | (self.values[:-1] + self.values[1:] > self.rate * h) | (h <= RESOLUTION_S)
-        for dip in self.dips:
-            col = np.flatnonzero((self.pairs[:, 0] == dip.benches[0]) & (self.pairs[:, 1] == dip.benches[1]))
-            if col.size:
-                inside = (self.times[:-1] >= dip.lo_s) & (self.times[1:] <= dip.hi_s)
-                passed[inside, col[0]] = True
-        return passed
-
-    def request(self) -> np.ndarray | None:
-        """Times (s) to evaluate next, or None once the outcome is known."""
-        if self.outcome is not None:
-            return None
-        if not self._ends_exact:
-            self._pending = self.times.copy()
-            return self._pending
-        passed = self._passed()
-        keep = ~np.all(passed, axis=0)           # a pair certified everywhere stays so on any part
-        if not np.any(keep):
-            self.outcome = "free"
-            return None
-        if not np.all(keep):
-            self.pairs, self.values, passed = self.pairs[keep], self.values[:, keep], passed[:, keep]
-        negative = np.flatnonzero((self.values < 0).any(axis=1))
-        # Intervals before the first negative sample must be certified; the one ending there is the bracket.
-        upto = int(negative[0]) - 1 if negative.size else len(self.times) - 1
-        ok = passed[:upto].all(axis=1)
-        self.done[:upto] |= ok
-        todo = np.flatnonzero(~ok)
-        if todo.size:
-            h = np.diff(self.times)
-            new = []
-            for i in todo:
-                failing = ~passed[i]
-                low = max(float(np.minimum(self.values[i, failing], self.values[i + 1, failing]).min()), 1e-15)
-                m = int(np.clip(math.ceil(self.rate * h[i] / (1.5 * low)), 2, SUBDIVIDE_MAX))
-                new.append(np.linspace(self.times[i], self.times[i + 1], m + 1)[1:-1])
-            self._pending = np.concatenate(new)
-            return self._pending
-        if negative.size:
-            self.outcome, self.bracket = "bracket", (upto, upto + 1)
-        else:
-            self.outcome = "free"
-        return None
-
-    def receive(self, values: np.ndarray) -> None:
-        """Take the pair distances (m) at the requested times, shape (T, P)."""
-        if not self._ends_exact:
-            self.values, self._ends_exact = np.asarray(values, dtype=float).copy(), True
-        else:
-            self.merge(self._pending, values)
-        self._pending = None
-
-    def event(self, index: int) -> Event:
-        """The sample ``index`` as an Event (its closest pair)."""
-        p = int(np.argmin(self.values[index]))
-        return Event(float(self.times[index]), (int(self.pairs[p][0]), int(self.pairs[p][1])),
-                     float(self.values[index, p]))
-
-    def merge(self, new_t, new_v):
-        """Insert samples; an interval that gained a point is no longer certified."""
-        all_t = np.concatenate((self.times, new_t))
-        all_v = np.vstack((self.values, np.asarray(new_v).reshape(len(new_t), -1)))
-        order = np.argsort(all_t, kind="stable")
-        all_t, all_v = all_t[order], all_v[order]
-        keep = np.concatenate(([True], np.diff(all_t) > 0))
-        all_t, all_v = all_t[keep], all_v[keep]
-        old = np.isin(all_t, self.times)
-        done = np.zeros(len(all_t) - 1, dtype=bool)
-        both = old[:-1] & old[1:]
-        index = np.searchsorted(self.times, all_t[:-1][both])
-        done[both] = self.done[np.minimum(index, len(self.done) - 1)]
-        self.times, self.values, self.done = all_t, all_v, done
-        self.outcome = None
 
 
 class CoilScan:
@@ -330,7 +121,7 @@ class CoilScan:
         return self.coil.states(np.atleast_1d(np.asarray(times, dtype=float)), benches=benches)
 
     def whole(self, times: np.ndarray, step_s: np.ndarray | float, detection_m: np.ndarray | float,
-              stop_on_overlap: bool = False) -> list[_Whole]:
+              stop_on_overlap: bool = False) -> list[WholeSample]:
         """Samples of the whole dragon at ``times`` (sorted).
 
         Each sample's detection distance is at least ``detection_m`` and large
@@ -367,7 +158,7 @@ class CoilScan:
             self.sim.collide(exact_below_m=EXACT_SHARE * float(detection[k]))
             found = self.sim.contacts()
             exact = np.ones(len(found.benches), dtype=bool) if found.exact is None else found.exact
-            out.append(_Whole(float(t), float(rates[k]), found.detection_m, found.benches, found.distance_m, exact))
+            out.append(WholeSample(float(t), float(rates[k]), found.detection_m, found.benches, found.distance_m, exact))
             self._trace.append((float(t), out[-1].value))
             if found.distance_m.size:
                 self._note(float(found.distance_m[0]), float(t), found.benches[0])
@@ -445,11 +236,11 @@ class CoilScan:
         times, steps, detection = self._plan(pilot)
         samples = pilot + (self.whole(times, steps, detection, stop_on_overlap=True) if times.size else [])
         samples.sort(key=lambda w: w.time_s)
-        tasks = self._classify(_until_overlap(samples))
+        tasks = self._classify(until_overlap(samples))
         return self._result(self._run_tasks(tasks, need_root))
 
     @staticmethod
-    def _plan(pilot: list[_Whole]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _plan(pilot: list[WholeSample]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Times (s) of whole samples between the pilot samples, with their steps (s) and detection distances (m).
 
         Between two pilot samples the detection distance (their
@@ -488,7 +279,7 @@ class CoilScan:
         flat = [np.array(sum(x, []), dtype=float) for x in (times, steps, detection)]
         return flat[0], flat[1], flat[2]
 
-    def _classify(self, samples: list[_Whole]) -> list[_Task]:
+    def _classify(self, samples: list[WholeSample]) -> list[PairTask]:
         """Tasks for the intervals between consecutive samples; whole samples are added where needed.
 
         Returns:
@@ -500,7 +291,7 @@ class CoilScan:
                 verdict = self._interval(samples[k], samples[k + 1])
                 if verdict is None:
                     bad.append(k)
-                elif isinstance(verdict, _Task):
+                elif isinstance(verdict, PairTask):
                     tasks.append(verdict)
             if not bad:
                 return tasks
@@ -511,7 +302,7 @@ class CoilScan:
                 new_h.append(0.5 * (b.time_s - a.time_s))
                 new_d.append(min(a.detection_m, b.detection_m))
             added = self.whole(np.array(new_t), np.array(new_h), np.array(new_d))
-            samples = _until_overlap(sorted(samples + added, key=lambda w: w.time_s))
+            samples = until_overlap(sorted(samples + added, key=lambda w: w.time_s))
         raise ScanError("whole samples could not be spaced closely enough")
 
     def _result(self, contact: Event | None) -> ScanResult:
@@ -519,8 +310,8 @@ class CoilScan:
         trace = np.array(sorted(self._trace), dtype=float).reshape(-1, 2)
         return ScanResult(contact, closest, self.whole_samples, self.pair_samples, (trace[:, 0], trace[:, 1]))
 
-    def _interval(self, a: _Whole, b: _Whole):
-        """Check [a, b]: True when free, a _Task for its failing pairs, None when it needs whole samples."""
+    def _interval(self, a: WholeSample, b: WholeSample):
+        """Check [a, b]: True when free, a PairTask for its failing pairs, None when it needs whole samples."""
         h = b.time_s - a.time_s
         rate = (1.0 + RATE_ALLOWANCE) * max(a.rate, b.rate)
         budget = rate * h
@@ -528,18 +319,18 @@ class CoilScan:
             return None
         if b.value >= 0 and a.value + b.value > budget:
             return True
-        keys = np.union1d(a.pairs[:, 0] * _KEY + a.pairs[:, 1], b.pairs[:, 0] * _KEY + b.pairs[:, 1])
-        pairs = np.column_stack(np.divmod(keys, _KEY))
+        keys = np.union1d(a.pairs[:, 0] * PAIR_KEY + a.pairs[:, 1], b.pairs[:, 0] * PAIR_KEY + b.pairs[:, 1])
+        pairs = np.column_stack(np.divmod(keys, PAIR_KEY))
         (va, ea), (vb, eb) = a.lookup(pairs), b.lookup(pairs)
         failing = (va + vb <= budget) | (vb < 0)
         if not np.any(failing):
             return True
         if np.count_nonzero(failing) > MAX_FAILING_PAIRS:
             return None
-        return _Task(pairs[failing], a.time_s, b.time_s, va[failing], vb[failing], rate, self._dips,
+        return PairTask(pairs[failing], a.time_s, b.time_s, va[failing], vb[failing], rate, self._dips,
                      bool(np.all(ea[failing] & eb[failing])))
 
-    def _run_tasks(self, tasks: list[_Task], need_root: bool) -> Event | None:
+    def _run_tasks(self, tasks: list[PairTask], need_root: bool) -> Event | None:
         """Resolve the tasks (in time order) together; the first contact among them, or None."""
         for _ in range(100000):
             live, groups = [], []
@@ -565,7 +356,7 @@ class CoilScan:
                 task.receive(values)
         raise ScanError("the pair level did not finish")
 
-    def _root(self, task: _Task, lo: int, hi: int) -> Event | None:
+    def _root(self, task: PairTask, lo: int, hi: int) -> Event | None:
         """The first contact in the task's bracket: the root, to ``ROOT_TOL_S``, and the cover of its left side.
 
         Returns the contact, or None after merging cover samples that show
@@ -619,11 +410,3 @@ class CoilScan:
             if hi - lo <= tol_s:
                 break
         return best
-
-
-def _until_overlap(samples: list[_Whole]) -> list[_Whole]:
-    """The samples up to and including the first one that shows an overlap."""
-    for k, sample in enumerate(samples):
-        if sample.value < 0:
-            return samples[:k + 1]
-    return samples
