@@ -11,6 +11,7 @@ Run ``python -m dragon_mj.model --help`` for the command line.
 from __future__ import annotations
 
 import dataclasses
+import math
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -24,7 +25,7 @@ from .files import write_text_atomic
 REPO_MODEL_PATH = Path(__file__).resolve().parents[1] / "models" / "bench_dragon.xml"
 PACKAGED_MODEL_PATH = Path(__file__).resolve().parent / "data" / "bench_dragon.xml"
 
-# Height of the collision boards (m). Thick on purpose: MuJoCo's box-box
+# Half height of the collision boards (m). Thick on purpose: MuJoCo's box-box
 # depth saturates at the thinner box's thickness along z, so a thick board
 # keeps the in-plane signed distance exact for overlaps up to this size.
 COLLISION_HALF_HEIGHT_M = 1.0
@@ -39,6 +40,28 @@ VISUAL_BOARD_Z_M = (0.50, 0.55)
 
 COLLISION_GROUP = 3
 VISUAL_GROUP = 1
+
+# The most benches the generator makes (head and tail included): generating and
+# loading stay under a few seconds up to here (see README's scaling table).
+MAX_BENCHES = 20_000
+# MuJoCo's arena per bench (bytes): MuJoCo's default sizing grows as the square
+# of the degrees of freedom (1.8 GB at 1,000 free bodies); this holds the
+# equality rows and the contacts of a posed dragon with room to spare.
+ARENA_KIB_PER_BENCH = 40
+ARENA_MIN_MIB = 4
+
+# Default class of each kind of bench. The body benches' classes are "segment_*",
+# so no class is named like an MJCF element (``<body childclass="body">``).
+KIND_CLASS = {"head": "head", "body": "segment", "tail": "tail"}
+# The planar joints of every bench: (name suffix, type, axis). The dance is planar:
+# 3 degrees of freedom per bench instead of a free joint's 6.
+PLANAR_JOINTS = (("x", mujoco.mjtJoint.mjJNT_SLIDE, (1.0, 0.0, 0.0)),
+                 ("y", mujoco.mjtJoint.mjJNT_SLIDE, (0.0, 1.0, 0.0)),
+                 ("yaw", mujoco.mjtJoint.mjJNT_HINGE, (0.0, 0.0, 1.0)))
+# The command-line flag of each DragonDesign field, for error messages.
+FLAGS = {"benches": "--benches", "head_length_m": "--head-length", "body_length_m": "--body-length",
+         "tail_length_m": "--tail-length", "width_m": "--width", "hole_offset_m": "--hole-offset",
+         "hole_diameter_m": "--hole-diameter"}
 
 COLORS = {
     "head": (0.80, 0.15, 0.10, 1.0),
@@ -61,10 +84,11 @@ class DragonDesign:
     """Sizes of a bench dragon, the inputs of the generator (metres).
 
     Attributes:
-      benches: number of benches, head and tail included (at least 2).
+      benches: number of benches, head and tail included (2 .. MAX_BENCHES).
       head_length_m: board length of the head bench.
       body_length_m: board length of every body bench.
-      tail_length_m: board length of the tail bench.
+      tail_length_m: board length of the tail bench; None (the default) takes ``body_length_m``
+        (the problem treats the tail as a body bench).
       width_m: board width of every bench.
       hole_offset_m: distance from a hole centre to the nearest board end.
       hole_diameter_m: diameter of the handle holes (visual only).
@@ -73,25 +97,43 @@ class DragonDesign:
     benches: int = 223
     head_length_m: float = 3.41
     body_length_m: float = 2.20
-    tail_length_m: float = 2.20
+    tail_length_m: float | None = None
     width_m: float = 0.30
     hole_offset_m: float = 0.275
     hole_diameter_m: float = 0.055
 
-    def validate(self) -> None:
-        """Raise ValueError naming the first size that cannot make a dragon."""
-        if self.benches < 2:
-            raise ValueError(f"a dragon needs at least 2 benches (head and tail), got {self.benches}")
-        for name in ("head_length_m", "body_length_m", "tail_length_m", "width_m", "hole_offset_m",
-                     "hole_diameter_m"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"{name} must be positive, got {getattr(self, name)}")
+    def __post_init__(self):
+        if self.tail_length_m is None:
+            object.__setattr__(self, "tail_length_m", self.body_length_m)
+
+    def validate(self, names: dict[str, str] | None = None) -> None:
+        """Raise ValueError naming the first size that cannot make a dragon.
+
+        Args:
+          names: how to name each field in the message (default: the field names; the
+            command line passes :data:`FLAGS`).
+        """
+        names = names or {}
+        label = lambda field: names.get(field, field)  # noqa: E731
+        if not isinstance(self.benches, int) or not 2 <= self.benches <= MAX_BENCHES:
+            raise ValueError(f"{label('benches')} must be a whole number from 2 (head and tail) to {MAX_BENCHES}, "
+                             f"got {self.benches}")
+        for field in ("head_length_m", "body_length_m", "tail_length_m", "width_m", "hole_offset_m",
+                      "hole_diameter_m"):
+            value = getattr(self, field)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"{label(field)} must be a finite positive length in metres, got {value}")
         for kind in ("head", "body", "tail"):
-            length = getattr(self, f"{kind}_length_m")
+            field = f"{kind}_length_m"
+            length = getattr(self, field)
             if 2 * self.hole_offset_m >= length:
                 raise ValueError(
-                    f"the {kind} board ({length} m) is too short for two holes {self.hole_offset_m} m "
-                    "from its ends")
+                    f"the {kind} board ({label(field)} {length:g} m) is too short for two holes "
+                    f"{self.hole_offset_m:g} m ({label('hole_offset_m')}) from its ends")
+
+    def lengths(self) -> dict[str, float]:
+        """Board length of each kind of bench (m), by kind: head, body, tail."""
+        return {"head": self.head_length_m, "body": self.body_length_m, "tail": self.tail_length_m}
 
 
 def bench_names(benches: int) -> list[str]:
@@ -100,40 +142,54 @@ def bench_names(benches: int) -> list[str]:
 
 
 def bench_kind(index: int, benches: int) -> str:
-    """Default class of bench ``index`` (0-based): ``head``, ``body`` or ``tail``."""
+    """Kind of bench ``index`` (0-based): ``head``, ``body`` or ``tail``."""
     return "head" if index == 0 else "tail" if index == benches - 1 else "body"
 
 
-def _add_kind_defaults(spec: mujoco.MjSpec, kind: str, length: float, design: DragonDesign) -> None:
-    """Default classes of one kind of bench: board, look, front, rear."""
-    half_span = length / 2 - design.hole_offset_m  # board centre to handle centre
-    cls = spec.add_default(kind, spec.default)
-    board = spec.add_default(f"{kind}_board", cls)
-    board.geom.type = mujoco.mjtGeom.mjGEOM_BOX
-    board.geom.size = [length / 2, design.width_m / 2, COLLISION_HALF_HEIGHT_M]
-    board.geom.group = COLLISION_GROUP
-    board.geom.contype = 1
-    board.geom.conaffinity = 1
-    board.geom.gap = COLLISION_GAP_M
-    board.geom.rgba = COLORS["collision"]
-    look = spec.add_default(f"{kind}_look", cls)
-    look.geom.type = mujoco.mjtGeom.mjGEOM_BOX
-    look.geom.size = [length / 2, design.width_m / 2, VISUAL_THICKNESS_M / 2]
-    look.geom.group = VISUAL_GROUP
-    look.geom.contype = 0
-    look.geom.conaffinity = 0
-    look.geom.rgba = COLORS[kind]
-    for end, sign in (("front", 1.0), ("rear", -1.0)):
-        handle = spec.add_default(f"{kind}_{end}", cls)
-        handle.site.pos = [sign * half_span, 0.0, 0.0]
-        handle.site.size = [design.hole_diameter_m / 2, 0, 0]
-        handle.geom.type = mujoco.mjtGeom.mjGEOM_CYLINDER
-        handle.geom.pos = [sign * half_span, 0.0, HANDLE_HEIGHT_M]
-        handle.geom.size = [design.hole_diameter_m / 2, HANDLE_HEIGHT_M, 0]
-        handle.geom.group = VISUAL_GROUP
-        handle.geom.contype = 0
-        handle.geom.conaffinity = 0
-        handle.geom.rgba = COLORS["handle"]
+def arena_mib(benches: int) -> int:
+    """MuJoCo arena (``<size memory>``, MiB) of a dragon of ``benches`` benches."""
+    return max(ARENA_MIN_MIB, math.ceil(ARENA_KIB_PER_BENCH * benches / 1024))
+
+
+def _add_defaults(spec: mujoco.MjSpec, design: DragonDesign) -> None:
+    """The shared ``visual`` and ``collision`` classes, and under them one class per kind and part.
+
+    ``collision``: ``<kind>_board`` (the box contacts use); ``visual``: ``<kind>_look`` (the board as
+    seen) and ``<kind>_front`` / ``<kind>_rear`` (handle site and cylinder), where kind is
+    ``head``, ``segment`` (body benches) or ``tail``.
+    """
+    visual = spec.add_default("visual", spec.default)
+    visual.geom.group = VISUAL_GROUP
+    visual.geom.contype = 0
+    visual.geom.conaffinity = 0
+    collision = spec.add_default("collision", spec.default)
+    collision.geom.type = mujoco.mjtGeom.mjGEOM_BOX
+    collision.geom.group = COLLISION_GROUP
+    collision.geom.contype = 1
+    collision.geom.conaffinity = 1
+    collision.geom.gap = COLLISION_GAP_M
+    collision.geom.rgba = COLORS["collision"]
+    for kind, length in design.lengths().items():
+        cls = KIND_CLASS[kind]
+        board = spec.add_default(f"{cls}_board", collision)
+        board.geom.size = [length / 2, design.width_m / 2, COLLISION_HALF_HEIGHT_M]
+    for kind, length in design.lengths().items():
+        cls = KIND_CLASS[kind]
+        look = spec.add_default(f"{cls}_look", visual)
+        look.geom.type = mujoco.mjtGeom.mjGEOM_BOX
+        look.geom.size = [length / 2, design.width_m / 2, VISUAL_THICKNESS_M / 2]
+        look.geom.rgba = COLORS[kind]
+    handle = spec.add_default("handle", visual)
+    handle.site.size = [design.hole_diameter_m / 2, 0, 0]
+    handle.geom.type = mujoco.mjtGeom.mjGEOM_CYLINDER
+    handle.geom.size = [design.hole_diameter_m / 2, HANDLE_HEIGHT_M, 0]
+    handle.geom.rgba = COLORS["handle"]
+    for kind, length in design.lengths().items():
+        half_span = length / 2 - design.hole_offset_m  # board centre to handle centre
+        for end, sign in (("front", 1.0), ("rear", -1.0)):
+            cls = spec.add_default(f"{KIND_CLASS[kind]}_{end}", handle)
+            cls.site.pos = [sign * half_span, 0.0, 0.0]
+            cls.geom.pos = [sign * half_span, 0.0, HANDLE_HEIGHT_M]
 
 
 def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
@@ -141,6 +197,7 @@ def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
 
     The head's front handle sits at the origin; each bench's body frame has
     its origin at the board centre and its x axis from rear to front handle.
+    Each bench moves in the plane: slide joints along x and y and a hinge about z.
     """
     design.validate()
     spec = mujoco.MjSpec()
@@ -149,33 +206,26 @@ def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
     spec.compiler.autolimits = True
     spec.option.timestep = 0.01
     spec.option.gravity = [0.0, 0.0, 0.0]
-    spec.visual.global_.offwidth = 1920
-    spec.visual.global_.offheight = 1080
-    spec.visual.quality.shadowsize = 0
-    spec.visual.quality.offsamples = 0
-    spec.visual.map.znear = 0.01
-    spec.stat.extent = 20.0
-    spec.stat.center = [0.0, 0.0, 0.0]
+    spec.memory = arena_mib(design.benches) * 2**20
+    _add_defaults(spec, design)
 
-    lengths = {"head": design.head_length_m, "body": design.body_length_m, "tail": design.tail_length_m}
-    for kind, length in lengths.items():
-        _add_kind_defaults(spec, kind, length, design)
-
+    lengths = design.lengths()
     names = bench_names(design.benches)
     x_front = 0.0
     for index, name in enumerate(names):
         kind = bench_kind(index, design.benches)
+        cls = KIND_CLASS[kind]
         half_span = lengths[kind] / 2 - design.hole_offset_m
         body = spec.worldbody.add_body(name=name, pos=[x_front - half_span, 0.0, 0.0])
-        body.childclass = kind
-        body.add_freejoint(name=f"{name}_free")
-        body.add_geom(name=f"{name}_board", default=spec.find_default(f"{kind}_board"))
-        body.add_geom(name=f"{name}_look", default=spec.find_default(f"{kind}_look"),
+        for suffix, jtype, axis in PLANAR_JOINTS:
+            body.add_joint(name=f"{name}_{suffix}", type=jtype, axis=list(axis))
+        body.add_geom(name=f"{name}_board", default=spec.find_default(f"{cls}_board"))
+        body.add_geom(name=f"{name}_look", default=spec.find_default(f"{cls}_look"),
                       pos=[0.0, 0.0, VISUAL_BOARD_Z_M[index % 2]])
         for end in ("front", "rear"):
-            cls = spec.find_default(f"{kind}_{end}")
-            body.add_site(name=f"{name}_{end}", default=cls)
-            body.add_geom(name=f"{name}_{end}_handle", default=cls)
+            default = spec.find_default(f"{cls}_{end}")
+            body.add_site(name=f"{name}_{end}", default=default)
+            body.add_geom(name=f"{name}_{end}_handle", default=default)
         x_front -= 2 * half_span
 
     mocap = spec.worldbody.add_body(name="head_mocap", mocap=True, pos=[0.0, 0.0, 0.0])
@@ -194,13 +244,12 @@ def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
 
 def _class_positions(design: DragonDesign) -> dict[str, dict[str, str]]:
     """The ``pos`` of the site and handle geom of every ``<kind>_<end>`` class, as MJCF text."""
-    lengths = {"head": design.head_length_m, "body": design.body_length_m, "tail": design.tail_length_m}
     out = {}
-    for kind, length in lengths.items():
+    for kind, length in design.lengths().items():
         half_span = length / 2 - design.hole_offset_m
         for end, sign in (("front", 1.0), ("rear", -1.0)):
             x = f"{sign * half_span:.12g}"
-            out[f"{kind}_{end}"] = {"site": f"{x} 0 0", "geom": f"{x} 0 {HANDLE_HEIGHT_M:.12g}"}
+            out[f"{KIND_CLASS[kind]}_{end}"] = {"site": f"{x} 0 0", "geom": f"{x} 0 {HANDLE_HEIGHT_M:.12g}"}
     return out
 
 
@@ -217,10 +266,16 @@ def to_xml(spec: mujoco.MjSpec, design: DragonDesign) -> str:
     for default in root.iter("default"):
         cls = default.get("class")
         if cls in positions:
-            for tag in ("site", "geom"):
+            for tag in ("geom", "site"):
                 element = default.find(tag)
-                if element is not None:
-                    element.set("pos", positions[cls][tag])
+                if element is None:
+                    element = ET.SubElement(default, tag)
+                element.set("pos", positions[cls][tag])
+    root.find("size").set("memory", f"{arena_mib(design.benches)}M")
+    for joint in root.find("worldbody").iter("joint"):
+        # The writer leaves out MuJoCo's defaults (a hinge about z); spell them out.
+        joint.attrib.setdefault("type", "hinge")
+        joint.attrib.setdefault("axis", "0 0 1")
     for tag in ("site", "geom"):
         for element in root.find("worldbody").iter(tag):
             cls = element.get("class")
@@ -237,8 +292,8 @@ def _same_vector(a: str | None, b: str) -> bool:
     return len(va) == len(vb) and all(abs(x - y) <= 1e-12 for x, y in zip(va, vb))
 
 
-def generate(design: DragonDesign, out: Path) -> Path:
-    """Build, compile (to check it) and write the model XML; return the path."""
+def model_text(design: DragonDesign) -> str:
+    """The model's MJCF text, checked to compile to the spec's model."""
     spec = build_spec(design)
     expected = spec.compile()
     text = to_xml(spec, design)
@@ -247,19 +302,28 @@ def generate(design: DragonDesign, out: Path) -> Path:
             and np.allclose(written.geom_pos, expected.geom_pos, atol=1e-12)
             and np.allclose(written.geom_size, expected.geom_size, atol=1e-12)):
         raise RuntimeError("the written MJCF does not compile to the spec's model")
-    write_text_atomic(out, text)
+    return text
+
+
+def generate(design: DragonDesign, out: Path) -> Path:
+    """Build, compile (to check it) and write the model XML; return the path."""
+    write_text_atomic(out, model_text(design))
     return out
 
 
 def _parser() -> OneLineParser:
     d = DragonDesign()
     p = OneLineParser(prog="python -m dragon_mj.model",
-                                description="Generate the bench dragon MJCF model with MjSpec.")
-    p.add_argument("--out", type=Path, default=REPO_MODEL_PATH, help="output XML (default: %(default)s)")
-    p.add_argument("--benches", type=int, default=d.benches, help="benches, head and tail included (%(default)s)")
+                      description="Generate the bench dragon MJCF model with MjSpec.")
+    p.add_argument("--out", type=Path, default=None,
+                   help=f"output XML; without it, --overwrite writes {REPO_MODEL_PATH}")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace the output file even when it differs from what is generated (hand edits are lost)")
+    p.add_argument("--benches", type=int, default=d.benches,
+                   help=f"benches, head and tail included, 2 to {MAX_BENCHES} (%(default)s)")
     p.add_argument("--head-length", type=float, default=d.head_length_m, help="head board length, m (%(default)s)")
     p.add_argument("--body-length", type=float, default=d.body_length_m, help="body board length, m (%(default)s)")
-    p.add_argument("--tail-length", type=float, default=d.tail_length_m, help="tail board length, m (%(default)s)")
+    p.add_argument("--tail-length", type=float, default=None, help="tail board length, m (default: --body-length)")
     p.add_argument("--width", type=float, default=d.width_m, help="board width, m (%(default)s)")
     p.add_argument("--hole-offset", type=float, default=d.hole_offset_m,
                    help="hole centre to nearest board end, m (%(default)s)")
@@ -271,10 +335,20 @@ def main(argv: list[str] | None = None) -> int:
     design = DragonDesign(benches=args.benches, head_length_m=args.head_length, body_length_m=args.body_length,
                           tail_length_m=args.tail_length, width_m=args.width, hole_offset_m=args.hole_offset)
     try:
-        design.validate()
-        if args.out.is_dir():
-            raise ValueError(f"--out {args.out} is a directory; give a file name ending in .xml")
-        out = generate(design, args.out)
+        design.validate(FLAGS)
+        if args.out is None and not args.overwrite:
+            raise ValueError(f"give --out FILE, or --overwrite to rewrite the shipped model {REPO_MODEL_PATH}")
+        out = REPO_MODEL_PATH if args.out is None else args.out
+        if str(out) == "" or out.is_dir():
+            raise ValueError(f"--out {str(out)!r} is not a file name; give one ending in .xml")
+        text = model_text(design)
+        if out.exists() and not args.overwrite:
+            if not out.is_file():
+                raise ValueError(f"--out {out} is not a regular file")
+            if out.read_bytes() != text.encode("utf-8"):
+                raise ValueError(f"{out} exists and differs from the generated model (hand edits?); "
+                                 "pass --overwrite to replace it, or choose another --out")
+        write_text_atomic(out, text)
     except (ValueError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

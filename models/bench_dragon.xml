@@ -1,64 +1,66 @@
 <mujoco model="bench_dragon">
   <compiler angle="radian" />
   <option timestep="0.01" gravity="0 0 0" />
-  <statistic extent="20" center="0 0 0" />
-  <visual>
-    <global offwidth="1920" offheight="1080" />
-    <quality shadowsize="0" offsamples="0" />
-  </visual>
+  <size memory="9M" />
   <default>
-    <default class="head">
-      <default class="head_board">
-        <geom size="1.705 0.15 1" type="box" group="3" gap="0.05" rgba="0.2 0.6 0.9 0.3" />
-      </default>
+    <default class="visual">
+      <geom contype="0" conaffinity="0" group="1" />
       <default class="head_look">
-        <geom size="1.705 0.15 0.02" type="box" contype="0" conaffinity="0" group="1" rgba="0.8 0.15 0.1 1" />
+        <geom size="1.705 0.15 0.02" type="box" rgba="0.8 0.15 0.1 1" />
       </default>
-      <default class="head_front">
-        <geom size="0.0275 0.35 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.25 0.18 0.12 1" pos="1.43 0 0.35" />
-        <site size="0.0275 0 0" pos="1.43 0 0" />
-      </default>
-      <default class="head_rear">
-        <geom size="0.0275 0.35 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.25 0.18 0.12 1" pos="-1.43 0 0.35" />
-        <site size="0.0275 0 0" pos="-1.43 0 0" />
-      </default>
-    </default>
-    <default class="body">
-      <default class="body_board">
-        <geom size="1.1 0.15 1" type="box" group="3" gap="0.05" rgba="0.2 0.6 0.9 0.3" />
-      </default>
-      <default class="body_look">
-        <geom size="1.1 0.15 0.02" type="box" contype="0" conaffinity="0" group="1" rgba="0.9 0.65 0.2 1" />
-      </default>
-      <default class="body_front">
-        <geom size="0.0275 0.35 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.25 0.18 0.12 1" pos="0.825 0 0.35" />
-        <site size="0.0275 0 0" pos="0.825 0 0" />
-      </default>
-      <default class="body_rear">
-        <geom size="0.0275 0.35 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.25 0.18 0.12 1" pos="-0.825 0 0.35" />
-        <site size="0.0275 0 0" pos="-0.825 0 0" />
-      </default>
-    </default>
-    <default class="tail">
-      <default class="tail_board">
-        <geom size="1.1 0.15 1" type="box" group="3" gap="0.05" rgba="0.2 0.6 0.9 0.3" />
+      <default class="segment_look">
+        <geom size="1.1 0.15 0.02" type="box" rgba="0.9 0.65 0.2 1" />
       </default>
       <default class="tail_look">
-        <geom size="1.1 0.15 0.02" type="box" contype="0" conaffinity="0" group="1" rgba="0.55 0.3 0.15 1" />
+        <geom size="1.1 0.15 0.02" type="box" rgba="0.55 0.3 0.15 1" />
       </default>
-      <default class="tail_front">
-        <geom size="0.0275 0.35 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.25 0.18 0.12 1" pos="0.825 0 0.35" />
-        <site size="0.0275 0 0" pos="0.825 0 0" />
+      <default class="handle">
+        <geom size="0.0275 0.35 0" type="cylinder" rgba="0.25 0.18 0.12 1" />
+        <site size="0.0275 0 0" />
+        <default class="head_front">
+          <geom pos="1.43 0 0.35" />
+          <site pos="1.43 0 0" />
+        </default>
+        <default class="head_rear">
+          <geom pos="-1.43 0 0.35" />
+          <site pos="-1.43 0 0" />
+        </default>
+        <default class="segment_front">
+          <geom pos="0.825 0 0.35" />
+          <site pos="0.825 0 0" />
+        </default>
+        <default class="segment_rear">
+          <geom pos="-0.825 0 0.35" />
+          <site pos="-0.825 0 0" />
+        </default>
+        <default class="tail_front">
+          <geom pos="0.825 0 0.35" />
+          <site pos="0.825 0 0" />
+        </default>
+        <default class="tail_rear">
+          <geom pos="-0.825 0 0.35" />
+          <site pos="-0.825 0 0" />
+        </default>
       </default>
-      <default class="tail_rear">
-        <geom size="0.0275 0.35 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.25 0.18 0.12 1" pos="-0.825 0 0.35" />
-        <site size="0.0275 0 0" pos="-0.825 0 0" />
+    </default>
+    <default class="collision">
+      <geom type="box" group="3" gap="0.05" rgba="0.2 0.6 0.9 0.3" />
+      <default class="head_board">
+        <geom size="1.705 0.15 1" />
+      </default>
+      <default class="segment_board">
+        <geom size="1.1 0.15 1" />
+      </default>
+      <default class="tail_board">
+        <geom size="1.1 0.15 1" />
       </default>
     </default>
   </default>
   <worldbody>
-    <body name="head" childclass="head" pos="-1.43 0 0">
-      <joint name="head_free" class="main" type="free" />
+    <body name="head" pos="-1.43 0 0">
+      <joint name="head_x" type="slide" axis="1 0 0" />
+      <joint name="head_y" type="slide" axis="0 1 0" />
+      <joint name="head_yaw" type="hinge" axis="0 0 1" />
       <geom name="head_board" class="head_board" />
       <geom name="head_look" class="head_look" pos="0 0 0.5" />
       <geom name="head_front_handle" class="head_front" />
@@ -66,1997 +68,2441 @@
       <site name="head_front" class="head_front" />
       <site name="head_rear" class="head_rear" />
     </body>
-    <body name="body_001" childclass="body" pos="-3.685 0 0">
-      <joint name="body_001_free" class="main" type="free" />
-      <geom name="body_001_board" class="body_board" />
-      <geom name="body_001_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_001_front_handle" class="body_front" />
-      <geom name="body_001_rear_handle" class="body_rear" />
-      <site name="body_001_front" class="body_front" />
-      <site name="body_001_rear" class="body_rear" />
-    </body>
-    <body name="body_002" childclass="body" pos="-5.335 0 0">
-      <joint name="body_002_free" class="main" type="free" />
-      <geom name="body_002_board" class="body_board" />
-      <geom name="body_002_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_002_front_handle" class="body_front" />
-      <geom name="body_002_rear_handle" class="body_rear" />
-      <site name="body_002_front" class="body_front" />
-      <site name="body_002_rear" class="body_rear" />
-    </body>
-    <body name="body_003" childclass="body" pos="-6.985 0 0">
-      <joint name="body_003_free" class="main" type="free" />
-      <geom name="body_003_board" class="body_board" />
-      <geom name="body_003_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_003_front_handle" class="body_front" />
-      <geom name="body_003_rear_handle" class="body_rear" />
-      <site name="body_003_front" class="body_front" />
-      <site name="body_003_rear" class="body_rear" />
-    </body>
-    <body name="body_004" childclass="body" pos="-8.635 0 0">
-      <joint name="body_004_free" class="main" type="free" />
-      <geom name="body_004_board" class="body_board" />
-      <geom name="body_004_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_004_front_handle" class="body_front" />
-      <geom name="body_004_rear_handle" class="body_rear" />
-      <site name="body_004_front" class="body_front" />
-      <site name="body_004_rear" class="body_rear" />
-    </body>
-    <body name="body_005" childclass="body" pos="-10.285 0 0">
-      <joint name="body_005_free" class="main" type="free" />
-      <geom name="body_005_board" class="body_board" />
-      <geom name="body_005_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_005_front_handle" class="body_front" />
-      <geom name="body_005_rear_handle" class="body_rear" />
-      <site name="body_005_front" class="body_front" />
-      <site name="body_005_rear" class="body_rear" />
-    </body>
-    <body name="body_006" childclass="body" pos="-11.935 0 0">
-      <joint name="body_006_free" class="main" type="free" />
-      <geom name="body_006_board" class="body_board" />
-      <geom name="body_006_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_006_front_handle" class="body_front" />
-      <geom name="body_006_rear_handle" class="body_rear" />
-      <site name="body_006_front" class="body_front" />
-      <site name="body_006_rear" class="body_rear" />
-    </body>
-    <body name="body_007" childclass="body" pos="-13.585 0 0">
-      <joint name="body_007_free" class="main" type="free" />
-      <geom name="body_007_board" class="body_board" />
-      <geom name="body_007_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_007_front_handle" class="body_front" />
-      <geom name="body_007_rear_handle" class="body_rear" />
-      <site name="body_007_front" class="body_front" />
-      <site name="body_007_rear" class="body_rear" />
-    </body>
-    <body name="body_008" childclass="body" pos="-15.235 0 0">
-      <joint name="body_008_free" class="main" type="free" />
-      <geom name="body_008_board" class="body_board" />
-      <geom name="body_008_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_008_front_handle" class="body_front" />
-      <geom name="body_008_rear_handle" class="body_rear" />
-      <site name="body_008_front" class="body_front" />
-      <site name="body_008_rear" class="body_rear" />
-    </body>
-    <body name="body_009" childclass="body" pos="-16.885 0 0">
-      <joint name="body_009_free" class="main" type="free" />
-      <geom name="body_009_board" class="body_board" />
-      <geom name="body_009_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_009_front_handle" class="body_front" />
-      <geom name="body_009_rear_handle" class="body_rear" />
-      <site name="body_009_front" class="body_front" />
-      <site name="body_009_rear" class="body_rear" />
-    </body>
-    <body name="body_010" childclass="body" pos="-18.535 0 0">
-      <joint name="body_010_free" class="main" type="free" />
-      <geom name="body_010_board" class="body_board" />
-      <geom name="body_010_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_010_front_handle" class="body_front" />
-      <geom name="body_010_rear_handle" class="body_rear" />
-      <site name="body_010_front" class="body_front" />
-      <site name="body_010_rear" class="body_rear" />
-    </body>
-    <body name="body_011" childclass="body" pos="-20.185 0 0">
-      <joint name="body_011_free" class="main" type="free" />
-      <geom name="body_011_board" class="body_board" />
-      <geom name="body_011_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_011_front_handle" class="body_front" />
-      <geom name="body_011_rear_handle" class="body_rear" />
-      <site name="body_011_front" class="body_front" />
-      <site name="body_011_rear" class="body_rear" />
-    </body>
-    <body name="body_012" childclass="body" pos="-21.835 0 0">
-      <joint name="body_012_free" class="main" type="free" />
-      <geom name="body_012_board" class="body_board" />
-      <geom name="body_012_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_012_front_handle" class="body_front" />
-      <geom name="body_012_rear_handle" class="body_rear" />
-      <site name="body_012_front" class="body_front" />
-      <site name="body_012_rear" class="body_rear" />
-    </body>
-    <body name="body_013" childclass="body" pos="-23.485 0 0">
-      <joint name="body_013_free" class="main" type="free" />
-      <geom name="body_013_board" class="body_board" />
-      <geom name="body_013_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_013_front_handle" class="body_front" />
-      <geom name="body_013_rear_handle" class="body_rear" />
-      <site name="body_013_front" class="body_front" />
-      <site name="body_013_rear" class="body_rear" />
-    </body>
-    <body name="body_014" childclass="body" pos="-25.135 0 0">
-      <joint name="body_014_free" class="main" type="free" />
-      <geom name="body_014_board" class="body_board" />
-      <geom name="body_014_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_014_front_handle" class="body_front" />
-      <geom name="body_014_rear_handle" class="body_rear" />
-      <site name="body_014_front" class="body_front" />
-      <site name="body_014_rear" class="body_rear" />
-    </body>
-    <body name="body_015" childclass="body" pos="-26.785 0 0">
-      <joint name="body_015_free" class="main" type="free" />
-      <geom name="body_015_board" class="body_board" />
-      <geom name="body_015_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_015_front_handle" class="body_front" />
-      <geom name="body_015_rear_handle" class="body_rear" />
-      <site name="body_015_front" class="body_front" />
-      <site name="body_015_rear" class="body_rear" />
-    </body>
-    <body name="body_016" childclass="body" pos="-28.435 0 0">
-      <joint name="body_016_free" class="main" type="free" />
-      <geom name="body_016_board" class="body_board" />
-      <geom name="body_016_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_016_front_handle" class="body_front" />
-      <geom name="body_016_rear_handle" class="body_rear" />
-      <site name="body_016_front" class="body_front" />
-      <site name="body_016_rear" class="body_rear" />
-    </body>
-    <body name="body_017" childclass="body" pos="-30.085 0 0">
-      <joint name="body_017_free" class="main" type="free" />
-      <geom name="body_017_board" class="body_board" />
-      <geom name="body_017_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_017_front_handle" class="body_front" />
-      <geom name="body_017_rear_handle" class="body_rear" />
-      <site name="body_017_front" class="body_front" />
-      <site name="body_017_rear" class="body_rear" />
-    </body>
-    <body name="body_018" childclass="body" pos="-31.735 0 0">
-      <joint name="body_018_free" class="main" type="free" />
-      <geom name="body_018_board" class="body_board" />
-      <geom name="body_018_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_018_front_handle" class="body_front" />
-      <geom name="body_018_rear_handle" class="body_rear" />
-      <site name="body_018_front" class="body_front" />
-      <site name="body_018_rear" class="body_rear" />
-    </body>
-    <body name="body_019" childclass="body" pos="-33.385 0 0">
-      <joint name="body_019_free" class="main" type="free" />
-      <geom name="body_019_board" class="body_board" />
-      <geom name="body_019_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_019_front_handle" class="body_front" />
-      <geom name="body_019_rear_handle" class="body_rear" />
-      <site name="body_019_front" class="body_front" />
-      <site name="body_019_rear" class="body_rear" />
-    </body>
-    <body name="body_020" childclass="body" pos="-35.035 0 0">
-      <joint name="body_020_free" class="main" type="free" />
-      <geom name="body_020_board" class="body_board" />
-      <geom name="body_020_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_020_front_handle" class="body_front" />
-      <geom name="body_020_rear_handle" class="body_rear" />
-      <site name="body_020_front" class="body_front" />
-      <site name="body_020_rear" class="body_rear" />
-    </body>
-    <body name="body_021" childclass="body" pos="-36.685 0 0">
-      <joint name="body_021_free" class="main" type="free" />
-      <geom name="body_021_board" class="body_board" />
-      <geom name="body_021_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_021_front_handle" class="body_front" />
-      <geom name="body_021_rear_handle" class="body_rear" />
-      <site name="body_021_front" class="body_front" />
-      <site name="body_021_rear" class="body_rear" />
-    </body>
-    <body name="body_022" childclass="body" pos="-38.335 0 0">
-      <joint name="body_022_free" class="main" type="free" />
-      <geom name="body_022_board" class="body_board" />
-      <geom name="body_022_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_022_front_handle" class="body_front" />
-      <geom name="body_022_rear_handle" class="body_rear" />
-      <site name="body_022_front" class="body_front" />
-      <site name="body_022_rear" class="body_rear" />
-    </body>
-    <body name="body_023" childclass="body" pos="-39.985 0 0">
-      <joint name="body_023_free" class="main" type="free" />
-      <geom name="body_023_board" class="body_board" />
-      <geom name="body_023_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_023_front_handle" class="body_front" />
-      <geom name="body_023_rear_handle" class="body_rear" />
-      <site name="body_023_front" class="body_front" />
-      <site name="body_023_rear" class="body_rear" />
-    </body>
-    <body name="body_024" childclass="body" pos="-41.635 0 0">
-      <joint name="body_024_free" class="main" type="free" />
-      <geom name="body_024_board" class="body_board" />
-      <geom name="body_024_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_024_front_handle" class="body_front" />
-      <geom name="body_024_rear_handle" class="body_rear" />
-      <site name="body_024_front" class="body_front" />
-      <site name="body_024_rear" class="body_rear" />
-    </body>
-    <body name="body_025" childclass="body" pos="-43.285 0 0">
-      <joint name="body_025_free" class="main" type="free" />
-      <geom name="body_025_board" class="body_board" />
-      <geom name="body_025_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_025_front_handle" class="body_front" />
-      <geom name="body_025_rear_handle" class="body_rear" />
-      <site name="body_025_front" class="body_front" />
-      <site name="body_025_rear" class="body_rear" />
-    </body>
-    <body name="body_026" childclass="body" pos="-44.935 0 0">
-      <joint name="body_026_free" class="main" type="free" />
-      <geom name="body_026_board" class="body_board" />
-      <geom name="body_026_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_026_front_handle" class="body_front" />
-      <geom name="body_026_rear_handle" class="body_rear" />
-      <site name="body_026_front" class="body_front" />
-      <site name="body_026_rear" class="body_rear" />
-    </body>
-    <body name="body_027" childclass="body" pos="-46.585 0 0">
-      <joint name="body_027_free" class="main" type="free" />
-      <geom name="body_027_board" class="body_board" />
-      <geom name="body_027_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_027_front_handle" class="body_front" />
-      <geom name="body_027_rear_handle" class="body_rear" />
-      <site name="body_027_front" class="body_front" />
-      <site name="body_027_rear" class="body_rear" />
-    </body>
-    <body name="body_028" childclass="body" pos="-48.235 0 0">
-      <joint name="body_028_free" class="main" type="free" />
-      <geom name="body_028_board" class="body_board" />
-      <geom name="body_028_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_028_front_handle" class="body_front" />
-      <geom name="body_028_rear_handle" class="body_rear" />
-      <site name="body_028_front" class="body_front" />
-      <site name="body_028_rear" class="body_rear" />
-    </body>
-    <body name="body_029" childclass="body" pos="-49.885 0 0">
-      <joint name="body_029_free" class="main" type="free" />
-      <geom name="body_029_board" class="body_board" />
-      <geom name="body_029_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_029_front_handle" class="body_front" />
-      <geom name="body_029_rear_handle" class="body_rear" />
-      <site name="body_029_front" class="body_front" />
-      <site name="body_029_rear" class="body_rear" />
-    </body>
-    <body name="body_030" childclass="body" pos="-51.535 0 0">
-      <joint name="body_030_free" class="main" type="free" />
-      <geom name="body_030_board" class="body_board" />
-      <geom name="body_030_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_030_front_handle" class="body_front" />
-      <geom name="body_030_rear_handle" class="body_rear" />
-      <site name="body_030_front" class="body_front" />
-      <site name="body_030_rear" class="body_rear" />
-    </body>
-    <body name="body_031" childclass="body" pos="-53.185 0 0">
-      <joint name="body_031_free" class="main" type="free" />
-      <geom name="body_031_board" class="body_board" />
-      <geom name="body_031_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_031_front_handle" class="body_front" />
-      <geom name="body_031_rear_handle" class="body_rear" />
-      <site name="body_031_front" class="body_front" />
-      <site name="body_031_rear" class="body_rear" />
-    </body>
-    <body name="body_032" childclass="body" pos="-54.835 0 0">
-      <joint name="body_032_free" class="main" type="free" />
-      <geom name="body_032_board" class="body_board" />
-      <geom name="body_032_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_032_front_handle" class="body_front" />
-      <geom name="body_032_rear_handle" class="body_rear" />
-      <site name="body_032_front" class="body_front" />
-      <site name="body_032_rear" class="body_rear" />
-    </body>
-    <body name="body_033" childclass="body" pos="-56.485 0 0">
-      <joint name="body_033_free" class="main" type="free" />
-      <geom name="body_033_board" class="body_board" />
-      <geom name="body_033_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_033_front_handle" class="body_front" />
-      <geom name="body_033_rear_handle" class="body_rear" />
-      <site name="body_033_front" class="body_front" />
-      <site name="body_033_rear" class="body_rear" />
-    </body>
-    <body name="body_034" childclass="body" pos="-58.135 0 0">
-      <joint name="body_034_free" class="main" type="free" />
-      <geom name="body_034_board" class="body_board" />
-      <geom name="body_034_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_034_front_handle" class="body_front" />
-      <geom name="body_034_rear_handle" class="body_rear" />
-      <site name="body_034_front" class="body_front" />
-      <site name="body_034_rear" class="body_rear" />
-    </body>
-    <body name="body_035" childclass="body" pos="-59.785 0 0">
-      <joint name="body_035_free" class="main" type="free" />
-      <geom name="body_035_board" class="body_board" />
-      <geom name="body_035_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_035_front_handle" class="body_front" />
-      <geom name="body_035_rear_handle" class="body_rear" />
-      <site name="body_035_front" class="body_front" />
-      <site name="body_035_rear" class="body_rear" />
-    </body>
-    <body name="body_036" childclass="body" pos="-61.435 0 0">
-      <joint name="body_036_free" class="main" type="free" />
-      <geom name="body_036_board" class="body_board" />
-      <geom name="body_036_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_036_front_handle" class="body_front" />
-      <geom name="body_036_rear_handle" class="body_rear" />
-      <site name="body_036_front" class="body_front" />
-      <site name="body_036_rear" class="body_rear" />
-    </body>
-    <body name="body_037" childclass="body" pos="-63.085 0 0">
-      <joint name="body_037_free" class="main" type="free" />
-      <geom name="body_037_board" class="body_board" />
-      <geom name="body_037_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_037_front_handle" class="body_front" />
-      <geom name="body_037_rear_handle" class="body_rear" />
-      <site name="body_037_front" class="body_front" />
-      <site name="body_037_rear" class="body_rear" />
-    </body>
-    <body name="body_038" childclass="body" pos="-64.735 0 0">
-      <joint name="body_038_free" class="main" type="free" />
-      <geom name="body_038_board" class="body_board" />
-      <geom name="body_038_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_038_front_handle" class="body_front" />
-      <geom name="body_038_rear_handle" class="body_rear" />
-      <site name="body_038_front" class="body_front" />
-      <site name="body_038_rear" class="body_rear" />
-    </body>
-    <body name="body_039" childclass="body" pos="-66.385 0 0">
-      <joint name="body_039_free" class="main" type="free" />
-      <geom name="body_039_board" class="body_board" />
-      <geom name="body_039_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_039_front_handle" class="body_front" />
-      <geom name="body_039_rear_handle" class="body_rear" />
-      <site name="body_039_front" class="body_front" />
-      <site name="body_039_rear" class="body_rear" />
-    </body>
-    <body name="body_040" childclass="body" pos="-68.035 0 0">
-      <joint name="body_040_free" class="main" type="free" />
-      <geom name="body_040_board" class="body_board" />
-      <geom name="body_040_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_040_front_handle" class="body_front" />
-      <geom name="body_040_rear_handle" class="body_rear" />
-      <site name="body_040_front" class="body_front" />
-      <site name="body_040_rear" class="body_rear" />
-    </body>
-    <body name="body_041" childclass="body" pos="-69.685 0 0">
-      <joint name="body_041_free" class="main" type="free" />
-      <geom name="body_041_board" class="body_board" />
-      <geom name="body_041_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_041_front_handle" class="body_front" />
-      <geom name="body_041_rear_handle" class="body_rear" />
-      <site name="body_041_front" class="body_front" />
-      <site name="body_041_rear" class="body_rear" />
-    </body>
-    <body name="body_042" childclass="body" pos="-71.335 0 0">
-      <joint name="body_042_free" class="main" type="free" />
-      <geom name="body_042_board" class="body_board" />
-      <geom name="body_042_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_042_front_handle" class="body_front" />
-      <geom name="body_042_rear_handle" class="body_rear" />
-      <site name="body_042_front" class="body_front" />
-      <site name="body_042_rear" class="body_rear" />
-    </body>
-    <body name="body_043" childclass="body" pos="-72.985 0 0">
-      <joint name="body_043_free" class="main" type="free" />
-      <geom name="body_043_board" class="body_board" />
-      <geom name="body_043_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_043_front_handle" class="body_front" />
-      <geom name="body_043_rear_handle" class="body_rear" />
-      <site name="body_043_front" class="body_front" />
-      <site name="body_043_rear" class="body_rear" />
-    </body>
-    <body name="body_044" childclass="body" pos="-74.635 0 0">
-      <joint name="body_044_free" class="main" type="free" />
-      <geom name="body_044_board" class="body_board" />
-      <geom name="body_044_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_044_front_handle" class="body_front" />
-      <geom name="body_044_rear_handle" class="body_rear" />
-      <site name="body_044_front" class="body_front" />
-      <site name="body_044_rear" class="body_rear" />
-    </body>
-    <body name="body_045" childclass="body" pos="-76.285 0 0">
-      <joint name="body_045_free" class="main" type="free" />
-      <geom name="body_045_board" class="body_board" />
-      <geom name="body_045_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_045_front_handle" class="body_front" />
-      <geom name="body_045_rear_handle" class="body_rear" />
-      <site name="body_045_front" class="body_front" />
-      <site name="body_045_rear" class="body_rear" />
-    </body>
-    <body name="body_046" childclass="body" pos="-77.935 0 0">
-      <joint name="body_046_free" class="main" type="free" />
-      <geom name="body_046_board" class="body_board" />
-      <geom name="body_046_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_046_front_handle" class="body_front" />
-      <geom name="body_046_rear_handle" class="body_rear" />
-      <site name="body_046_front" class="body_front" />
-      <site name="body_046_rear" class="body_rear" />
-    </body>
-    <body name="body_047" childclass="body" pos="-79.585 0 0">
-      <joint name="body_047_free" class="main" type="free" />
-      <geom name="body_047_board" class="body_board" />
-      <geom name="body_047_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_047_front_handle" class="body_front" />
-      <geom name="body_047_rear_handle" class="body_rear" />
-      <site name="body_047_front" class="body_front" />
-      <site name="body_047_rear" class="body_rear" />
-    </body>
-    <body name="body_048" childclass="body" pos="-81.235 0 0">
-      <joint name="body_048_free" class="main" type="free" />
-      <geom name="body_048_board" class="body_board" />
-      <geom name="body_048_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_048_front_handle" class="body_front" />
-      <geom name="body_048_rear_handle" class="body_rear" />
-      <site name="body_048_front" class="body_front" />
-      <site name="body_048_rear" class="body_rear" />
-    </body>
-    <body name="body_049" childclass="body" pos="-82.885 0 0">
-      <joint name="body_049_free" class="main" type="free" />
-      <geom name="body_049_board" class="body_board" />
-      <geom name="body_049_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_049_front_handle" class="body_front" />
-      <geom name="body_049_rear_handle" class="body_rear" />
-      <site name="body_049_front" class="body_front" />
-      <site name="body_049_rear" class="body_rear" />
-    </body>
-    <body name="body_050" childclass="body" pos="-84.535 0 0">
-      <joint name="body_050_free" class="main" type="free" />
-      <geom name="body_050_board" class="body_board" />
-      <geom name="body_050_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_050_front_handle" class="body_front" />
-      <geom name="body_050_rear_handle" class="body_rear" />
-      <site name="body_050_front" class="body_front" />
-      <site name="body_050_rear" class="body_rear" />
-    </body>
-    <body name="body_051" childclass="body" pos="-86.185 0 0">
-      <joint name="body_051_free" class="main" type="free" />
-      <geom name="body_051_board" class="body_board" />
-      <geom name="body_051_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_051_front_handle" class="body_front" />
-      <geom name="body_051_rear_handle" class="body_rear" />
-      <site name="body_051_front" class="body_front" />
-      <site name="body_051_rear" class="body_rear" />
-    </body>
-    <body name="body_052" childclass="body" pos="-87.835 0 0">
-      <joint name="body_052_free" class="main" type="free" />
-      <geom name="body_052_board" class="body_board" />
-      <geom name="body_052_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_052_front_handle" class="body_front" />
-      <geom name="body_052_rear_handle" class="body_rear" />
-      <site name="body_052_front" class="body_front" />
-      <site name="body_052_rear" class="body_rear" />
-    </body>
-    <body name="body_053" childclass="body" pos="-89.485 0 0">
-      <joint name="body_053_free" class="main" type="free" />
-      <geom name="body_053_board" class="body_board" />
-      <geom name="body_053_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_053_front_handle" class="body_front" />
-      <geom name="body_053_rear_handle" class="body_rear" />
-      <site name="body_053_front" class="body_front" />
-      <site name="body_053_rear" class="body_rear" />
-    </body>
-    <body name="body_054" childclass="body" pos="-91.135 0 0">
-      <joint name="body_054_free" class="main" type="free" />
-      <geom name="body_054_board" class="body_board" />
-      <geom name="body_054_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_054_front_handle" class="body_front" />
-      <geom name="body_054_rear_handle" class="body_rear" />
-      <site name="body_054_front" class="body_front" />
-      <site name="body_054_rear" class="body_rear" />
-    </body>
-    <body name="body_055" childclass="body" pos="-92.785 0 0">
-      <joint name="body_055_free" class="main" type="free" />
-      <geom name="body_055_board" class="body_board" />
-      <geom name="body_055_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_055_front_handle" class="body_front" />
-      <geom name="body_055_rear_handle" class="body_rear" />
-      <site name="body_055_front" class="body_front" />
-      <site name="body_055_rear" class="body_rear" />
-    </body>
-    <body name="body_056" childclass="body" pos="-94.435 0 0">
-      <joint name="body_056_free" class="main" type="free" />
-      <geom name="body_056_board" class="body_board" />
-      <geom name="body_056_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_056_front_handle" class="body_front" />
-      <geom name="body_056_rear_handle" class="body_rear" />
-      <site name="body_056_front" class="body_front" />
-      <site name="body_056_rear" class="body_rear" />
-    </body>
-    <body name="body_057" childclass="body" pos="-96.085 0 0">
-      <joint name="body_057_free" class="main" type="free" />
-      <geom name="body_057_board" class="body_board" />
-      <geom name="body_057_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_057_front_handle" class="body_front" />
-      <geom name="body_057_rear_handle" class="body_rear" />
-      <site name="body_057_front" class="body_front" />
-      <site name="body_057_rear" class="body_rear" />
-    </body>
-    <body name="body_058" childclass="body" pos="-97.735 0 0">
-      <joint name="body_058_free" class="main" type="free" />
-      <geom name="body_058_board" class="body_board" />
-      <geom name="body_058_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_058_front_handle" class="body_front" />
-      <geom name="body_058_rear_handle" class="body_rear" />
-      <site name="body_058_front" class="body_front" />
-      <site name="body_058_rear" class="body_rear" />
-    </body>
-    <body name="body_059" childclass="body" pos="-99.385 0 0">
-      <joint name="body_059_free" class="main" type="free" />
-      <geom name="body_059_board" class="body_board" />
-      <geom name="body_059_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_059_front_handle" class="body_front" />
-      <geom name="body_059_rear_handle" class="body_rear" />
-      <site name="body_059_front" class="body_front" />
-      <site name="body_059_rear" class="body_rear" />
-    </body>
-    <body name="body_060" childclass="body" pos="-101.035 0 0">
-      <joint name="body_060_free" class="main" type="free" />
-      <geom name="body_060_board" class="body_board" />
-      <geom name="body_060_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_060_front_handle" class="body_front" />
-      <geom name="body_060_rear_handle" class="body_rear" />
-      <site name="body_060_front" class="body_front" />
-      <site name="body_060_rear" class="body_rear" />
-    </body>
-    <body name="body_061" childclass="body" pos="-102.685 0 0">
-      <joint name="body_061_free" class="main" type="free" />
-      <geom name="body_061_board" class="body_board" />
-      <geom name="body_061_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_061_front_handle" class="body_front" />
-      <geom name="body_061_rear_handle" class="body_rear" />
-      <site name="body_061_front" class="body_front" />
-      <site name="body_061_rear" class="body_rear" />
-    </body>
-    <body name="body_062" childclass="body" pos="-104.335 0 0">
-      <joint name="body_062_free" class="main" type="free" />
-      <geom name="body_062_board" class="body_board" />
-      <geom name="body_062_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_062_front_handle" class="body_front" />
-      <geom name="body_062_rear_handle" class="body_rear" />
-      <site name="body_062_front" class="body_front" />
-      <site name="body_062_rear" class="body_rear" />
-    </body>
-    <body name="body_063" childclass="body" pos="-105.985 0 0">
-      <joint name="body_063_free" class="main" type="free" />
-      <geom name="body_063_board" class="body_board" />
-      <geom name="body_063_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_063_front_handle" class="body_front" />
-      <geom name="body_063_rear_handle" class="body_rear" />
-      <site name="body_063_front" class="body_front" />
-      <site name="body_063_rear" class="body_rear" />
-    </body>
-    <body name="body_064" childclass="body" pos="-107.635 0 0">
-      <joint name="body_064_free" class="main" type="free" />
-      <geom name="body_064_board" class="body_board" />
-      <geom name="body_064_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_064_front_handle" class="body_front" />
-      <geom name="body_064_rear_handle" class="body_rear" />
-      <site name="body_064_front" class="body_front" />
-      <site name="body_064_rear" class="body_rear" />
-    </body>
-    <body name="body_065" childclass="body" pos="-109.285 0 0">
-      <joint name="body_065_free" class="main" type="free" />
-      <geom name="body_065_board" class="body_board" />
-      <geom name="body_065_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_065_front_handle" class="body_front" />
-      <geom name="body_065_rear_handle" class="body_rear" />
-      <site name="body_065_front" class="body_front" />
-      <site name="body_065_rear" class="body_rear" />
-    </body>
-    <body name="body_066" childclass="body" pos="-110.935 0 0">
-      <joint name="body_066_free" class="main" type="free" />
-      <geom name="body_066_board" class="body_board" />
-      <geom name="body_066_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_066_front_handle" class="body_front" />
-      <geom name="body_066_rear_handle" class="body_rear" />
-      <site name="body_066_front" class="body_front" />
-      <site name="body_066_rear" class="body_rear" />
-    </body>
-    <body name="body_067" childclass="body" pos="-112.585 0 0">
-      <joint name="body_067_free" class="main" type="free" />
-      <geom name="body_067_board" class="body_board" />
-      <geom name="body_067_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_067_front_handle" class="body_front" />
-      <geom name="body_067_rear_handle" class="body_rear" />
-      <site name="body_067_front" class="body_front" />
-      <site name="body_067_rear" class="body_rear" />
-    </body>
-    <body name="body_068" childclass="body" pos="-114.235 0 0">
-      <joint name="body_068_free" class="main" type="free" />
-      <geom name="body_068_board" class="body_board" />
-      <geom name="body_068_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_068_front_handle" class="body_front" />
-      <geom name="body_068_rear_handle" class="body_rear" />
-      <site name="body_068_front" class="body_front" />
-      <site name="body_068_rear" class="body_rear" />
-    </body>
-    <body name="body_069" childclass="body" pos="-115.885 0 0">
-      <joint name="body_069_free" class="main" type="free" />
-      <geom name="body_069_board" class="body_board" />
-      <geom name="body_069_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_069_front_handle" class="body_front" />
-      <geom name="body_069_rear_handle" class="body_rear" />
-      <site name="body_069_front" class="body_front" />
-      <site name="body_069_rear" class="body_rear" />
-    </body>
-    <body name="body_070" childclass="body" pos="-117.535 0 0">
-      <joint name="body_070_free" class="main" type="free" />
-      <geom name="body_070_board" class="body_board" />
-      <geom name="body_070_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_070_front_handle" class="body_front" />
-      <geom name="body_070_rear_handle" class="body_rear" />
-      <site name="body_070_front" class="body_front" />
-      <site name="body_070_rear" class="body_rear" />
-    </body>
-    <body name="body_071" childclass="body" pos="-119.185 0 0">
-      <joint name="body_071_free" class="main" type="free" />
-      <geom name="body_071_board" class="body_board" />
-      <geom name="body_071_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_071_front_handle" class="body_front" />
-      <geom name="body_071_rear_handle" class="body_rear" />
-      <site name="body_071_front" class="body_front" />
-      <site name="body_071_rear" class="body_rear" />
-    </body>
-    <body name="body_072" childclass="body" pos="-120.835 0 0">
-      <joint name="body_072_free" class="main" type="free" />
-      <geom name="body_072_board" class="body_board" />
-      <geom name="body_072_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_072_front_handle" class="body_front" />
-      <geom name="body_072_rear_handle" class="body_rear" />
-      <site name="body_072_front" class="body_front" />
-      <site name="body_072_rear" class="body_rear" />
-    </body>
-    <body name="body_073" childclass="body" pos="-122.485 0 0">
-      <joint name="body_073_free" class="main" type="free" />
-      <geom name="body_073_board" class="body_board" />
-      <geom name="body_073_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_073_front_handle" class="body_front" />
-      <geom name="body_073_rear_handle" class="body_rear" />
-      <site name="body_073_front" class="body_front" />
-      <site name="body_073_rear" class="body_rear" />
-    </body>
-    <body name="body_074" childclass="body" pos="-124.135 0 0">
-      <joint name="body_074_free" class="main" type="free" />
-      <geom name="body_074_board" class="body_board" />
-      <geom name="body_074_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_074_front_handle" class="body_front" />
-      <geom name="body_074_rear_handle" class="body_rear" />
-      <site name="body_074_front" class="body_front" />
-      <site name="body_074_rear" class="body_rear" />
-    </body>
-    <body name="body_075" childclass="body" pos="-125.785 0 0">
-      <joint name="body_075_free" class="main" type="free" />
-      <geom name="body_075_board" class="body_board" />
-      <geom name="body_075_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_075_front_handle" class="body_front" />
-      <geom name="body_075_rear_handle" class="body_rear" />
-      <site name="body_075_front" class="body_front" />
-      <site name="body_075_rear" class="body_rear" />
-    </body>
-    <body name="body_076" childclass="body" pos="-127.435 0 0">
-      <joint name="body_076_free" class="main" type="free" />
-      <geom name="body_076_board" class="body_board" />
-      <geom name="body_076_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_076_front_handle" class="body_front" />
-      <geom name="body_076_rear_handle" class="body_rear" />
-      <site name="body_076_front" class="body_front" />
-      <site name="body_076_rear" class="body_rear" />
-    </body>
-    <body name="body_077" childclass="body" pos="-129.085 0 0">
-      <joint name="body_077_free" class="main" type="free" />
-      <geom name="body_077_board" class="body_board" />
-      <geom name="body_077_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_077_front_handle" class="body_front" />
-      <geom name="body_077_rear_handle" class="body_rear" />
-      <site name="body_077_front" class="body_front" />
-      <site name="body_077_rear" class="body_rear" />
-    </body>
-    <body name="body_078" childclass="body" pos="-130.735 0 0">
-      <joint name="body_078_free" class="main" type="free" />
-      <geom name="body_078_board" class="body_board" />
-      <geom name="body_078_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_078_front_handle" class="body_front" />
-      <geom name="body_078_rear_handle" class="body_rear" />
-      <site name="body_078_front" class="body_front" />
-      <site name="body_078_rear" class="body_rear" />
-    </body>
-    <body name="body_079" childclass="body" pos="-132.385 0 0">
-      <joint name="body_079_free" class="main" type="free" />
-      <geom name="body_079_board" class="body_board" />
-      <geom name="body_079_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_079_front_handle" class="body_front" />
-      <geom name="body_079_rear_handle" class="body_rear" />
-      <site name="body_079_front" class="body_front" />
-      <site name="body_079_rear" class="body_rear" />
-    </body>
-    <body name="body_080" childclass="body" pos="-134.035 0 0">
-      <joint name="body_080_free" class="main" type="free" />
-      <geom name="body_080_board" class="body_board" />
-      <geom name="body_080_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_080_front_handle" class="body_front" />
-      <geom name="body_080_rear_handle" class="body_rear" />
-      <site name="body_080_front" class="body_front" />
-      <site name="body_080_rear" class="body_rear" />
-    </body>
-    <body name="body_081" childclass="body" pos="-135.685 0 0">
-      <joint name="body_081_free" class="main" type="free" />
-      <geom name="body_081_board" class="body_board" />
-      <geom name="body_081_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_081_front_handle" class="body_front" />
-      <geom name="body_081_rear_handle" class="body_rear" />
-      <site name="body_081_front" class="body_front" />
-      <site name="body_081_rear" class="body_rear" />
-    </body>
-    <body name="body_082" childclass="body" pos="-137.335 0 0">
-      <joint name="body_082_free" class="main" type="free" />
-      <geom name="body_082_board" class="body_board" />
-      <geom name="body_082_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_082_front_handle" class="body_front" />
-      <geom name="body_082_rear_handle" class="body_rear" />
-      <site name="body_082_front" class="body_front" />
-      <site name="body_082_rear" class="body_rear" />
-    </body>
-    <body name="body_083" childclass="body" pos="-138.985 0 0">
-      <joint name="body_083_free" class="main" type="free" />
-      <geom name="body_083_board" class="body_board" />
-      <geom name="body_083_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_083_front_handle" class="body_front" />
-      <geom name="body_083_rear_handle" class="body_rear" />
-      <site name="body_083_front" class="body_front" />
-      <site name="body_083_rear" class="body_rear" />
-    </body>
-    <body name="body_084" childclass="body" pos="-140.635 0 0">
-      <joint name="body_084_free" class="main" type="free" />
-      <geom name="body_084_board" class="body_board" />
-      <geom name="body_084_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_084_front_handle" class="body_front" />
-      <geom name="body_084_rear_handle" class="body_rear" />
-      <site name="body_084_front" class="body_front" />
-      <site name="body_084_rear" class="body_rear" />
-    </body>
-    <body name="body_085" childclass="body" pos="-142.285 0 0">
-      <joint name="body_085_free" class="main" type="free" />
-      <geom name="body_085_board" class="body_board" />
-      <geom name="body_085_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_085_front_handle" class="body_front" />
-      <geom name="body_085_rear_handle" class="body_rear" />
-      <site name="body_085_front" class="body_front" />
-      <site name="body_085_rear" class="body_rear" />
-    </body>
-    <body name="body_086" childclass="body" pos="-143.935 0 0">
-      <joint name="body_086_free" class="main" type="free" />
-      <geom name="body_086_board" class="body_board" />
-      <geom name="body_086_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_086_front_handle" class="body_front" />
-      <geom name="body_086_rear_handle" class="body_rear" />
-      <site name="body_086_front" class="body_front" />
-      <site name="body_086_rear" class="body_rear" />
-    </body>
-    <body name="body_087" childclass="body" pos="-145.585 0 0">
-      <joint name="body_087_free" class="main" type="free" />
-      <geom name="body_087_board" class="body_board" />
-      <geom name="body_087_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_087_front_handle" class="body_front" />
-      <geom name="body_087_rear_handle" class="body_rear" />
-      <site name="body_087_front" class="body_front" />
-      <site name="body_087_rear" class="body_rear" />
-    </body>
-    <body name="body_088" childclass="body" pos="-147.235 0 0">
-      <joint name="body_088_free" class="main" type="free" />
-      <geom name="body_088_board" class="body_board" />
-      <geom name="body_088_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_088_front_handle" class="body_front" />
-      <geom name="body_088_rear_handle" class="body_rear" />
-      <site name="body_088_front" class="body_front" />
-      <site name="body_088_rear" class="body_rear" />
-    </body>
-    <body name="body_089" childclass="body" pos="-148.885 0 0">
-      <joint name="body_089_free" class="main" type="free" />
-      <geom name="body_089_board" class="body_board" />
-      <geom name="body_089_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_089_front_handle" class="body_front" />
-      <geom name="body_089_rear_handle" class="body_rear" />
-      <site name="body_089_front" class="body_front" />
-      <site name="body_089_rear" class="body_rear" />
-    </body>
-    <body name="body_090" childclass="body" pos="-150.535 0 0">
-      <joint name="body_090_free" class="main" type="free" />
-      <geom name="body_090_board" class="body_board" />
-      <geom name="body_090_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_090_front_handle" class="body_front" />
-      <geom name="body_090_rear_handle" class="body_rear" />
-      <site name="body_090_front" class="body_front" />
-      <site name="body_090_rear" class="body_rear" />
-    </body>
-    <body name="body_091" childclass="body" pos="-152.185 0 0">
-      <joint name="body_091_free" class="main" type="free" />
-      <geom name="body_091_board" class="body_board" />
-      <geom name="body_091_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_091_front_handle" class="body_front" />
-      <geom name="body_091_rear_handle" class="body_rear" />
-      <site name="body_091_front" class="body_front" />
-      <site name="body_091_rear" class="body_rear" />
-    </body>
-    <body name="body_092" childclass="body" pos="-153.835 0 0">
-      <joint name="body_092_free" class="main" type="free" />
-      <geom name="body_092_board" class="body_board" />
-      <geom name="body_092_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_092_front_handle" class="body_front" />
-      <geom name="body_092_rear_handle" class="body_rear" />
-      <site name="body_092_front" class="body_front" />
-      <site name="body_092_rear" class="body_rear" />
-    </body>
-    <body name="body_093" childclass="body" pos="-155.485 0 0">
-      <joint name="body_093_free" class="main" type="free" />
-      <geom name="body_093_board" class="body_board" />
-      <geom name="body_093_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_093_front_handle" class="body_front" />
-      <geom name="body_093_rear_handle" class="body_rear" />
-      <site name="body_093_front" class="body_front" />
-      <site name="body_093_rear" class="body_rear" />
-    </body>
-    <body name="body_094" childclass="body" pos="-157.135 0 0">
-      <joint name="body_094_free" class="main" type="free" />
-      <geom name="body_094_board" class="body_board" />
-      <geom name="body_094_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_094_front_handle" class="body_front" />
-      <geom name="body_094_rear_handle" class="body_rear" />
-      <site name="body_094_front" class="body_front" />
-      <site name="body_094_rear" class="body_rear" />
-    </body>
-    <body name="body_095" childclass="body" pos="-158.785 0 0">
-      <joint name="body_095_free" class="main" type="free" />
-      <geom name="body_095_board" class="body_board" />
-      <geom name="body_095_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_095_front_handle" class="body_front" />
-      <geom name="body_095_rear_handle" class="body_rear" />
-      <site name="body_095_front" class="body_front" />
-      <site name="body_095_rear" class="body_rear" />
-    </body>
-    <body name="body_096" childclass="body" pos="-160.435 0 0">
-      <joint name="body_096_free" class="main" type="free" />
-      <geom name="body_096_board" class="body_board" />
-      <geom name="body_096_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_096_front_handle" class="body_front" />
-      <geom name="body_096_rear_handle" class="body_rear" />
-      <site name="body_096_front" class="body_front" />
-      <site name="body_096_rear" class="body_rear" />
-    </body>
-    <body name="body_097" childclass="body" pos="-162.085 0 0">
-      <joint name="body_097_free" class="main" type="free" />
-      <geom name="body_097_board" class="body_board" />
-      <geom name="body_097_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_097_front_handle" class="body_front" />
-      <geom name="body_097_rear_handle" class="body_rear" />
-      <site name="body_097_front" class="body_front" />
-      <site name="body_097_rear" class="body_rear" />
-    </body>
-    <body name="body_098" childclass="body" pos="-163.735 0 0">
-      <joint name="body_098_free" class="main" type="free" />
-      <geom name="body_098_board" class="body_board" />
-      <geom name="body_098_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_098_front_handle" class="body_front" />
-      <geom name="body_098_rear_handle" class="body_rear" />
-      <site name="body_098_front" class="body_front" />
-      <site name="body_098_rear" class="body_rear" />
-    </body>
-    <body name="body_099" childclass="body" pos="-165.385 0 0">
-      <joint name="body_099_free" class="main" type="free" />
-      <geom name="body_099_board" class="body_board" />
-      <geom name="body_099_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_099_front_handle" class="body_front" />
-      <geom name="body_099_rear_handle" class="body_rear" />
-      <site name="body_099_front" class="body_front" />
-      <site name="body_099_rear" class="body_rear" />
-    </body>
-    <body name="body_100" childclass="body" pos="-167.035 0 0">
-      <joint name="body_100_free" class="main" type="free" />
-      <geom name="body_100_board" class="body_board" />
-      <geom name="body_100_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_100_front_handle" class="body_front" />
-      <geom name="body_100_rear_handle" class="body_rear" />
-      <site name="body_100_front" class="body_front" />
-      <site name="body_100_rear" class="body_rear" />
-    </body>
-    <body name="body_101" childclass="body" pos="-168.685 0 0">
-      <joint name="body_101_free" class="main" type="free" />
-      <geom name="body_101_board" class="body_board" />
-      <geom name="body_101_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_101_front_handle" class="body_front" />
-      <geom name="body_101_rear_handle" class="body_rear" />
-      <site name="body_101_front" class="body_front" />
-      <site name="body_101_rear" class="body_rear" />
-    </body>
-    <body name="body_102" childclass="body" pos="-170.335 0 0">
-      <joint name="body_102_free" class="main" type="free" />
-      <geom name="body_102_board" class="body_board" />
-      <geom name="body_102_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_102_front_handle" class="body_front" />
-      <geom name="body_102_rear_handle" class="body_rear" />
-      <site name="body_102_front" class="body_front" />
-      <site name="body_102_rear" class="body_rear" />
-    </body>
-    <body name="body_103" childclass="body" pos="-171.985 0 0">
-      <joint name="body_103_free" class="main" type="free" />
-      <geom name="body_103_board" class="body_board" />
-      <geom name="body_103_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_103_front_handle" class="body_front" />
-      <geom name="body_103_rear_handle" class="body_rear" />
-      <site name="body_103_front" class="body_front" />
-      <site name="body_103_rear" class="body_rear" />
-    </body>
-    <body name="body_104" childclass="body" pos="-173.635 0 0">
-      <joint name="body_104_free" class="main" type="free" />
-      <geom name="body_104_board" class="body_board" />
-      <geom name="body_104_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_104_front_handle" class="body_front" />
-      <geom name="body_104_rear_handle" class="body_rear" />
-      <site name="body_104_front" class="body_front" />
-      <site name="body_104_rear" class="body_rear" />
-    </body>
-    <body name="body_105" childclass="body" pos="-175.285 0 0">
-      <joint name="body_105_free" class="main" type="free" />
-      <geom name="body_105_board" class="body_board" />
-      <geom name="body_105_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_105_front_handle" class="body_front" />
-      <geom name="body_105_rear_handle" class="body_rear" />
-      <site name="body_105_front" class="body_front" />
-      <site name="body_105_rear" class="body_rear" />
-    </body>
-    <body name="body_106" childclass="body" pos="-176.935 0 0">
-      <joint name="body_106_free" class="main" type="free" />
-      <geom name="body_106_board" class="body_board" />
-      <geom name="body_106_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_106_front_handle" class="body_front" />
-      <geom name="body_106_rear_handle" class="body_rear" />
-      <site name="body_106_front" class="body_front" />
-      <site name="body_106_rear" class="body_rear" />
-    </body>
-    <body name="body_107" childclass="body" pos="-178.585 0 0">
-      <joint name="body_107_free" class="main" type="free" />
-      <geom name="body_107_board" class="body_board" />
-      <geom name="body_107_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_107_front_handle" class="body_front" />
-      <geom name="body_107_rear_handle" class="body_rear" />
-      <site name="body_107_front" class="body_front" />
-      <site name="body_107_rear" class="body_rear" />
-    </body>
-    <body name="body_108" childclass="body" pos="-180.235 0 0">
-      <joint name="body_108_free" class="main" type="free" />
-      <geom name="body_108_board" class="body_board" />
-      <geom name="body_108_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_108_front_handle" class="body_front" />
-      <geom name="body_108_rear_handle" class="body_rear" />
-      <site name="body_108_front" class="body_front" />
-      <site name="body_108_rear" class="body_rear" />
-    </body>
-    <body name="body_109" childclass="body" pos="-181.885 0 0">
-      <joint name="body_109_free" class="main" type="free" />
-      <geom name="body_109_board" class="body_board" />
-      <geom name="body_109_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_109_front_handle" class="body_front" />
-      <geom name="body_109_rear_handle" class="body_rear" />
-      <site name="body_109_front" class="body_front" />
-      <site name="body_109_rear" class="body_rear" />
-    </body>
-    <body name="body_110" childclass="body" pos="-183.535 0 0">
-      <joint name="body_110_free" class="main" type="free" />
-      <geom name="body_110_board" class="body_board" />
-      <geom name="body_110_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_110_front_handle" class="body_front" />
-      <geom name="body_110_rear_handle" class="body_rear" />
-      <site name="body_110_front" class="body_front" />
-      <site name="body_110_rear" class="body_rear" />
-    </body>
-    <body name="body_111" childclass="body" pos="-185.185 0 0">
-      <joint name="body_111_free" class="main" type="free" />
-      <geom name="body_111_board" class="body_board" />
-      <geom name="body_111_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_111_front_handle" class="body_front" />
-      <geom name="body_111_rear_handle" class="body_rear" />
-      <site name="body_111_front" class="body_front" />
-      <site name="body_111_rear" class="body_rear" />
-    </body>
-    <body name="body_112" childclass="body" pos="-186.835 0 0">
-      <joint name="body_112_free" class="main" type="free" />
-      <geom name="body_112_board" class="body_board" />
-      <geom name="body_112_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_112_front_handle" class="body_front" />
-      <geom name="body_112_rear_handle" class="body_rear" />
-      <site name="body_112_front" class="body_front" />
-      <site name="body_112_rear" class="body_rear" />
-    </body>
-    <body name="body_113" childclass="body" pos="-188.485 0 0">
-      <joint name="body_113_free" class="main" type="free" />
-      <geom name="body_113_board" class="body_board" />
-      <geom name="body_113_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_113_front_handle" class="body_front" />
-      <geom name="body_113_rear_handle" class="body_rear" />
-      <site name="body_113_front" class="body_front" />
-      <site name="body_113_rear" class="body_rear" />
-    </body>
-    <body name="body_114" childclass="body" pos="-190.135 0 0">
-      <joint name="body_114_free" class="main" type="free" />
-      <geom name="body_114_board" class="body_board" />
-      <geom name="body_114_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_114_front_handle" class="body_front" />
-      <geom name="body_114_rear_handle" class="body_rear" />
-      <site name="body_114_front" class="body_front" />
-      <site name="body_114_rear" class="body_rear" />
-    </body>
-    <body name="body_115" childclass="body" pos="-191.785 0 0">
-      <joint name="body_115_free" class="main" type="free" />
-      <geom name="body_115_board" class="body_board" />
-      <geom name="body_115_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_115_front_handle" class="body_front" />
-      <geom name="body_115_rear_handle" class="body_rear" />
-      <site name="body_115_front" class="body_front" />
-      <site name="body_115_rear" class="body_rear" />
-    </body>
-    <body name="body_116" childclass="body" pos="-193.435 0 0">
-      <joint name="body_116_free" class="main" type="free" />
-      <geom name="body_116_board" class="body_board" />
-      <geom name="body_116_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_116_front_handle" class="body_front" />
-      <geom name="body_116_rear_handle" class="body_rear" />
-      <site name="body_116_front" class="body_front" />
-      <site name="body_116_rear" class="body_rear" />
-    </body>
-    <body name="body_117" childclass="body" pos="-195.085 0 0">
-      <joint name="body_117_free" class="main" type="free" />
-      <geom name="body_117_board" class="body_board" />
-      <geom name="body_117_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_117_front_handle" class="body_front" />
-      <geom name="body_117_rear_handle" class="body_rear" />
-      <site name="body_117_front" class="body_front" />
-      <site name="body_117_rear" class="body_rear" />
-    </body>
-    <body name="body_118" childclass="body" pos="-196.735 0 0">
-      <joint name="body_118_free" class="main" type="free" />
-      <geom name="body_118_board" class="body_board" />
-      <geom name="body_118_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_118_front_handle" class="body_front" />
-      <geom name="body_118_rear_handle" class="body_rear" />
-      <site name="body_118_front" class="body_front" />
-      <site name="body_118_rear" class="body_rear" />
-    </body>
-    <body name="body_119" childclass="body" pos="-198.385 0 0">
-      <joint name="body_119_free" class="main" type="free" />
-      <geom name="body_119_board" class="body_board" />
-      <geom name="body_119_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_119_front_handle" class="body_front" />
-      <geom name="body_119_rear_handle" class="body_rear" />
-      <site name="body_119_front" class="body_front" />
-      <site name="body_119_rear" class="body_rear" />
-    </body>
-    <body name="body_120" childclass="body" pos="-200.035 0 0">
-      <joint name="body_120_free" class="main" type="free" />
-      <geom name="body_120_board" class="body_board" />
-      <geom name="body_120_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_120_front_handle" class="body_front" />
-      <geom name="body_120_rear_handle" class="body_rear" />
-      <site name="body_120_front" class="body_front" />
-      <site name="body_120_rear" class="body_rear" />
-    </body>
-    <body name="body_121" childclass="body" pos="-201.685 0 0">
-      <joint name="body_121_free" class="main" type="free" />
-      <geom name="body_121_board" class="body_board" />
-      <geom name="body_121_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_121_front_handle" class="body_front" />
-      <geom name="body_121_rear_handle" class="body_rear" />
-      <site name="body_121_front" class="body_front" />
-      <site name="body_121_rear" class="body_rear" />
-    </body>
-    <body name="body_122" childclass="body" pos="-203.335 0 0">
-      <joint name="body_122_free" class="main" type="free" />
-      <geom name="body_122_board" class="body_board" />
-      <geom name="body_122_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_122_front_handle" class="body_front" />
-      <geom name="body_122_rear_handle" class="body_rear" />
-      <site name="body_122_front" class="body_front" />
-      <site name="body_122_rear" class="body_rear" />
-    </body>
-    <body name="body_123" childclass="body" pos="-204.985 0 0">
-      <joint name="body_123_free" class="main" type="free" />
-      <geom name="body_123_board" class="body_board" />
-      <geom name="body_123_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_123_front_handle" class="body_front" />
-      <geom name="body_123_rear_handle" class="body_rear" />
-      <site name="body_123_front" class="body_front" />
-      <site name="body_123_rear" class="body_rear" />
-    </body>
-    <body name="body_124" childclass="body" pos="-206.635 0 0">
-      <joint name="body_124_free" class="main" type="free" />
-      <geom name="body_124_board" class="body_board" />
-      <geom name="body_124_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_124_front_handle" class="body_front" />
-      <geom name="body_124_rear_handle" class="body_rear" />
-      <site name="body_124_front" class="body_front" />
-      <site name="body_124_rear" class="body_rear" />
-    </body>
-    <body name="body_125" childclass="body" pos="-208.285 0 0">
-      <joint name="body_125_free" class="main" type="free" />
-      <geom name="body_125_board" class="body_board" />
-      <geom name="body_125_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_125_front_handle" class="body_front" />
-      <geom name="body_125_rear_handle" class="body_rear" />
-      <site name="body_125_front" class="body_front" />
-      <site name="body_125_rear" class="body_rear" />
-    </body>
-    <body name="body_126" childclass="body" pos="-209.935 0 0">
-      <joint name="body_126_free" class="main" type="free" />
-      <geom name="body_126_board" class="body_board" />
-      <geom name="body_126_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_126_front_handle" class="body_front" />
-      <geom name="body_126_rear_handle" class="body_rear" />
-      <site name="body_126_front" class="body_front" />
-      <site name="body_126_rear" class="body_rear" />
-    </body>
-    <body name="body_127" childclass="body" pos="-211.585 0 0">
-      <joint name="body_127_free" class="main" type="free" />
-      <geom name="body_127_board" class="body_board" />
-      <geom name="body_127_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_127_front_handle" class="body_front" />
-      <geom name="body_127_rear_handle" class="body_rear" />
-      <site name="body_127_front" class="body_front" />
-      <site name="body_127_rear" class="body_rear" />
-    </body>
-    <body name="body_128" childclass="body" pos="-213.235 0 0">
-      <joint name="body_128_free" class="main" type="free" />
-      <geom name="body_128_board" class="body_board" />
-      <geom name="body_128_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_128_front_handle" class="body_front" />
-      <geom name="body_128_rear_handle" class="body_rear" />
-      <site name="body_128_front" class="body_front" />
-      <site name="body_128_rear" class="body_rear" />
-    </body>
-    <body name="body_129" childclass="body" pos="-214.885 0 0">
-      <joint name="body_129_free" class="main" type="free" />
-      <geom name="body_129_board" class="body_board" />
-      <geom name="body_129_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_129_front_handle" class="body_front" />
-      <geom name="body_129_rear_handle" class="body_rear" />
-      <site name="body_129_front" class="body_front" />
-      <site name="body_129_rear" class="body_rear" />
-    </body>
-    <body name="body_130" childclass="body" pos="-216.535 0 0">
-      <joint name="body_130_free" class="main" type="free" />
-      <geom name="body_130_board" class="body_board" />
-      <geom name="body_130_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_130_front_handle" class="body_front" />
-      <geom name="body_130_rear_handle" class="body_rear" />
-      <site name="body_130_front" class="body_front" />
-      <site name="body_130_rear" class="body_rear" />
-    </body>
-    <body name="body_131" childclass="body" pos="-218.185 0 0">
-      <joint name="body_131_free" class="main" type="free" />
-      <geom name="body_131_board" class="body_board" />
-      <geom name="body_131_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_131_front_handle" class="body_front" />
-      <geom name="body_131_rear_handle" class="body_rear" />
-      <site name="body_131_front" class="body_front" />
-      <site name="body_131_rear" class="body_rear" />
-    </body>
-    <body name="body_132" childclass="body" pos="-219.835 0 0">
-      <joint name="body_132_free" class="main" type="free" />
-      <geom name="body_132_board" class="body_board" />
-      <geom name="body_132_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_132_front_handle" class="body_front" />
-      <geom name="body_132_rear_handle" class="body_rear" />
-      <site name="body_132_front" class="body_front" />
-      <site name="body_132_rear" class="body_rear" />
-    </body>
-    <body name="body_133" childclass="body" pos="-221.485 0 0">
-      <joint name="body_133_free" class="main" type="free" />
-      <geom name="body_133_board" class="body_board" />
-      <geom name="body_133_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_133_front_handle" class="body_front" />
-      <geom name="body_133_rear_handle" class="body_rear" />
-      <site name="body_133_front" class="body_front" />
-      <site name="body_133_rear" class="body_rear" />
-    </body>
-    <body name="body_134" childclass="body" pos="-223.135 0 0">
-      <joint name="body_134_free" class="main" type="free" />
-      <geom name="body_134_board" class="body_board" />
-      <geom name="body_134_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_134_front_handle" class="body_front" />
-      <geom name="body_134_rear_handle" class="body_rear" />
-      <site name="body_134_front" class="body_front" />
-      <site name="body_134_rear" class="body_rear" />
-    </body>
-    <body name="body_135" childclass="body" pos="-224.785 0 0">
-      <joint name="body_135_free" class="main" type="free" />
-      <geom name="body_135_board" class="body_board" />
-      <geom name="body_135_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_135_front_handle" class="body_front" />
-      <geom name="body_135_rear_handle" class="body_rear" />
-      <site name="body_135_front" class="body_front" />
-      <site name="body_135_rear" class="body_rear" />
-    </body>
-    <body name="body_136" childclass="body" pos="-226.435 0 0">
-      <joint name="body_136_free" class="main" type="free" />
-      <geom name="body_136_board" class="body_board" />
-      <geom name="body_136_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_136_front_handle" class="body_front" />
-      <geom name="body_136_rear_handle" class="body_rear" />
-      <site name="body_136_front" class="body_front" />
-      <site name="body_136_rear" class="body_rear" />
-    </body>
-    <body name="body_137" childclass="body" pos="-228.085 0 0">
-      <joint name="body_137_free" class="main" type="free" />
-      <geom name="body_137_board" class="body_board" />
-      <geom name="body_137_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_137_front_handle" class="body_front" />
-      <geom name="body_137_rear_handle" class="body_rear" />
-      <site name="body_137_front" class="body_front" />
-      <site name="body_137_rear" class="body_rear" />
-    </body>
-    <body name="body_138" childclass="body" pos="-229.735 0 0">
-      <joint name="body_138_free" class="main" type="free" />
-      <geom name="body_138_board" class="body_board" />
-      <geom name="body_138_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_138_front_handle" class="body_front" />
-      <geom name="body_138_rear_handle" class="body_rear" />
-      <site name="body_138_front" class="body_front" />
-      <site name="body_138_rear" class="body_rear" />
-    </body>
-    <body name="body_139" childclass="body" pos="-231.385 0 0">
-      <joint name="body_139_free" class="main" type="free" />
-      <geom name="body_139_board" class="body_board" />
-      <geom name="body_139_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_139_front_handle" class="body_front" />
-      <geom name="body_139_rear_handle" class="body_rear" />
-      <site name="body_139_front" class="body_front" />
-      <site name="body_139_rear" class="body_rear" />
-    </body>
-    <body name="body_140" childclass="body" pos="-233.035 0 0">
-      <joint name="body_140_free" class="main" type="free" />
-      <geom name="body_140_board" class="body_board" />
-      <geom name="body_140_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_140_front_handle" class="body_front" />
-      <geom name="body_140_rear_handle" class="body_rear" />
-      <site name="body_140_front" class="body_front" />
-      <site name="body_140_rear" class="body_rear" />
-    </body>
-    <body name="body_141" childclass="body" pos="-234.685 0 0">
-      <joint name="body_141_free" class="main" type="free" />
-      <geom name="body_141_board" class="body_board" />
-      <geom name="body_141_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_141_front_handle" class="body_front" />
-      <geom name="body_141_rear_handle" class="body_rear" />
-      <site name="body_141_front" class="body_front" />
-      <site name="body_141_rear" class="body_rear" />
-    </body>
-    <body name="body_142" childclass="body" pos="-236.335 0 0">
-      <joint name="body_142_free" class="main" type="free" />
-      <geom name="body_142_board" class="body_board" />
-      <geom name="body_142_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_142_front_handle" class="body_front" />
-      <geom name="body_142_rear_handle" class="body_rear" />
-      <site name="body_142_front" class="body_front" />
-      <site name="body_142_rear" class="body_rear" />
-    </body>
-    <body name="body_143" childclass="body" pos="-237.985 0 0">
-      <joint name="body_143_free" class="main" type="free" />
-      <geom name="body_143_board" class="body_board" />
-      <geom name="body_143_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_143_front_handle" class="body_front" />
-      <geom name="body_143_rear_handle" class="body_rear" />
-      <site name="body_143_front" class="body_front" />
-      <site name="body_143_rear" class="body_rear" />
-    </body>
-    <body name="body_144" childclass="body" pos="-239.635 0 0">
-      <joint name="body_144_free" class="main" type="free" />
-      <geom name="body_144_board" class="body_board" />
-      <geom name="body_144_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_144_front_handle" class="body_front" />
-      <geom name="body_144_rear_handle" class="body_rear" />
-      <site name="body_144_front" class="body_front" />
-      <site name="body_144_rear" class="body_rear" />
-    </body>
-    <body name="body_145" childclass="body" pos="-241.285 0 0">
-      <joint name="body_145_free" class="main" type="free" />
-      <geom name="body_145_board" class="body_board" />
-      <geom name="body_145_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_145_front_handle" class="body_front" />
-      <geom name="body_145_rear_handle" class="body_rear" />
-      <site name="body_145_front" class="body_front" />
-      <site name="body_145_rear" class="body_rear" />
-    </body>
-    <body name="body_146" childclass="body" pos="-242.935 0 0">
-      <joint name="body_146_free" class="main" type="free" />
-      <geom name="body_146_board" class="body_board" />
-      <geom name="body_146_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_146_front_handle" class="body_front" />
-      <geom name="body_146_rear_handle" class="body_rear" />
-      <site name="body_146_front" class="body_front" />
-      <site name="body_146_rear" class="body_rear" />
-    </body>
-    <body name="body_147" childclass="body" pos="-244.585 0 0">
-      <joint name="body_147_free" class="main" type="free" />
-      <geom name="body_147_board" class="body_board" />
-      <geom name="body_147_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_147_front_handle" class="body_front" />
-      <geom name="body_147_rear_handle" class="body_rear" />
-      <site name="body_147_front" class="body_front" />
-      <site name="body_147_rear" class="body_rear" />
-    </body>
-    <body name="body_148" childclass="body" pos="-246.235 0 0">
-      <joint name="body_148_free" class="main" type="free" />
-      <geom name="body_148_board" class="body_board" />
-      <geom name="body_148_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_148_front_handle" class="body_front" />
-      <geom name="body_148_rear_handle" class="body_rear" />
-      <site name="body_148_front" class="body_front" />
-      <site name="body_148_rear" class="body_rear" />
-    </body>
-    <body name="body_149" childclass="body" pos="-247.885 0 0">
-      <joint name="body_149_free" class="main" type="free" />
-      <geom name="body_149_board" class="body_board" />
-      <geom name="body_149_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_149_front_handle" class="body_front" />
-      <geom name="body_149_rear_handle" class="body_rear" />
-      <site name="body_149_front" class="body_front" />
-      <site name="body_149_rear" class="body_rear" />
-    </body>
-    <body name="body_150" childclass="body" pos="-249.535 0 0">
-      <joint name="body_150_free" class="main" type="free" />
-      <geom name="body_150_board" class="body_board" />
-      <geom name="body_150_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_150_front_handle" class="body_front" />
-      <geom name="body_150_rear_handle" class="body_rear" />
-      <site name="body_150_front" class="body_front" />
-      <site name="body_150_rear" class="body_rear" />
-    </body>
-    <body name="body_151" childclass="body" pos="-251.185 0 0">
-      <joint name="body_151_free" class="main" type="free" />
-      <geom name="body_151_board" class="body_board" />
-      <geom name="body_151_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_151_front_handle" class="body_front" />
-      <geom name="body_151_rear_handle" class="body_rear" />
-      <site name="body_151_front" class="body_front" />
-      <site name="body_151_rear" class="body_rear" />
-    </body>
-    <body name="body_152" childclass="body" pos="-252.835 0 0">
-      <joint name="body_152_free" class="main" type="free" />
-      <geom name="body_152_board" class="body_board" />
-      <geom name="body_152_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_152_front_handle" class="body_front" />
-      <geom name="body_152_rear_handle" class="body_rear" />
-      <site name="body_152_front" class="body_front" />
-      <site name="body_152_rear" class="body_rear" />
-    </body>
-    <body name="body_153" childclass="body" pos="-254.485 0 0">
-      <joint name="body_153_free" class="main" type="free" />
-      <geom name="body_153_board" class="body_board" />
-      <geom name="body_153_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_153_front_handle" class="body_front" />
-      <geom name="body_153_rear_handle" class="body_rear" />
-      <site name="body_153_front" class="body_front" />
-      <site name="body_153_rear" class="body_rear" />
-    </body>
-    <body name="body_154" childclass="body" pos="-256.135 0 0">
-      <joint name="body_154_free" class="main" type="free" />
-      <geom name="body_154_board" class="body_board" />
-      <geom name="body_154_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_154_front_handle" class="body_front" />
-      <geom name="body_154_rear_handle" class="body_rear" />
-      <site name="body_154_front" class="body_front" />
-      <site name="body_154_rear" class="body_rear" />
-    </body>
-    <body name="body_155" childclass="body" pos="-257.785 0 0">
-      <joint name="body_155_free" class="main" type="free" />
-      <geom name="body_155_board" class="body_board" />
-      <geom name="body_155_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_155_front_handle" class="body_front" />
-      <geom name="body_155_rear_handle" class="body_rear" />
-      <site name="body_155_front" class="body_front" />
-      <site name="body_155_rear" class="body_rear" />
-    </body>
-    <body name="body_156" childclass="body" pos="-259.435 0 0">
-      <joint name="body_156_free" class="main" type="free" />
-      <geom name="body_156_board" class="body_board" />
-      <geom name="body_156_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_156_front_handle" class="body_front" />
-      <geom name="body_156_rear_handle" class="body_rear" />
-      <site name="body_156_front" class="body_front" />
-      <site name="body_156_rear" class="body_rear" />
-    </body>
-    <body name="body_157" childclass="body" pos="-261.085 0 0">
-      <joint name="body_157_free" class="main" type="free" />
-      <geom name="body_157_board" class="body_board" />
-      <geom name="body_157_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_157_front_handle" class="body_front" />
-      <geom name="body_157_rear_handle" class="body_rear" />
-      <site name="body_157_front" class="body_front" />
-      <site name="body_157_rear" class="body_rear" />
-    </body>
-    <body name="body_158" childclass="body" pos="-262.735 0 0">
-      <joint name="body_158_free" class="main" type="free" />
-      <geom name="body_158_board" class="body_board" />
-      <geom name="body_158_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_158_front_handle" class="body_front" />
-      <geom name="body_158_rear_handle" class="body_rear" />
-      <site name="body_158_front" class="body_front" />
-      <site name="body_158_rear" class="body_rear" />
-    </body>
-    <body name="body_159" childclass="body" pos="-264.385 0 0">
-      <joint name="body_159_free" class="main" type="free" />
-      <geom name="body_159_board" class="body_board" />
-      <geom name="body_159_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_159_front_handle" class="body_front" />
-      <geom name="body_159_rear_handle" class="body_rear" />
-      <site name="body_159_front" class="body_front" />
-      <site name="body_159_rear" class="body_rear" />
-    </body>
-    <body name="body_160" childclass="body" pos="-266.035 0 0">
-      <joint name="body_160_free" class="main" type="free" />
-      <geom name="body_160_board" class="body_board" />
-      <geom name="body_160_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_160_front_handle" class="body_front" />
-      <geom name="body_160_rear_handle" class="body_rear" />
-      <site name="body_160_front" class="body_front" />
-      <site name="body_160_rear" class="body_rear" />
-    </body>
-    <body name="body_161" childclass="body" pos="-267.685 0 0">
-      <joint name="body_161_free" class="main" type="free" />
-      <geom name="body_161_board" class="body_board" />
-      <geom name="body_161_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_161_front_handle" class="body_front" />
-      <geom name="body_161_rear_handle" class="body_rear" />
-      <site name="body_161_front" class="body_front" />
-      <site name="body_161_rear" class="body_rear" />
-    </body>
-    <body name="body_162" childclass="body" pos="-269.335 0 0">
-      <joint name="body_162_free" class="main" type="free" />
-      <geom name="body_162_board" class="body_board" />
-      <geom name="body_162_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_162_front_handle" class="body_front" />
-      <geom name="body_162_rear_handle" class="body_rear" />
-      <site name="body_162_front" class="body_front" />
-      <site name="body_162_rear" class="body_rear" />
-    </body>
-    <body name="body_163" childclass="body" pos="-270.985 0 0">
-      <joint name="body_163_free" class="main" type="free" />
-      <geom name="body_163_board" class="body_board" />
-      <geom name="body_163_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_163_front_handle" class="body_front" />
-      <geom name="body_163_rear_handle" class="body_rear" />
-      <site name="body_163_front" class="body_front" />
-      <site name="body_163_rear" class="body_rear" />
-    </body>
-    <body name="body_164" childclass="body" pos="-272.635 0 0">
-      <joint name="body_164_free" class="main" type="free" />
-      <geom name="body_164_board" class="body_board" />
-      <geom name="body_164_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_164_front_handle" class="body_front" />
-      <geom name="body_164_rear_handle" class="body_rear" />
-      <site name="body_164_front" class="body_front" />
-      <site name="body_164_rear" class="body_rear" />
-    </body>
-    <body name="body_165" childclass="body" pos="-274.285 0 0">
-      <joint name="body_165_free" class="main" type="free" />
-      <geom name="body_165_board" class="body_board" />
-      <geom name="body_165_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_165_front_handle" class="body_front" />
-      <geom name="body_165_rear_handle" class="body_rear" />
-      <site name="body_165_front" class="body_front" />
-      <site name="body_165_rear" class="body_rear" />
-    </body>
-    <body name="body_166" childclass="body" pos="-275.935 0 0">
-      <joint name="body_166_free" class="main" type="free" />
-      <geom name="body_166_board" class="body_board" />
-      <geom name="body_166_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_166_front_handle" class="body_front" />
-      <geom name="body_166_rear_handle" class="body_rear" />
-      <site name="body_166_front" class="body_front" />
-      <site name="body_166_rear" class="body_rear" />
-    </body>
-    <body name="body_167" childclass="body" pos="-277.585 0 0">
-      <joint name="body_167_free" class="main" type="free" />
-      <geom name="body_167_board" class="body_board" />
-      <geom name="body_167_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_167_front_handle" class="body_front" />
-      <geom name="body_167_rear_handle" class="body_rear" />
-      <site name="body_167_front" class="body_front" />
-      <site name="body_167_rear" class="body_rear" />
-    </body>
-    <body name="body_168" childclass="body" pos="-279.235 0 0">
-      <joint name="body_168_free" class="main" type="free" />
-      <geom name="body_168_board" class="body_board" />
-      <geom name="body_168_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_168_front_handle" class="body_front" />
-      <geom name="body_168_rear_handle" class="body_rear" />
-      <site name="body_168_front" class="body_front" />
-      <site name="body_168_rear" class="body_rear" />
-    </body>
-    <body name="body_169" childclass="body" pos="-280.885 0 0">
-      <joint name="body_169_free" class="main" type="free" />
-      <geom name="body_169_board" class="body_board" />
-      <geom name="body_169_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_169_front_handle" class="body_front" />
-      <geom name="body_169_rear_handle" class="body_rear" />
-      <site name="body_169_front" class="body_front" />
-      <site name="body_169_rear" class="body_rear" />
-    </body>
-    <body name="body_170" childclass="body" pos="-282.535 0 0">
-      <joint name="body_170_free" class="main" type="free" />
-      <geom name="body_170_board" class="body_board" />
-      <geom name="body_170_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_170_front_handle" class="body_front" />
-      <geom name="body_170_rear_handle" class="body_rear" />
-      <site name="body_170_front" class="body_front" />
-      <site name="body_170_rear" class="body_rear" />
-    </body>
-    <body name="body_171" childclass="body" pos="-284.185 0 0">
-      <joint name="body_171_free" class="main" type="free" />
-      <geom name="body_171_board" class="body_board" />
-      <geom name="body_171_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_171_front_handle" class="body_front" />
-      <geom name="body_171_rear_handle" class="body_rear" />
-      <site name="body_171_front" class="body_front" />
-      <site name="body_171_rear" class="body_rear" />
-    </body>
-    <body name="body_172" childclass="body" pos="-285.835 0 0">
-      <joint name="body_172_free" class="main" type="free" />
-      <geom name="body_172_board" class="body_board" />
-      <geom name="body_172_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_172_front_handle" class="body_front" />
-      <geom name="body_172_rear_handle" class="body_rear" />
-      <site name="body_172_front" class="body_front" />
-      <site name="body_172_rear" class="body_rear" />
-    </body>
-    <body name="body_173" childclass="body" pos="-287.485 0 0">
-      <joint name="body_173_free" class="main" type="free" />
-      <geom name="body_173_board" class="body_board" />
-      <geom name="body_173_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_173_front_handle" class="body_front" />
-      <geom name="body_173_rear_handle" class="body_rear" />
-      <site name="body_173_front" class="body_front" />
-      <site name="body_173_rear" class="body_rear" />
-    </body>
-    <body name="body_174" childclass="body" pos="-289.135 0 0">
-      <joint name="body_174_free" class="main" type="free" />
-      <geom name="body_174_board" class="body_board" />
-      <geom name="body_174_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_174_front_handle" class="body_front" />
-      <geom name="body_174_rear_handle" class="body_rear" />
-      <site name="body_174_front" class="body_front" />
-      <site name="body_174_rear" class="body_rear" />
-    </body>
-    <body name="body_175" childclass="body" pos="-290.785 0 0">
-      <joint name="body_175_free" class="main" type="free" />
-      <geom name="body_175_board" class="body_board" />
-      <geom name="body_175_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_175_front_handle" class="body_front" />
-      <geom name="body_175_rear_handle" class="body_rear" />
-      <site name="body_175_front" class="body_front" />
-      <site name="body_175_rear" class="body_rear" />
-    </body>
-    <body name="body_176" childclass="body" pos="-292.435 0 0">
-      <joint name="body_176_free" class="main" type="free" />
-      <geom name="body_176_board" class="body_board" />
-      <geom name="body_176_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_176_front_handle" class="body_front" />
-      <geom name="body_176_rear_handle" class="body_rear" />
-      <site name="body_176_front" class="body_front" />
-      <site name="body_176_rear" class="body_rear" />
-    </body>
-    <body name="body_177" childclass="body" pos="-294.085 0 0">
-      <joint name="body_177_free" class="main" type="free" />
-      <geom name="body_177_board" class="body_board" />
-      <geom name="body_177_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_177_front_handle" class="body_front" />
-      <geom name="body_177_rear_handle" class="body_rear" />
-      <site name="body_177_front" class="body_front" />
-      <site name="body_177_rear" class="body_rear" />
-    </body>
-    <body name="body_178" childclass="body" pos="-295.735 0 0">
-      <joint name="body_178_free" class="main" type="free" />
-      <geom name="body_178_board" class="body_board" />
-      <geom name="body_178_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_178_front_handle" class="body_front" />
-      <geom name="body_178_rear_handle" class="body_rear" />
-      <site name="body_178_front" class="body_front" />
-      <site name="body_178_rear" class="body_rear" />
-    </body>
-    <body name="body_179" childclass="body" pos="-297.385 0 0">
-      <joint name="body_179_free" class="main" type="free" />
-      <geom name="body_179_board" class="body_board" />
-      <geom name="body_179_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_179_front_handle" class="body_front" />
-      <geom name="body_179_rear_handle" class="body_rear" />
-      <site name="body_179_front" class="body_front" />
-      <site name="body_179_rear" class="body_rear" />
-    </body>
-    <body name="body_180" childclass="body" pos="-299.035 0 0">
-      <joint name="body_180_free" class="main" type="free" />
-      <geom name="body_180_board" class="body_board" />
-      <geom name="body_180_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_180_front_handle" class="body_front" />
-      <geom name="body_180_rear_handle" class="body_rear" />
-      <site name="body_180_front" class="body_front" />
-      <site name="body_180_rear" class="body_rear" />
-    </body>
-    <body name="body_181" childclass="body" pos="-300.685 0 0">
-      <joint name="body_181_free" class="main" type="free" />
-      <geom name="body_181_board" class="body_board" />
-      <geom name="body_181_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_181_front_handle" class="body_front" />
-      <geom name="body_181_rear_handle" class="body_rear" />
-      <site name="body_181_front" class="body_front" />
-      <site name="body_181_rear" class="body_rear" />
-    </body>
-    <body name="body_182" childclass="body" pos="-302.335 0 0">
-      <joint name="body_182_free" class="main" type="free" />
-      <geom name="body_182_board" class="body_board" />
-      <geom name="body_182_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_182_front_handle" class="body_front" />
-      <geom name="body_182_rear_handle" class="body_rear" />
-      <site name="body_182_front" class="body_front" />
-      <site name="body_182_rear" class="body_rear" />
-    </body>
-    <body name="body_183" childclass="body" pos="-303.985 0 0">
-      <joint name="body_183_free" class="main" type="free" />
-      <geom name="body_183_board" class="body_board" />
-      <geom name="body_183_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_183_front_handle" class="body_front" />
-      <geom name="body_183_rear_handle" class="body_rear" />
-      <site name="body_183_front" class="body_front" />
-      <site name="body_183_rear" class="body_rear" />
-    </body>
-    <body name="body_184" childclass="body" pos="-305.635 0 0">
-      <joint name="body_184_free" class="main" type="free" />
-      <geom name="body_184_board" class="body_board" />
-      <geom name="body_184_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_184_front_handle" class="body_front" />
-      <geom name="body_184_rear_handle" class="body_rear" />
-      <site name="body_184_front" class="body_front" />
-      <site name="body_184_rear" class="body_rear" />
-    </body>
-    <body name="body_185" childclass="body" pos="-307.285 0 0">
-      <joint name="body_185_free" class="main" type="free" />
-      <geom name="body_185_board" class="body_board" />
-      <geom name="body_185_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_185_front_handle" class="body_front" />
-      <geom name="body_185_rear_handle" class="body_rear" />
-      <site name="body_185_front" class="body_front" />
-      <site name="body_185_rear" class="body_rear" />
-    </body>
-    <body name="body_186" childclass="body" pos="-308.935 0 0">
-      <joint name="body_186_free" class="main" type="free" />
-      <geom name="body_186_board" class="body_board" />
-      <geom name="body_186_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_186_front_handle" class="body_front" />
-      <geom name="body_186_rear_handle" class="body_rear" />
-      <site name="body_186_front" class="body_front" />
-      <site name="body_186_rear" class="body_rear" />
-    </body>
-    <body name="body_187" childclass="body" pos="-310.585 0 0">
-      <joint name="body_187_free" class="main" type="free" />
-      <geom name="body_187_board" class="body_board" />
-      <geom name="body_187_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_187_front_handle" class="body_front" />
-      <geom name="body_187_rear_handle" class="body_rear" />
-      <site name="body_187_front" class="body_front" />
-      <site name="body_187_rear" class="body_rear" />
-    </body>
-    <body name="body_188" childclass="body" pos="-312.235 0 0">
-      <joint name="body_188_free" class="main" type="free" />
-      <geom name="body_188_board" class="body_board" />
-      <geom name="body_188_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_188_front_handle" class="body_front" />
-      <geom name="body_188_rear_handle" class="body_rear" />
-      <site name="body_188_front" class="body_front" />
-      <site name="body_188_rear" class="body_rear" />
-    </body>
-    <body name="body_189" childclass="body" pos="-313.885 0 0">
-      <joint name="body_189_free" class="main" type="free" />
-      <geom name="body_189_board" class="body_board" />
-      <geom name="body_189_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_189_front_handle" class="body_front" />
-      <geom name="body_189_rear_handle" class="body_rear" />
-      <site name="body_189_front" class="body_front" />
-      <site name="body_189_rear" class="body_rear" />
-    </body>
-    <body name="body_190" childclass="body" pos="-315.535 0 0">
-      <joint name="body_190_free" class="main" type="free" />
-      <geom name="body_190_board" class="body_board" />
-      <geom name="body_190_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_190_front_handle" class="body_front" />
-      <geom name="body_190_rear_handle" class="body_rear" />
-      <site name="body_190_front" class="body_front" />
-      <site name="body_190_rear" class="body_rear" />
-    </body>
-    <body name="body_191" childclass="body" pos="-317.185 0 0">
-      <joint name="body_191_free" class="main" type="free" />
-      <geom name="body_191_board" class="body_board" />
-      <geom name="body_191_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_191_front_handle" class="body_front" />
-      <geom name="body_191_rear_handle" class="body_rear" />
-      <site name="body_191_front" class="body_front" />
-      <site name="body_191_rear" class="body_rear" />
-    </body>
-    <body name="body_192" childclass="body" pos="-318.835 0 0">
-      <joint name="body_192_free" class="main" type="free" />
-      <geom name="body_192_board" class="body_board" />
-      <geom name="body_192_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_192_front_handle" class="body_front" />
-      <geom name="body_192_rear_handle" class="body_rear" />
-      <site name="body_192_front" class="body_front" />
-      <site name="body_192_rear" class="body_rear" />
-    </body>
-    <body name="body_193" childclass="body" pos="-320.485 0 0">
-      <joint name="body_193_free" class="main" type="free" />
-      <geom name="body_193_board" class="body_board" />
-      <geom name="body_193_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_193_front_handle" class="body_front" />
-      <geom name="body_193_rear_handle" class="body_rear" />
-      <site name="body_193_front" class="body_front" />
-      <site name="body_193_rear" class="body_rear" />
-    </body>
-    <body name="body_194" childclass="body" pos="-322.135 0 0">
-      <joint name="body_194_free" class="main" type="free" />
-      <geom name="body_194_board" class="body_board" />
-      <geom name="body_194_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_194_front_handle" class="body_front" />
-      <geom name="body_194_rear_handle" class="body_rear" />
-      <site name="body_194_front" class="body_front" />
-      <site name="body_194_rear" class="body_rear" />
-    </body>
-    <body name="body_195" childclass="body" pos="-323.785 0 0">
-      <joint name="body_195_free" class="main" type="free" />
-      <geom name="body_195_board" class="body_board" />
-      <geom name="body_195_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_195_front_handle" class="body_front" />
-      <geom name="body_195_rear_handle" class="body_rear" />
-      <site name="body_195_front" class="body_front" />
-      <site name="body_195_rear" class="body_rear" />
-    </body>
-    <body name="body_196" childclass="body" pos="-325.435 0 0">
-      <joint name="body_196_free" class="main" type="free" />
-      <geom name="body_196_board" class="body_board" />
-      <geom name="body_196_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_196_front_handle" class="body_front" />
-      <geom name="body_196_rear_handle" class="body_rear" />
-      <site name="body_196_front" class="body_front" />
-      <site name="body_196_rear" class="body_rear" />
-    </body>
-    <body name="body_197" childclass="body" pos="-327.085 0 0">
-      <joint name="body_197_free" class="main" type="free" />
-      <geom name="body_197_board" class="body_board" />
-      <geom name="body_197_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_197_front_handle" class="body_front" />
-      <geom name="body_197_rear_handle" class="body_rear" />
-      <site name="body_197_front" class="body_front" />
-      <site name="body_197_rear" class="body_rear" />
-    </body>
-    <body name="body_198" childclass="body" pos="-328.735 0 0">
-      <joint name="body_198_free" class="main" type="free" />
-      <geom name="body_198_board" class="body_board" />
-      <geom name="body_198_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_198_front_handle" class="body_front" />
-      <geom name="body_198_rear_handle" class="body_rear" />
-      <site name="body_198_front" class="body_front" />
-      <site name="body_198_rear" class="body_rear" />
-    </body>
-    <body name="body_199" childclass="body" pos="-330.385 0 0">
-      <joint name="body_199_free" class="main" type="free" />
-      <geom name="body_199_board" class="body_board" />
-      <geom name="body_199_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_199_front_handle" class="body_front" />
-      <geom name="body_199_rear_handle" class="body_rear" />
-      <site name="body_199_front" class="body_front" />
-      <site name="body_199_rear" class="body_rear" />
-    </body>
-    <body name="body_200" childclass="body" pos="-332.035 0 0">
-      <joint name="body_200_free" class="main" type="free" />
-      <geom name="body_200_board" class="body_board" />
-      <geom name="body_200_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_200_front_handle" class="body_front" />
-      <geom name="body_200_rear_handle" class="body_rear" />
-      <site name="body_200_front" class="body_front" />
-      <site name="body_200_rear" class="body_rear" />
-    </body>
-    <body name="body_201" childclass="body" pos="-333.685 0 0">
-      <joint name="body_201_free" class="main" type="free" />
-      <geom name="body_201_board" class="body_board" />
-      <geom name="body_201_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_201_front_handle" class="body_front" />
-      <geom name="body_201_rear_handle" class="body_rear" />
-      <site name="body_201_front" class="body_front" />
-      <site name="body_201_rear" class="body_rear" />
-    </body>
-    <body name="body_202" childclass="body" pos="-335.335 0 0">
-      <joint name="body_202_free" class="main" type="free" />
-      <geom name="body_202_board" class="body_board" />
-      <geom name="body_202_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_202_front_handle" class="body_front" />
-      <geom name="body_202_rear_handle" class="body_rear" />
-      <site name="body_202_front" class="body_front" />
-      <site name="body_202_rear" class="body_rear" />
-    </body>
-    <body name="body_203" childclass="body" pos="-336.985 0 0">
-      <joint name="body_203_free" class="main" type="free" />
-      <geom name="body_203_board" class="body_board" />
-      <geom name="body_203_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_203_front_handle" class="body_front" />
-      <geom name="body_203_rear_handle" class="body_rear" />
-      <site name="body_203_front" class="body_front" />
-      <site name="body_203_rear" class="body_rear" />
-    </body>
-    <body name="body_204" childclass="body" pos="-338.635 0 0">
-      <joint name="body_204_free" class="main" type="free" />
-      <geom name="body_204_board" class="body_board" />
-      <geom name="body_204_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_204_front_handle" class="body_front" />
-      <geom name="body_204_rear_handle" class="body_rear" />
-      <site name="body_204_front" class="body_front" />
-      <site name="body_204_rear" class="body_rear" />
-    </body>
-    <body name="body_205" childclass="body" pos="-340.285 0 0">
-      <joint name="body_205_free" class="main" type="free" />
-      <geom name="body_205_board" class="body_board" />
-      <geom name="body_205_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_205_front_handle" class="body_front" />
-      <geom name="body_205_rear_handle" class="body_rear" />
-      <site name="body_205_front" class="body_front" />
-      <site name="body_205_rear" class="body_rear" />
-    </body>
-    <body name="body_206" childclass="body" pos="-341.935 0 0">
-      <joint name="body_206_free" class="main" type="free" />
-      <geom name="body_206_board" class="body_board" />
-      <geom name="body_206_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_206_front_handle" class="body_front" />
-      <geom name="body_206_rear_handle" class="body_rear" />
-      <site name="body_206_front" class="body_front" />
-      <site name="body_206_rear" class="body_rear" />
-    </body>
-    <body name="body_207" childclass="body" pos="-343.585 0 0">
-      <joint name="body_207_free" class="main" type="free" />
-      <geom name="body_207_board" class="body_board" />
-      <geom name="body_207_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_207_front_handle" class="body_front" />
-      <geom name="body_207_rear_handle" class="body_rear" />
-      <site name="body_207_front" class="body_front" />
-      <site name="body_207_rear" class="body_rear" />
-    </body>
-    <body name="body_208" childclass="body" pos="-345.235 0 0">
-      <joint name="body_208_free" class="main" type="free" />
-      <geom name="body_208_board" class="body_board" />
-      <geom name="body_208_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_208_front_handle" class="body_front" />
-      <geom name="body_208_rear_handle" class="body_rear" />
-      <site name="body_208_front" class="body_front" />
-      <site name="body_208_rear" class="body_rear" />
-    </body>
-    <body name="body_209" childclass="body" pos="-346.885 0 0">
-      <joint name="body_209_free" class="main" type="free" />
-      <geom name="body_209_board" class="body_board" />
-      <geom name="body_209_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_209_front_handle" class="body_front" />
-      <geom name="body_209_rear_handle" class="body_rear" />
-      <site name="body_209_front" class="body_front" />
-      <site name="body_209_rear" class="body_rear" />
-    </body>
-    <body name="body_210" childclass="body" pos="-348.535 0 0">
-      <joint name="body_210_free" class="main" type="free" />
-      <geom name="body_210_board" class="body_board" />
-      <geom name="body_210_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_210_front_handle" class="body_front" />
-      <geom name="body_210_rear_handle" class="body_rear" />
-      <site name="body_210_front" class="body_front" />
-      <site name="body_210_rear" class="body_rear" />
-    </body>
-    <body name="body_211" childclass="body" pos="-350.185 0 0">
-      <joint name="body_211_free" class="main" type="free" />
-      <geom name="body_211_board" class="body_board" />
-      <geom name="body_211_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_211_front_handle" class="body_front" />
-      <geom name="body_211_rear_handle" class="body_rear" />
-      <site name="body_211_front" class="body_front" />
-      <site name="body_211_rear" class="body_rear" />
-    </body>
-    <body name="body_212" childclass="body" pos="-351.835 0 0">
-      <joint name="body_212_free" class="main" type="free" />
-      <geom name="body_212_board" class="body_board" />
-      <geom name="body_212_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_212_front_handle" class="body_front" />
-      <geom name="body_212_rear_handle" class="body_rear" />
-      <site name="body_212_front" class="body_front" />
-      <site name="body_212_rear" class="body_rear" />
-    </body>
-    <body name="body_213" childclass="body" pos="-353.485 0 0">
-      <joint name="body_213_free" class="main" type="free" />
-      <geom name="body_213_board" class="body_board" />
-      <geom name="body_213_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_213_front_handle" class="body_front" />
-      <geom name="body_213_rear_handle" class="body_rear" />
-      <site name="body_213_front" class="body_front" />
-      <site name="body_213_rear" class="body_rear" />
-    </body>
-    <body name="body_214" childclass="body" pos="-355.135 0 0">
-      <joint name="body_214_free" class="main" type="free" />
-      <geom name="body_214_board" class="body_board" />
-      <geom name="body_214_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_214_front_handle" class="body_front" />
-      <geom name="body_214_rear_handle" class="body_rear" />
-      <site name="body_214_front" class="body_front" />
-      <site name="body_214_rear" class="body_rear" />
-    </body>
-    <body name="body_215" childclass="body" pos="-356.785 0 0">
-      <joint name="body_215_free" class="main" type="free" />
-      <geom name="body_215_board" class="body_board" />
-      <geom name="body_215_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_215_front_handle" class="body_front" />
-      <geom name="body_215_rear_handle" class="body_rear" />
-      <site name="body_215_front" class="body_front" />
-      <site name="body_215_rear" class="body_rear" />
-    </body>
-    <body name="body_216" childclass="body" pos="-358.435 0 0">
-      <joint name="body_216_free" class="main" type="free" />
-      <geom name="body_216_board" class="body_board" />
-      <geom name="body_216_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_216_front_handle" class="body_front" />
-      <geom name="body_216_rear_handle" class="body_rear" />
-      <site name="body_216_front" class="body_front" />
-      <site name="body_216_rear" class="body_rear" />
-    </body>
-    <body name="body_217" childclass="body" pos="-360.085 0 0">
-      <joint name="body_217_free" class="main" type="free" />
-      <geom name="body_217_board" class="body_board" />
-      <geom name="body_217_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_217_front_handle" class="body_front" />
-      <geom name="body_217_rear_handle" class="body_rear" />
-      <site name="body_217_front" class="body_front" />
-      <site name="body_217_rear" class="body_rear" />
-    </body>
-    <body name="body_218" childclass="body" pos="-361.735 0 0">
-      <joint name="body_218_free" class="main" type="free" />
-      <geom name="body_218_board" class="body_board" />
-      <geom name="body_218_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_218_front_handle" class="body_front" />
-      <geom name="body_218_rear_handle" class="body_rear" />
-      <site name="body_218_front" class="body_front" />
-      <site name="body_218_rear" class="body_rear" />
-    </body>
-    <body name="body_219" childclass="body" pos="-363.385 0 0">
-      <joint name="body_219_free" class="main" type="free" />
-      <geom name="body_219_board" class="body_board" />
-      <geom name="body_219_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_219_front_handle" class="body_front" />
-      <geom name="body_219_rear_handle" class="body_rear" />
-      <site name="body_219_front" class="body_front" />
-      <site name="body_219_rear" class="body_rear" />
-    </body>
-    <body name="body_220" childclass="body" pos="-365.035 0 0">
-      <joint name="body_220_free" class="main" type="free" />
-      <geom name="body_220_board" class="body_board" />
-      <geom name="body_220_look" class="body_look" pos="0 0 0.5" />
-      <geom name="body_220_front_handle" class="body_front" />
-      <geom name="body_220_rear_handle" class="body_rear" />
-      <site name="body_220_front" class="body_front" />
-      <site name="body_220_rear" class="body_rear" />
-    </body>
-    <body name="body_221" childclass="body" pos="-366.685 0 0">
-      <joint name="body_221_free" class="main" type="free" />
-      <geom name="body_221_board" class="body_board" />
-      <geom name="body_221_look" class="body_look" pos="0 0 0.55" />
-      <geom name="body_221_front_handle" class="body_front" />
-      <geom name="body_221_rear_handle" class="body_rear" />
-      <site name="body_221_front" class="body_front" />
-      <site name="body_221_rear" class="body_rear" />
-    </body>
-    <body name="tail" childclass="tail" pos="-368.335 0 0">
-      <joint name="tail_free" class="main" type="free" />
+    <body name="body_001" pos="-3.685 0 0">
+      <joint name="body_001_x" type="slide" axis="1 0 0" />
+      <joint name="body_001_y" type="slide" axis="0 1 0" />
+      <joint name="body_001_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_001_board" class="segment_board" />
+      <geom name="body_001_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_001_front_handle" class="segment_front" />
+      <geom name="body_001_rear_handle" class="segment_rear" />
+      <site name="body_001_front" class="segment_front" />
+      <site name="body_001_rear" class="segment_rear" />
+    </body>
+    <body name="body_002" pos="-5.335 0 0">
+      <joint name="body_002_x" type="slide" axis="1 0 0" />
+      <joint name="body_002_y" type="slide" axis="0 1 0" />
+      <joint name="body_002_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_002_board" class="segment_board" />
+      <geom name="body_002_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_002_front_handle" class="segment_front" />
+      <geom name="body_002_rear_handle" class="segment_rear" />
+      <site name="body_002_front" class="segment_front" />
+      <site name="body_002_rear" class="segment_rear" />
+    </body>
+    <body name="body_003" pos="-6.985 0 0">
+      <joint name="body_003_x" type="slide" axis="1 0 0" />
+      <joint name="body_003_y" type="slide" axis="0 1 0" />
+      <joint name="body_003_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_003_board" class="segment_board" />
+      <geom name="body_003_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_003_front_handle" class="segment_front" />
+      <geom name="body_003_rear_handle" class="segment_rear" />
+      <site name="body_003_front" class="segment_front" />
+      <site name="body_003_rear" class="segment_rear" />
+    </body>
+    <body name="body_004" pos="-8.635 0 0">
+      <joint name="body_004_x" type="slide" axis="1 0 0" />
+      <joint name="body_004_y" type="slide" axis="0 1 0" />
+      <joint name="body_004_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_004_board" class="segment_board" />
+      <geom name="body_004_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_004_front_handle" class="segment_front" />
+      <geom name="body_004_rear_handle" class="segment_rear" />
+      <site name="body_004_front" class="segment_front" />
+      <site name="body_004_rear" class="segment_rear" />
+    </body>
+    <body name="body_005" pos="-10.285 0 0">
+      <joint name="body_005_x" type="slide" axis="1 0 0" />
+      <joint name="body_005_y" type="slide" axis="0 1 0" />
+      <joint name="body_005_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_005_board" class="segment_board" />
+      <geom name="body_005_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_005_front_handle" class="segment_front" />
+      <geom name="body_005_rear_handle" class="segment_rear" />
+      <site name="body_005_front" class="segment_front" />
+      <site name="body_005_rear" class="segment_rear" />
+    </body>
+    <body name="body_006" pos="-11.935 0 0">
+      <joint name="body_006_x" type="slide" axis="1 0 0" />
+      <joint name="body_006_y" type="slide" axis="0 1 0" />
+      <joint name="body_006_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_006_board" class="segment_board" />
+      <geom name="body_006_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_006_front_handle" class="segment_front" />
+      <geom name="body_006_rear_handle" class="segment_rear" />
+      <site name="body_006_front" class="segment_front" />
+      <site name="body_006_rear" class="segment_rear" />
+    </body>
+    <body name="body_007" pos="-13.585 0 0">
+      <joint name="body_007_x" type="slide" axis="1 0 0" />
+      <joint name="body_007_y" type="slide" axis="0 1 0" />
+      <joint name="body_007_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_007_board" class="segment_board" />
+      <geom name="body_007_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_007_front_handle" class="segment_front" />
+      <geom name="body_007_rear_handle" class="segment_rear" />
+      <site name="body_007_front" class="segment_front" />
+      <site name="body_007_rear" class="segment_rear" />
+    </body>
+    <body name="body_008" pos="-15.235 0 0">
+      <joint name="body_008_x" type="slide" axis="1 0 0" />
+      <joint name="body_008_y" type="slide" axis="0 1 0" />
+      <joint name="body_008_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_008_board" class="segment_board" />
+      <geom name="body_008_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_008_front_handle" class="segment_front" />
+      <geom name="body_008_rear_handle" class="segment_rear" />
+      <site name="body_008_front" class="segment_front" />
+      <site name="body_008_rear" class="segment_rear" />
+    </body>
+    <body name="body_009" pos="-16.885 0 0">
+      <joint name="body_009_x" type="slide" axis="1 0 0" />
+      <joint name="body_009_y" type="slide" axis="0 1 0" />
+      <joint name="body_009_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_009_board" class="segment_board" />
+      <geom name="body_009_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_009_front_handle" class="segment_front" />
+      <geom name="body_009_rear_handle" class="segment_rear" />
+      <site name="body_009_front" class="segment_front" />
+      <site name="body_009_rear" class="segment_rear" />
+    </body>
+    <body name="body_010" pos="-18.535 0 0">
+      <joint name="body_010_x" type="slide" axis="1 0 0" />
+      <joint name="body_010_y" type="slide" axis="0 1 0" />
+      <joint name="body_010_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_010_board" class="segment_board" />
+      <geom name="body_010_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_010_front_handle" class="segment_front" />
+      <geom name="body_010_rear_handle" class="segment_rear" />
+      <site name="body_010_front" class="segment_front" />
+      <site name="body_010_rear" class="segment_rear" />
+    </body>
+    <body name="body_011" pos="-20.185 0 0">
+      <joint name="body_011_x" type="slide" axis="1 0 0" />
+      <joint name="body_011_y" type="slide" axis="0 1 0" />
+      <joint name="body_011_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_011_board" class="segment_board" />
+      <geom name="body_011_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_011_front_handle" class="segment_front" />
+      <geom name="body_011_rear_handle" class="segment_rear" />
+      <site name="body_011_front" class="segment_front" />
+      <site name="body_011_rear" class="segment_rear" />
+    </body>
+    <body name="body_012" pos="-21.835 0 0">
+      <joint name="body_012_x" type="slide" axis="1 0 0" />
+      <joint name="body_012_y" type="slide" axis="0 1 0" />
+      <joint name="body_012_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_012_board" class="segment_board" />
+      <geom name="body_012_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_012_front_handle" class="segment_front" />
+      <geom name="body_012_rear_handle" class="segment_rear" />
+      <site name="body_012_front" class="segment_front" />
+      <site name="body_012_rear" class="segment_rear" />
+    </body>
+    <body name="body_013" pos="-23.485 0 0">
+      <joint name="body_013_x" type="slide" axis="1 0 0" />
+      <joint name="body_013_y" type="slide" axis="0 1 0" />
+      <joint name="body_013_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_013_board" class="segment_board" />
+      <geom name="body_013_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_013_front_handle" class="segment_front" />
+      <geom name="body_013_rear_handle" class="segment_rear" />
+      <site name="body_013_front" class="segment_front" />
+      <site name="body_013_rear" class="segment_rear" />
+    </body>
+    <body name="body_014" pos="-25.135 0 0">
+      <joint name="body_014_x" type="slide" axis="1 0 0" />
+      <joint name="body_014_y" type="slide" axis="0 1 0" />
+      <joint name="body_014_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_014_board" class="segment_board" />
+      <geom name="body_014_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_014_front_handle" class="segment_front" />
+      <geom name="body_014_rear_handle" class="segment_rear" />
+      <site name="body_014_front" class="segment_front" />
+      <site name="body_014_rear" class="segment_rear" />
+    </body>
+    <body name="body_015" pos="-26.785 0 0">
+      <joint name="body_015_x" type="slide" axis="1 0 0" />
+      <joint name="body_015_y" type="slide" axis="0 1 0" />
+      <joint name="body_015_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_015_board" class="segment_board" />
+      <geom name="body_015_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_015_front_handle" class="segment_front" />
+      <geom name="body_015_rear_handle" class="segment_rear" />
+      <site name="body_015_front" class="segment_front" />
+      <site name="body_015_rear" class="segment_rear" />
+    </body>
+    <body name="body_016" pos="-28.435 0 0">
+      <joint name="body_016_x" type="slide" axis="1 0 0" />
+      <joint name="body_016_y" type="slide" axis="0 1 0" />
+      <joint name="body_016_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_016_board" class="segment_board" />
+      <geom name="body_016_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_016_front_handle" class="segment_front" />
+      <geom name="body_016_rear_handle" class="segment_rear" />
+      <site name="body_016_front" class="segment_front" />
+      <site name="body_016_rear" class="segment_rear" />
+    </body>
+    <body name="body_017" pos="-30.085 0 0">
+      <joint name="body_017_x" type="slide" axis="1 0 0" />
+      <joint name="body_017_y" type="slide" axis="0 1 0" />
+      <joint name="body_017_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_017_board" class="segment_board" />
+      <geom name="body_017_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_017_front_handle" class="segment_front" />
+      <geom name="body_017_rear_handle" class="segment_rear" />
+      <site name="body_017_front" class="segment_front" />
+      <site name="body_017_rear" class="segment_rear" />
+    </body>
+    <body name="body_018" pos="-31.735 0 0">
+      <joint name="body_018_x" type="slide" axis="1 0 0" />
+      <joint name="body_018_y" type="slide" axis="0 1 0" />
+      <joint name="body_018_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_018_board" class="segment_board" />
+      <geom name="body_018_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_018_front_handle" class="segment_front" />
+      <geom name="body_018_rear_handle" class="segment_rear" />
+      <site name="body_018_front" class="segment_front" />
+      <site name="body_018_rear" class="segment_rear" />
+    </body>
+    <body name="body_019" pos="-33.385 0 0">
+      <joint name="body_019_x" type="slide" axis="1 0 0" />
+      <joint name="body_019_y" type="slide" axis="0 1 0" />
+      <joint name="body_019_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_019_board" class="segment_board" />
+      <geom name="body_019_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_019_front_handle" class="segment_front" />
+      <geom name="body_019_rear_handle" class="segment_rear" />
+      <site name="body_019_front" class="segment_front" />
+      <site name="body_019_rear" class="segment_rear" />
+    </body>
+    <body name="body_020" pos="-35.035 0 0">
+      <joint name="body_020_x" type="slide" axis="1 0 0" />
+      <joint name="body_020_y" type="slide" axis="0 1 0" />
+      <joint name="body_020_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_020_board" class="segment_board" />
+      <geom name="body_020_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_020_front_handle" class="segment_front" />
+      <geom name="body_020_rear_handle" class="segment_rear" />
+      <site name="body_020_front" class="segment_front" />
+      <site name="body_020_rear" class="segment_rear" />
+    </body>
+    <body name="body_021" pos="-36.685 0 0">
+      <joint name="body_021_x" type="slide" axis="1 0 0" />
+      <joint name="body_021_y" type="slide" axis="0 1 0" />
+      <joint name="body_021_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_021_board" class="segment_board" />
+      <geom name="body_021_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_021_front_handle" class="segment_front" />
+      <geom name="body_021_rear_handle" class="segment_rear" />
+      <site name="body_021_front" class="segment_front" />
+      <site name="body_021_rear" class="segment_rear" />
+    </body>
+    <body name="body_022" pos="-38.335 0 0">
+      <joint name="body_022_x" type="slide" axis="1 0 0" />
+      <joint name="body_022_y" type="slide" axis="0 1 0" />
+      <joint name="body_022_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_022_board" class="segment_board" />
+      <geom name="body_022_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_022_front_handle" class="segment_front" />
+      <geom name="body_022_rear_handle" class="segment_rear" />
+      <site name="body_022_front" class="segment_front" />
+      <site name="body_022_rear" class="segment_rear" />
+    </body>
+    <body name="body_023" pos="-39.985 0 0">
+      <joint name="body_023_x" type="slide" axis="1 0 0" />
+      <joint name="body_023_y" type="slide" axis="0 1 0" />
+      <joint name="body_023_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_023_board" class="segment_board" />
+      <geom name="body_023_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_023_front_handle" class="segment_front" />
+      <geom name="body_023_rear_handle" class="segment_rear" />
+      <site name="body_023_front" class="segment_front" />
+      <site name="body_023_rear" class="segment_rear" />
+    </body>
+    <body name="body_024" pos="-41.635 0 0">
+      <joint name="body_024_x" type="slide" axis="1 0 0" />
+      <joint name="body_024_y" type="slide" axis="0 1 0" />
+      <joint name="body_024_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_024_board" class="segment_board" />
+      <geom name="body_024_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_024_front_handle" class="segment_front" />
+      <geom name="body_024_rear_handle" class="segment_rear" />
+      <site name="body_024_front" class="segment_front" />
+      <site name="body_024_rear" class="segment_rear" />
+    </body>
+    <body name="body_025" pos="-43.285 0 0">
+      <joint name="body_025_x" type="slide" axis="1 0 0" />
+      <joint name="body_025_y" type="slide" axis="0 1 0" />
+      <joint name="body_025_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_025_board" class="segment_board" />
+      <geom name="body_025_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_025_front_handle" class="segment_front" />
+      <geom name="body_025_rear_handle" class="segment_rear" />
+      <site name="body_025_front" class="segment_front" />
+      <site name="body_025_rear" class="segment_rear" />
+    </body>
+    <body name="body_026" pos="-44.935 0 0">
+      <joint name="body_026_x" type="slide" axis="1 0 0" />
+      <joint name="body_026_y" type="slide" axis="0 1 0" />
+      <joint name="body_026_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_026_board" class="segment_board" />
+      <geom name="body_026_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_026_front_handle" class="segment_front" />
+      <geom name="body_026_rear_handle" class="segment_rear" />
+      <site name="body_026_front" class="segment_front" />
+      <site name="body_026_rear" class="segment_rear" />
+    </body>
+    <body name="body_027" pos="-46.585 0 0">
+      <joint name="body_027_x" type="slide" axis="1 0 0" />
+      <joint name="body_027_y" type="slide" axis="0 1 0" />
+      <joint name="body_027_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_027_board" class="segment_board" />
+      <geom name="body_027_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_027_front_handle" class="segment_front" />
+      <geom name="body_027_rear_handle" class="segment_rear" />
+      <site name="body_027_front" class="segment_front" />
+      <site name="body_027_rear" class="segment_rear" />
+    </body>
+    <body name="body_028" pos="-48.235 0 0">
+      <joint name="body_028_x" type="slide" axis="1 0 0" />
+      <joint name="body_028_y" type="slide" axis="0 1 0" />
+      <joint name="body_028_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_028_board" class="segment_board" />
+      <geom name="body_028_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_028_front_handle" class="segment_front" />
+      <geom name="body_028_rear_handle" class="segment_rear" />
+      <site name="body_028_front" class="segment_front" />
+      <site name="body_028_rear" class="segment_rear" />
+    </body>
+    <body name="body_029" pos="-49.885 0 0">
+      <joint name="body_029_x" type="slide" axis="1 0 0" />
+      <joint name="body_029_y" type="slide" axis="0 1 0" />
+      <joint name="body_029_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_029_board" class="segment_board" />
+      <geom name="body_029_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_029_front_handle" class="segment_front" />
+      <geom name="body_029_rear_handle" class="segment_rear" />
+      <site name="body_029_front" class="segment_front" />
+      <site name="body_029_rear" class="segment_rear" />
+    </body>
+    <body name="body_030" pos="-51.535 0 0">
+      <joint name="body_030_x" type="slide" axis="1 0 0" />
+      <joint name="body_030_y" type="slide" axis="0 1 0" />
+      <joint name="body_030_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_030_board" class="segment_board" />
+      <geom name="body_030_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_030_front_handle" class="segment_front" />
+      <geom name="body_030_rear_handle" class="segment_rear" />
+      <site name="body_030_front" class="segment_front" />
+      <site name="body_030_rear" class="segment_rear" />
+    </body>
+    <body name="body_031" pos="-53.185 0 0">
+      <joint name="body_031_x" type="slide" axis="1 0 0" />
+      <joint name="body_031_y" type="slide" axis="0 1 0" />
+      <joint name="body_031_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_031_board" class="segment_board" />
+      <geom name="body_031_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_031_front_handle" class="segment_front" />
+      <geom name="body_031_rear_handle" class="segment_rear" />
+      <site name="body_031_front" class="segment_front" />
+      <site name="body_031_rear" class="segment_rear" />
+    </body>
+    <body name="body_032" pos="-54.835 0 0">
+      <joint name="body_032_x" type="slide" axis="1 0 0" />
+      <joint name="body_032_y" type="slide" axis="0 1 0" />
+      <joint name="body_032_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_032_board" class="segment_board" />
+      <geom name="body_032_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_032_front_handle" class="segment_front" />
+      <geom name="body_032_rear_handle" class="segment_rear" />
+      <site name="body_032_front" class="segment_front" />
+      <site name="body_032_rear" class="segment_rear" />
+    </body>
+    <body name="body_033" pos="-56.485 0 0">
+      <joint name="body_033_x" type="slide" axis="1 0 0" />
+      <joint name="body_033_y" type="slide" axis="0 1 0" />
+      <joint name="body_033_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_033_board" class="segment_board" />
+      <geom name="body_033_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_033_front_handle" class="segment_front" />
+      <geom name="body_033_rear_handle" class="segment_rear" />
+      <site name="body_033_front" class="segment_front" />
+      <site name="body_033_rear" class="segment_rear" />
+    </body>
+    <body name="body_034" pos="-58.135 0 0">
+      <joint name="body_034_x" type="slide" axis="1 0 0" />
+      <joint name="body_034_y" type="slide" axis="0 1 0" />
+      <joint name="body_034_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_034_board" class="segment_board" />
+      <geom name="body_034_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_034_front_handle" class="segment_front" />
+      <geom name="body_034_rear_handle" class="segment_rear" />
+      <site name="body_034_front" class="segment_front" />
+      <site name="body_034_rear" class="segment_rear" />
+    </body>
+    <body name="body_035" pos="-59.785 0 0">
+      <joint name="body_035_x" type="slide" axis="1 0 0" />
+      <joint name="body_035_y" type="slide" axis="0 1 0" />
+      <joint name="body_035_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_035_board" class="segment_board" />
+      <geom name="body_035_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_035_front_handle" class="segment_front" />
+      <geom name="body_035_rear_handle" class="segment_rear" />
+      <site name="body_035_front" class="segment_front" />
+      <site name="body_035_rear" class="segment_rear" />
+    </body>
+    <body name="body_036" pos="-61.435 0 0">
+      <joint name="body_036_x" type="slide" axis="1 0 0" />
+      <joint name="body_036_y" type="slide" axis="0 1 0" />
+      <joint name="body_036_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_036_board" class="segment_board" />
+      <geom name="body_036_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_036_front_handle" class="segment_front" />
+      <geom name="body_036_rear_handle" class="segment_rear" />
+      <site name="body_036_front" class="segment_front" />
+      <site name="body_036_rear" class="segment_rear" />
+    </body>
+    <body name="body_037" pos="-63.085 0 0">
+      <joint name="body_037_x" type="slide" axis="1 0 0" />
+      <joint name="body_037_y" type="slide" axis="0 1 0" />
+      <joint name="body_037_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_037_board" class="segment_board" />
+      <geom name="body_037_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_037_front_handle" class="segment_front" />
+      <geom name="body_037_rear_handle" class="segment_rear" />
+      <site name="body_037_front" class="segment_front" />
+      <site name="body_037_rear" class="segment_rear" />
+    </body>
+    <body name="body_038" pos="-64.735 0 0">
+      <joint name="body_038_x" type="slide" axis="1 0 0" />
+      <joint name="body_038_y" type="slide" axis="0 1 0" />
+      <joint name="body_038_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_038_board" class="segment_board" />
+      <geom name="body_038_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_038_front_handle" class="segment_front" />
+      <geom name="body_038_rear_handle" class="segment_rear" />
+      <site name="body_038_front" class="segment_front" />
+      <site name="body_038_rear" class="segment_rear" />
+    </body>
+    <body name="body_039" pos="-66.385 0 0">
+      <joint name="body_039_x" type="slide" axis="1 0 0" />
+      <joint name="body_039_y" type="slide" axis="0 1 0" />
+      <joint name="body_039_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_039_board" class="segment_board" />
+      <geom name="body_039_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_039_front_handle" class="segment_front" />
+      <geom name="body_039_rear_handle" class="segment_rear" />
+      <site name="body_039_front" class="segment_front" />
+      <site name="body_039_rear" class="segment_rear" />
+    </body>
+    <body name="body_040" pos="-68.035 0 0">
+      <joint name="body_040_x" type="slide" axis="1 0 0" />
+      <joint name="body_040_y" type="slide" axis="0 1 0" />
+      <joint name="body_040_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_040_board" class="segment_board" />
+      <geom name="body_040_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_040_front_handle" class="segment_front" />
+      <geom name="body_040_rear_handle" class="segment_rear" />
+      <site name="body_040_front" class="segment_front" />
+      <site name="body_040_rear" class="segment_rear" />
+    </body>
+    <body name="body_041" pos="-69.685 0 0">
+      <joint name="body_041_x" type="slide" axis="1 0 0" />
+      <joint name="body_041_y" type="slide" axis="0 1 0" />
+      <joint name="body_041_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_041_board" class="segment_board" />
+      <geom name="body_041_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_041_front_handle" class="segment_front" />
+      <geom name="body_041_rear_handle" class="segment_rear" />
+      <site name="body_041_front" class="segment_front" />
+      <site name="body_041_rear" class="segment_rear" />
+    </body>
+    <body name="body_042" pos="-71.335 0 0">
+      <joint name="body_042_x" type="slide" axis="1 0 0" />
+      <joint name="body_042_y" type="slide" axis="0 1 0" />
+      <joint name="body_042_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_042_board" class="segment_board" />
+      <geom name="body_042_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_042_front_handle" class="segment_front" />
+      <geom name="body_042_rear_handle" class="segment_rear" />
+      <site name="body_042_front" class="segment_front" />
+      <site name="body_042_rear" class="segment_rear" />
+    </body>
+    <body name="body_043" pos="-72.985 0 0">
+      <joint name="body_043_x" type="slide" axis="1 0 0" />
+      <joint name="body_043_y" type="slide" axis="0 1 0" />
+      <joint name="body_043_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_043_board" class="segment_board" />
+      <geom name="body_043_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_043_front_handle" class="segment_front" />
+      <geom name="body_043_rear_handle" class="segment_rear" />
+      <site name="body_043_front" class="segment_front" />
+      <site name="body_043_rear" class="segment_rear" />
+    </body>
+    <body name="body_044" pos="-74.635 0 0">
+      <joint name="body_044_x" type="slide" axis="1 0 0" />
+      <joint name="body_044_y" type="slide" axis="0 1 0" />
+      <joint name="body_044_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_044_board" class="segment_board" />
+      <geom name="body_044_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_044_front_handle" class="segment_front" />
+      <geom name="body_044_rear_handle" class="segment_rear" />
+      <site name="body_044_front" class="segment_front" />
+      <site name="body_044_rear" class="segment_rear" />
+    </body>
+    <body name="body_045" pos="-76.285 0 0">
+      <joint name="body_045_x" type="slide" axis="1 0 0" />
+      <joint name="body_045_y" type="slide" axis="0 1 0" />
+      <joint name="body_045_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_045_board" class="segment_board" />
+      <geom name="body_045_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_045_front_handle" class="segment_front" />
+      <geom name="body_045_rear_handle" class="segment_rear" />
+      <site name="body_045_front" class="segment_front" />
+      <site name="body_045_rear" class="segment_rear" />
+    </body>
+    <body name="body_046" pos="-77.935 0 0">
+      <joint name="body_046_x" type="slide" axis="1 0 0" />
+      <joint name="body_046_y" type="slide" axis="0 1 0" />
+      <joint name="body_046_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_046_board" class="segment_board" />
+      <geom name="body_046_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_046_front_handle" class="segment_front" />
+      <geom name="body_046_rear_handle" class="segment_rear" />
+      <site name="body_046_front" class="segment_front" />
+      <site name="body_046_rear" class="segment_rear" />
+    </body>
+    <body name="body_047" pos="-79.585 0 0">
+      <joint name="body_047_x" type="slide" axis="1 0 0" />
+      <joint name="body_047_y" type="slide" axis="0 1 0" />
+      <joint name="body_047_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_047_board" class="segment_board" />
+      <geom name="body_047_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_047_front_handle" class="segment_front" />
+      <geom name="body_047_rear_handle" class="segment_rear" />
+      <site name="body_047_front" class="segment_front" />
+      <site name="body_047_rear" class="segment_rear" />
+    </body>
+    <body name="body_048" pos="-81.235 0 0">
+      <joint name="body_048_x" type="slide" axis="1 0 0" />
+      <joint name="body_048_y" type="slide" axis="0 1 0" />
+      <joint name="body_048_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_048_board" class="segment_board" />
+      <geom name="body_048_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_048_front_handle" class="segment_front" />
+      <geom name="body_048_rear_handle" class="segment_rear" />
+      <site name="body_048_front" class="segment_front" />
+      <site name="body_048_rear" class="segment_rear" />
+    </body>
+    <body name="body_049" pos="-82.885 0 0">
+      <joint name="body_049_x" type="slide" axis="1 0 0" />
+      <joint name="body_049_y" type="slide" axis="0 1 0" />
+      <joint name="body_049_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_049_board" class="segment_board" />
+      <geom name="body_049_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_049_front_handle" class="segment_front" />
+      <geom name="body_049_rear_handle" class="segment_rear" />
+      <site name="body_049_front" class="segment_front" />
+      <site name="body_049_rear" class="segment_rear" />
+    </body>
+    <body name="body_050" pos="-84.535 0 0">
+      <joint name="body_050_x" type="slide" axis="1 0 0" />
+      <joint name="body_050_y" type="slide" axis="0 1 0" />
+      <joint name="body_050_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_050_board" class="segment_board" />
+      <geom name="body_050_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_050_front_handle" class="segment_front" />
+      <geom name="body_050_rear_handle" class="segment_rear" />
+      <site name="body_050_front" class="segment_front" />
+      <site name="body_050_rear" class="segment_rear" />
+    </body>
+    <body name="body_051" pos="-86.185 0 0">
+      <joint name="body_051_x" type="slide" axis="1 0 0" />
+      <joint name="body_051_y" type="slide" axis="0 1 0" />
+      <joint name="body_051_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_051_board" class="segment_board" />
+      <geom name="body_051_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_051_front_handle" class="segment_front" />
+      <geom name="body_051_rear_handle" class="segment_rear" />
+      <site name="body_051_front" class="segment_front" />
+      <site name="body_051_rear" class="segment_rear" />
+    </body>
+    <body name="body_052" pos="-87.835 0 0">
+      <joint name="body_052_x" type="slide" axis="1 0 0" />
+      <joint name="body_052_y" type="slide" axis="0 1 0" />
+      <joint name="body_052_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_052_board" class="segment_board" />
+      <geom name="body_052_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_052_front_handle" class="segment_front" />
+      <geom name="body_052_rear_handle" class="segment_rear" />
+      <site name="body_052_front" class="segment_front" />
+      <site name="body_052_rear" class="segment_rear" />
+    </body>
+    <body name="body_053" pos="-89.485 0 0">
+      <joint name="body_053_x" type="slide" axis="1 0 0" />
+      <joint name="body_053_y" type="slide" axis="0 1 0" />
+      <joint name="body_053_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_053_board" class="segment_board" />
+      <geom name="body_053_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_053_front_handle" class="segment_front" />
+      <geom name="body_053_rear_handle" class="segment_rear" />
+      <site name="body_053_front" class="segment_front" />
+      <site name="body_053_rear" class="segment_rear" />
+    </body>
+    <body name="body_054" pos="-91.135 0 0">
+      <joint name="body_054_x" type="slide" axis="1 0 0" />
+      <joint name="body_054_y" type="slide" axis="0 1 0" />
+      <joint name="body_054_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_054_board" class="segment_board" />
+      <geom name="body_054_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_054_front_handle" class="segment_front" />
+      <geom name="body_054_rear_handle" class="segment_rear" />
+      <site name="body_054_front" class="segment_front" />
+      <site name="body_054_rear" class="segment_rear" />
+    </body>
+    <body name="body_055" pos="-92.785 0 0">
+      <joint name="body_055_x" type="slide" axis="1 0 0" />
+      <joint name="body_055_y" type="slide" axis="0 1 0" />
+      <joint name="body_055_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_055_board" class="segment_board" />
+      <geom name="body_055_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_055_front_handle" class="segment_front" />
+      <geom name="body_055_rear_handle" class="segment_rear" />
+      <site name="body_055_front" class="segment_front" />
+      <site name="body_055_rear" class="segment_rear" />
+    </body>
+    <body name="body_056" pos="-94.435 0 0">
+      <joint name="body_056_x" type="slide" axis="1 0 0" />
+      <joint name="body_056_y" type="slide" axis="0 1 0" />
+      <joint name="body_056_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_056_board" class="segment_board" />
+      <geom name="body_056_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_056_front_handle" class="segment_front" />
+      <geom name="body_056_rear_handle" class="segment_rear" />
+      <site name="body_056_front" class="segment_front" />
+      <site name="body_056_rear" class="segment_rear" />
+    </body>
+    <body name="body_057" pos="-96.085 0 0">
+      <joint name="body_057_x" type="slide" axis="1 0 0" />
+      <joint name="body_057_y" type="slide" axis="0 1 0" />
+      <joint name="body_057_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_057_board" class="segment_board" />
+      <geom name="body_057_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_057_front_handle" class="segment_front" />
+      <geom name="body_057_rear_handle" class="segment_rear" />
+      <site name="body_057_front" class="segment_front" />
+      <site name="body_057_rear" class="segment_rear" />
+    </body>
+    <body name="body_058" pos="-97.735 0 0">
+      <joint name="body_058_x" type="slide" axis="1 0 0" />
+      <joint name="body_058_y" type="slide" axis="0 1 0" />
+      <joint name="body_058_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_058_board" class="segment_board" />
+      <geom name="body_058_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_058_front_handle" class="segment_front" />
+      <geom name="body_058_rear_handle" class="segment_rear" />
+      <site name="body_058_front" class="segment_front" />
+      <site name="body_058_rear" class="segment_rear" />
+    </body>
+    <body name="body_059" pos="-99.385 0 0">
+      <joint name="body_059_x" type="slide" axis="1 0 0" />
+      <joint name="body_059_y" type="slide" axis="0 1 0" />
+      <joint name="body_059_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_059_board" class="segment_board" />
+      <geom name="body_059_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_059_front_handle" class="segment_front" />
+      <geom name="body_059_rear_handle" class="segment_rear" />
+      <site name="body_059_front" class="segment_front" />
+      <site name="body_059_rear" class="segment_rear" />
+    </body>
+    <body name="body_060" pos="-101.035 0 0">
+      <joint name="body_060_x" type="slide" axis="1 0 0" />
+      <joint name="body_060_y" type="slide" axis="0 1 0" />
+      <joint name="body_060_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_060_board" class="segment_board" />
+      <geom name="body_060_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_060_front_handle" class="segment_front" />
+      <geom name="body_060_rear_handle" class="segment_rear" />
+      <site name="body_060_front" class="segment_front" />
+      <site name="body_060_rear" class="segment_rear" />
+    </body>
+    <body name="body_061" pos="-102.685 0 0">
+      <joint name="body_061_x" type="slide" axis="1 0 0" />
+      <joint name="body_061_y" type="slide" axis="0 1 0" />
+      <joint name="body_061_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_061_board" class="segment_board" />
+      <geom name="body_061_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_061_front_handle" class="segment_front" />
+      <geom name="body_061_rear_handle" class="segment_rear" />
+      <site name="body_061_front" class="segment_front" />
+      <site name="body_061_rear" class="segment_rear" />
+    </body>
+    <body name="body_062" pos="-104.335 0 0">
+      <joint name="body_062_x" type="slide" axis="1 0 0" />
+      <joint name="body_062_y" type="slide" axis="0 1 0" />
+      <joint name="body_062_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_062_board" class="segment_board" />
+      <geom name="body_062_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_062_front_handle" class="segment_front" />
+      <geom name="body_062_rear_handle" class="segment_rear" />
+      <site name="body_062_front" class="segment_front" />
+      <site name="body_062_rear" class="segment_rear" />
+    </body>
+    <body name="body_063" pos="-105.985 0 0">
+      <joint name="body_063_x" type="slide" axis="1 0 0" />
+      <joint name="body_063_y" type="slide" axis="0 1 0" />
+      <joint name="body_063_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_063_board" class="segment_board" />
+      <geom name="body_063_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_063_front_handle" class="segment_front" />
+      <geom name="body_063_rear_handle" class="segment_rear" />
+      <site name="body_063_front" class="segment_front" />
+      <site name="body_063_rear" class="segment_rear" />
+    </body>
+    <body name="body_064" pos="-107.635 0 0">
+      <joint name="body_064_x" type="slide" axis="1 0 0" />
+      <joint name="body_064_y" type="slide" axis="0 1 0" />
+      <joint name="body_064_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_064_board" class="segment_board" />
+      <geom name="body_064_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_064_front_handle" class="segment_front" />
+      <geom name="body_064_rear_handle" class="segment_rear" />
+      <site name="body_064_front" class="segment_front" />
+      <site name="body_064_rear" class="segment_rear" />
+    </body>
+    <body name="body_065" pos="-109.285 0 0">
+      <joint name="body_065_x" type="slide" axis="1 0 0" />
+      <joint name="body_065_y" type="slide" axis="0 1 0" />
+      <joint name="body_065_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_065_board" class="segment_board" />
+      <geom name="body_065_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_065_front_handle" class="segment_front" />
+      <geom name="body_065_rear_handle" class="segment_rear" />
+      <site name="body_065_front" class="segment_front" />
+      <site name="body_065_rear" class="segment_rear" />
+    </body>
+    <body name="body_066" pos="-110.935 0 0">
+      <joint name="body_066_x" type="slide" axis="1 0 0" />
+      <joint name="body_066_y" type="slide" axis="0 1 0" />
+      <joint name="body_066_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_066_board" class="segment_board" />
+      <geom name="body_066_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_066_front_handle" class="segment_front" />
+      <geom name="body_066_rear_handle" class="segment_rear" />
+      <site name="body_066_front" class="segment_front" />
+      <site name="body_066_rear" class="segment_rear" />
+    </body>
+    <body name="body_067" pos="-112.585 0 0">
+      <joint name="body_067_x" type="slide" axis="1 0 0" />
+      <joint name="body_067_y" type="slide" axis="0 1 0" />
+      <joint name="body_067_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_067_board" class="segment_board" />
+      <geom name="body_067_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_067_front_handle" class="segment_front" />
+      <geom name="body_067_rear_handle" class="segment_rear" />
+      <site name="body_067_front" class="segment_front" />
+      <site name="body_067_rear" class="segment_rear" />
+    </body>
+    <body name="body_068" pos="-114.235 0 0">
+      <joint name="body_068_x" type="slide" axis="1 0 0" />
+      <joint name="body_068_y" type="slide" axis="0 1 0" />
+      <joint name="body_068_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_068_board" class="segment_board" />
+      <geom name="body_068_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_068_front_handle" class="segment_front" />
+      <geom name="body_068_rear_handle" class="segment_rear" />
+      <site name="body_068_front" class="segment_front" />
+      <site name="body_068_rear" class="segment_rear" />
+    </body>
+    <body name="body_069" pos="-115.885 0 0">
+      <joint name="body_069_x" type="slide" axis="1 0 0" />
+      <joint name="body_069_y" type="slide" axis="0 1 0" />
+      <joint name="body_069_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_069_board" class="segment_board" />
+      <geom name="body_069_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_069_front_handle" class="segment_front" />
+      <geom name="body_069_rear_handle" class="segment_rear" />
+      <site name="body_069_front" class="segment_front" />
+      <site name="body_069_rear" class="segment_rear" />
+    </body>
+    <body name="body_070" pos="-117.535 0 0">
+      <joint name="body_070_x" type="slide" axis="1 0 0" />
+      <joint name="body_070_y" type="slide" axis="0 1 0" />
+      <joint name="body_070_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_070_board" class="segment_board" />
+      <geom name="body_070_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_070_front_handle" class="segment_front" />
+      <geom name="body_070_rear_handle" class="segment_rear" />
+      <site name="body_070_front" class="segment_front" />
+      <site name="body_070_rear" class="segment_rear" />
+    </body>
+    <body name="body_071" pos="-119.185 0 0">
+      <joint name="body_071_x" type="slide" axis="1 0 0" />
+      <joint name="body_071_y" type="slide" axis="0 1 0" />
+      <joint name="body_071_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_071_board" class="segment_board" />
+      <geom name="body_071_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_071_front_handle" class="segment_front" />
+      <geom name="body_071_rear_handle" class="segment_rear" />
+      <site name="body_071_front" class="segment_front" />
+      <site name="body_071_rear" class="segment_rear" />
+    </body>
+    <body name="body_072" pos="-120.835 0 0">
+      <joint name="body_072_x" type="slide" axis="1 0 0" />
+      <joint name="body_072_y" type="slide" axis="0 1 0" />
+      <joint name="body_072_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_072_board" class="segment_board" />
+      <geom name="body_072_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_072_front_handle" class="segment_front" />
+      <geom name="body_072_rear_handle" class="segment_rear" />
+      <site name="body_072_front" class="segment_front" />
+      <site name="body_072_rear" class="segment_rear" />
+    </body>
+    <body name="body_073" pos="-122.485 0 0">
+      <joint name="body_073_x" type="slide" axis="1 0 0" />
+      <joint name="body_073_y" type="slide" axis="0 1 0" />
+      <joint name="body_073_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_073_board" class="segment_board" />
+      <geom name="body_073_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_073_front_handle" class="segment_front" />
+      <geom name="body_073_rear_handle" class="segment_rear" />
+      <site name="body_073_front" class="segment_front" />
+      <site name="body_073_rear" class="segment_rear" />
+    </body>
+    <body name="body_074" pos="-124.135 0 0">
+      <joint name="body_074_x" type="slide" axis="1 0 0" />
+      <joint name="body_074_y" type="slide" axis="0 1 0" />
+      <joint name="body_074_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_074_board" class="segment_board" />
+      <geom name="body_074_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_074_front_handle" class="segment_front" />
+      <geom name="body_074_rear_handle" class="segment_rear" />
+      <site name="body_074_front" class="segment_front" />
+      <site name="body_074_rear" class="segment_rear" />
+    </body>
+    <body name="body_075" pos="-125.785 0 0">
+      <joint name="body_075_x" type="slide" axis="1 0 0" />
+      <joint name="body_075_y" type="slide" axis="0 1 0" />
+      <joint name="body_075_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_075_board" class="segment_board" />
+      <geom name="body_075_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_075_front_handle" class="segment_front" />
+      <geom name="body_075_rear_handle" class="segment_rear" />
+      <site name="body_075_front" class="segment_front" />
+      <site name="body_075_rear" class="segment_rear" />
+    </body>
+    <body name="body_076" pos="-127.435 0 0">
+      <joint name="body_076_x" type="slide" axis="1 0 0" />
+      <joint name="body_076_y" type="slide" axis="0 1 0" />
+      <joint name="body_076_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_076_board" class="segment_board" />
+      <geom name="body_076_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_076_front_handle" class="segment_front" />
+      <geom name="body_076_rear_handle" class="segment_rear" />
+      <site name="body_076_front" class="segment_front" />
+      <site name="body_076_rear" class="segment_rear" />
+    </body>
+    <body name="body_077" pos="-129.085 0 0">
+      <joint name="body_077_x" type="slide" axis="1 0 0" />
+      <joint name="body_077_y" type="slide" axis="0 1 0" />
+      <joint name="body_077_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_077_board" class="segment_board" />
+      <geom name="body_077_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_077_front_handle" class="segment_front" />
+      <geom name="body_077_rear_handle" class="segment_rear" />
+      <site name="body_077_front" class="segment_front" />
+      <site name="body_077_rear" class="segment_rear" />
+    </body>
+    <body name="body_078" pos="-130.735 0 0">
+      <joint name="body_078_x" type="slide" axis="1 0 0" />
+      <joint name="body_078_y" type="slide" axis="0 1 0" />
+      <joint name="body_078_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_078_board" class="segment_board" />
+      <geom name="body_078_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_078_front_handle" class="segment_front" />
+      <geom name="body_078_rear_handle" class="segment_rear" />
+      <site name="body_078_front" class="segment_front" />
+      <site name="body_078_rear" class="segment_rear" />
+    </body>
+    <body name="body_079" pos="-132.385 0 0">
+      <joint name="body_079_x" type="slide" axis="1 0 0" />
+      <joint name="body_079_y" type="slide" axis="0 1 0" />
+      <joint name="body_079_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_079_board" class="segment_board" />
+      <geom name="body_079_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_079_front_handle" class="segment_front" />
+      <geom name="body_079_rear_handle" class="segment_rear" />
+      <site name="body_079_front" class="segment_front" />
+      <site name="body_079_rear" class="segment_rear" />
+    </body>
+    <body name="body_080" pos="-134.035 0 0">
+      <joint name="body_080_x" type="slide" axis="1 0 0" />
+      <joint name="body_080_y" type="slide" axis="0 1 0" />
+      <joint name="body_080_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_080_board" class="segment_board" />
+      <geom name="body_080_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_080_front_handle" class="segment_front" />
+      <geom name="body_080_rear_handle" class="segment_rear" />
+      <site name="body_080_front" class="segment_front" />
+      <site name="body_080_rear" class="segment_rear" />
+    </body>
+    <body name="body_081" pos="-135.685 0 0">
+      <joint name="body_081_x" type="slide" axis="1 0 0" />
+      <joint name="body_081_y" type="slide" axis="0 1 0" />
+      <joint name="body_081_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_081_board" class="segment_board" />
+      <geom name="body_081_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_081_front_handle" class="segment_front" />
+      <geom name="body_081_rear_handle" class="segment_rear" />
+      <site name="body_081_front" class="segment_front" />
+      <site name="body_081_rear" class="segment_rear" />
+    </body>
+    <body name="body_082" pos="-137.335 0 0">
+      <joint name="body_082_x" type="slide" axis="1 0 0" />
+      <joint name="body_082_y" type="slide" axis="0 1 0" />
+      <joint name="body_082_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_082_board" class="segment_board" />
+      <geom name="body_082_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_082_front_handle" class="segment_front" />
+      <geom name="body_082_rear_handle" class="segment_rear" />
+      <site name="body_082_front" class="segment_front" />
+      <site name="body_082_rear" class="segment_rear" />
+    </body>
+    <body name="body_083" pos="-138.985 0 0">
+      <joint name="body_083_x" type="slide" axis="1 0 0" />
+      <joint name="body_083_y" type="slide" axis="0 1 0" />
+      <joint name="body_083_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_083_board" class="segment_board" />
+      <geom name="body_083_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_083_front_handle" class="segment_front" />
+      <geom name="body_083_rear_handle" class="segment_rear" />
+      <site name="body_083_front" class="segment_front" />
+      <site name="body_083_rear" class="segment_rear" />
+    </body>
+    <body name="body_084" pos="-140.635 0 0">
+      <joint name="body_084_x" type="slide" axis="1 0 0" />
+      <joint name="body_084_y" type="slide" axis="0 1 0" />
+      <joint name="body_084_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_084_board" class="segment_board" />
+      <geom name="body_084_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_084_front_handle" class="segment_front" />
+      <geom name="body_084_rear_handle" class="segment_rear" />
+      <site name="body_084_front" class="segment_front" />
+      <site name="body_084_rear" class="segment_rear" />
+    </body>
+    <body name="body_085" pos="-142.285 0 0">
+      <joint name="body_085_x" type="slide" axis="1 0 0" />
+      <joint name="body_085_y" type="slide" axis="0 1 0" />
+      <joint name="body_085_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_085_board" class="segment_board" />
+      <geom name="body_085_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_085_front_handle" class="segment_front" />
+      <geom name="body_085_rear_handle" class="segment_rear" />
+      <site name="body_085_front" class="segment_front" />
+      <site name="body_085_rear" class="segment_rear" />
+    </body>
+    <body name="body_086" pos="-143.935 0 0">
+      <joint name="body_086_x" type="slide" axis="1 0 0" />
+      <joint name="body_086_y" type="slide" axis="0 1 0" />
+      <joint name="body_086_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_086_board" class="segment_board" />
+      <geom name="body_086_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_086_front_handle" class="segment_front" />
+      <geom name="body_086_rear_handle" class="segment_rear" />
+      <site name="body_086_front" class="segment_front" />
+      <site name="body_086_rear" class="segment_rear" />
+    </body>
+    <body name="body_087" pos="-145.585 0 0">
+      <joint name="body_087_x" type="slide" axis="1 0 0" />
+      <joint name="body_087_y" type="slide" axis="0 1 0" />
+      <joint name="body_087_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_087_board" class="segment_board" />
+      <geom name="body_087_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_087_front_handle" class="segment_front" />
+      <geom name="body_087_rear_handle" class="segment_rear" />
+      <site name="body_087_front" class="segment_front" />
+      <site name="body_087_rear" class="segment_rear" />
+    </body>
+    <body name="body_088" pos="-147.235 0 0">
+      <joint name="body_088_x" type="slide" axis="1 0 0" />
+      <joint name="body_088_y" type="slide" axis="0 1 0" />
+      <joint name="body_088_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_088_board" class="segment_board" />
+      <geom name="body_088_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_088_front_handle" class="segment_front" />
+      <geom name="body_088_rear_handle" class="segment_rear" />
+      <site name="body_088_front" class="segment_front" />
+      <site name="body_088_rear" class="segment_rear" />
+    </body>
+    <body name="body_089" pos="-148.885 0 0">
+      <joint name="body_089_x" type="slide" axis="1 0 0" />
+      <joint name="body_089_y" type="slide" axis="0 1 0" />
+      <joint name="body_089_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_089_board" class="segment_board" />
+      <geom name="body_089_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_089_front_handle" class="segment_front" />
+      <geom name="body_089_rear_handle" class="segment_rear" />
+      <site name="body_089_front" class="segment_front" />
+      <site name="body_089_rear" class="segment_rear" />
+    </body>
+    <body name="body_090" pos="-150.535 0 0">
+      <joint name="body_090_x" type="slide" axis="1 0 0" />
+      <joint name="body_090_y" type="slide" axis="0 1 0" />
+      <joint name="body_090_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_090_board" class="segment_board" />
+      <geom name="body_090_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_090_front_handle" class="segment_front" />
+      <geom name="body_090_rear_handle" class="segment_rear" />
+      <site name="body_090_front" class="segment_front" />
+      <site name="body_090_rear" class="segment_rear" />
+    </body>
+    <body name="body_091" pos="-152.185 0 0">
+      <joint name="body_091_x" type="slide" axis="1 0 0" />
+      <joint name="body_091_y" type="slide" axis="0 1 0" />
+      <joint name="body_091_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_091_board" class="segment_board" />
+      <geom name="body_091_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_091_front_handle" class="segment_front" />
+      <geom name="body_091_rear_handle" class="segment_rear" />
+      <site name="body_091_front" class="segment_front" />
+      <site name="body_091_rear" class="segment_rear" />
+    </body>
+    <body name="body_092" pos="-153.835 0 0">
+      <joint name="body_092_x" type="slide" axis="1 0 0" />
+      <joint name="body_092_y" type="slide" axis="0 1 0" />
+      <joint name="body_092_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_092_board" class="segment_board" />
+      <geom name="body_092_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_092_front_handle" class="segment_front" />
+      <geom name="body_092_rear_handle" class="segment_rear" />
+      <site name="body_092_front" class="segment_front" />
+      <site name="body_092_rear" class="segment_rear" />
+    </body>
+    <body name="body_093" pos="-155.485 0 0">
+      <joint name="body_093_x" type="slide" axis="1 0 0" />
+      <joint name="body_093_y" type="slide" axis="0 1 0" />
+      <joint name="body_093_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_093_board" class="segment_board" />
+      <geom name="body_093_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_093_front_handle" class="segment_front" />
+      <geom name="body_093_rear_handle" class="segment_rear" />
+      <site name="body_093_front" class="segment_front" />
+      <site name="body_093_rear" class="segment_rear" />
+    </body>
+    <body name="body_094" pos="-157.135 0 0">
+      <joint name="body_094_x" type="slide" axis="1 0 0" />
+      <joint name="body_094_y" type="slide" axis="0 1 0" />
+      <joint name="body_094_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_094_board" class="segment_board" />
+      <geom name="body_094_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_094_front_handle" class="segment_front" />
+      <geom name="body_094_rear_handle" class="segment_rear" />
+      <site name="body_094_front" class="segment_front" />
+      <site name="body_094_rear" class="segment_rear" />
+    </body>
+    <body name="body_095" pos="-158.785 0 0">
+      <joint name="body_095_x" type="slide" axis="1 0 0" />
+      <joint name="body_095_y" type="slide" axis="0 1 0" />
+      <joint name="body_095_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_095_board" class="segment_board" />
+      <geom name="body_095_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_095_front_handle" class="segment_front" />
+      <geom name="body_095_rear_handle" class="segment_rear" />
+      <site name="body_095_front" class="segment_front" />
+      <site name="body_095_rear" class="segment_rear" />
+    </body>
+    <body name="body_096" pos="-160.435 0 0">
+      <joint name="body_096_x" type="slide" axis="1 0 0" />
+      <joint name="body_096_y" type="slide" axis="0 1 0" />
+      <joint name="body_096_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_096_board" class="segment_board" />
+      <geom name="body_096_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_096_front_handle" class="segment_front" />
+      <geom name="body_096_rear_handle" class="segment_rear" />
+      <site name="body_096_front" class="segment_front" />
+      <site name="body_096_rear" class="segment_rear" />
+    </body>
+    <body name="body_097" pos="-162.085 0 0">
+      <joint name="body_097_x" type="slide" axis="1 0 0" />
+      <joint name="body_097_y" type="slide" axis="0 1 0" />
+      <joint name="body_097_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_097_board" class="segment_board" />
+      <geom name="body_097_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_097_front_handle" class="segment_front" />
+      <geom name="body_097_rear_handle" class="segment_rear" />
+      <site name="body_097_front" class="segment_front" />
+      <site name="body_097_rear" class="segment_rear" />
+    </body>
+    <body name="body_098" pos="-163.735 0 0">
+      <joint name="body_098_x" type="slide" axis="1 0 0" />
+      <joint name="body_098_y" type="slide" axis="0 1 0" />
+      <joint name="body_098_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_098_board" class="segment_board" />
+      <geom name="body_098_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_098_front_handle" class="segment_front" />
+      <geom name="body_098_rear_handle" class="segment_rear" />
+      <site name="body_098_front" class="segment_front" />
+      <site name="body_098_rear" class="segment_rear" />
+    </body>
+    <body name="body_099" pos="-165.385 0 0">
+      <joint name="body_099_x" type="slide" axis="1 0 0" />
+      <joint name="body_099_y" type="slide" axis="0 1 0" />
+      <joint name="body_099_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_099_board" class="segment_board" />
+      <geom name="body_099_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_099_front_handle" class="segment_front" />
+      <geom name="body_099_rear_handle" class="segment_rear" />
+      <site name="body_099_front" class="segment_front" />
+      <site name="body_099_rear" class="segment_rear" />
+    </body>
+    <body name="body_100" pos="-167.035 0 0">
+      <joint name="body_100_x" type="slide" axis="1 0 0" />
+      <joint name="body_100_y" type="slide" axis="0 1 0" />
+      <joint name="body_100_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_100_board" class="segment_board" />
+      <geom name="body_100_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_100_front_handle" class="segment_front" />
+      <geom name="body_100_rear_handle" class="segment_rear" />
+      <site name="body_100_front" class="segment_front" />
+      <site name="body_100_rear" class="segment_rear" />
+    </body>
+    <body name="body_101" pos="-168.685 0 0">
+      <joint name="body_101_x" type="slide" axis="1 0 0" />
+      <joint name="body_101_y" type="slide" axis="0 1 0" />
+      <joint name="body_101_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_101_board" class="segment_board" />
+      <geom name="body_101_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_101_front_handle" class="segment_front" />
+      <geom name="body_101_rear_handle" class="segment_rear" />
+      <site name="body_101_front" class="segment_front" />
+      <site name="body_101_rear" class="segment_rear" />
+    </body>
+    <body name="body_102" pos="-170.335 0 0">
+      <joint name="body_102_x" type="slide" axis="1 0 0" />
+      <joint name="body_102_y" type="slide" axis="0 1 0" />
+      <joint name="body_102_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_102_board" class="segment_board" />
+      <geom name="body_102_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_102_front_handle" class="segment_front" />
+      <geom name="body_102_rear_handle" class="segment_rear" />
+      <site name="body_102_front" class="segment_front" />
+      <site name="body_102_rear" class="segment_rear" />
+    </body>
+    <body name="body_103" pos="-171.985 0 0">
+      <joint name="body_103_x" type="slide" axis="1 0 0" />
+      <joint name="body_103_y" type="slide" axis="0 1 0" />
+      <joint name="body_103_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_103_board" class="segment_board" />
+      <geom name="body_103_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_103_front_handle" class="segment_front" />
+      <geom name="body_103_rear_handle" class="segment_rear" />
+      <site name="body_103_front" class="segment_front" />
+      <site name="body_103_rear" class="segment_rear" />
+    </body>
+    <body name="body_104" pos="-173.635 0 0">
+      <joint name="body_104_x" type="slide" axis="1 0 0" />
+      <joint name="body_104_y" type="slide" axis="0 1 0" />
+      <joint name="body_104_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_104_board" class="segment_board" />
+      <geom name="body_104_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_104_front_handle" class="segment_front" />
+      <geom name="body_104_rear_handle" class="segment_rear" />
+      <site name="body_104_front" class="segment_front" />
+      <site name="body_104_rear" class="segment_rear" />
+    </body>
+    <body name="body_105" pos="-175.285 0 0">
+      <joint name="body_105_x" type="slide" axis="1 0 0" />
+      <joint name="body_105_y" type="slide" axis="0 1 0" />
+      <joint name="body_105_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_105_board" class="segment_board" />
+      <geom name="body_105_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_105_front_handle" class="segment_front" />
+      <geom name="body_105_rear_handle" class="segment_rear" />
+      <site name="body_105_front" class="segment_front" />
+      <site name="body_105_rear" class="segment_rear" />
+    </body>
+    <body name="body_106" pos="-176.935 0 0">
+      <joint name="body_106_x" type="slide" axis="1 0 0" />
+      <joint name="body_106_y" type="slide" axis="0 1 0" />
+      <joint name="body_106_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_106_board" class="segment_board" />
+      <geom name="body_106_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_106_front_handle" class="segment_front" />
+      <geom name="body_106_rear_handle" class="segment_rear" />
+      <site name="body_106_front" class="segment_front" />
+      <site name="body_106_rear" class="segment_rear" />
+    </body>
+    <body name="body_107" pos="-178.585 0 0">
+      <joint name="body_107_x" type="slide" axis="1 0 0" />
+      <joint name="body_107_y" type="slide" axis="0 1 0" />
+      <joint name="body_107_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_107_board" class="segment_board" />
+      <geom name="body_107_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_107_front_handle" class="segment_front" />
+      <geom name="body_107_rear_handle" class="segment_rear" />
+      <site name="body_107_front" class="segment_front" />
+      <site name="body_107_rear" class="segment_rear" />
+    </body>
+    <body name="body_108" pos="-180.235 0 0">
+      <joint name="body_108_x" type="slide" axis="1 0 0" />
+      <joint name="body_108_y" type="slide" axis="0 1 0" />
+      <joint name="body_108_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_108_board" class="segment_board" />
+      <geom name="body_108_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_108_front_handle" class="segment_front" />
+      <geom name="body_108_rear_handle" class="segment_rear" />
+      <site name="body_108_front" class="segment_front" />
+      <site name="body_108_rear" class="segment_rear" />
+    </body>
+    <body name="body_109" pos="-181.885 0 0">
+      <joint name="body_109_x" type="slide" axis="1 0 0" />
+      <joint name="body_109_y" type="slide" axis="0 1 0" />
+      <joint name="body_109_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_109_board" class="segment_board" />
+      <geom name="body_109_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_109_front_handle" class="segment_front" />
+      <geom name="body_109_rear_handle" class="segment_rear" />
+      <site name="body_109_front" class="segment_front" />
+      <site name="body_109_rear" class="segment_rear" />
+    </body>
+    <body name="body_110" pos="-183.535 0 0">
+      <joint name="body_110_x" type="slide" axis="1 0 0" />
+      <joint name="body_110_y" type="slide" axis="0 1 0" />
+      <joint name="body_110_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_110_board" class="segment_board" />
+      <geom name="body_110_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_110_front_handle" class="segment_front" />
+      <geom name="body_110_rear_handle" class="segment_rear" />
+      <site name="body_110_front" class="segment_front" />
+      <site name="body_110_rear" class="segment_rear" />
+    </body>
+    <body name="body_111" pos="-185.185 0 0">
+      <joint name="body_111_x" type="slide" axis="1 0 0" />
+      <joint name="body_111_y" type="slide" axis="0 1 0" />
+      <joint name="body_111_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_111_board" class="segment_board" />
+      <geom name="body_111_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_111_front_handle" class="segment_front" />
+      <geom name="body_111_rear_handle" class="segment_rear" />
+      <site name="body_111_front" class="segment_front" />
+      <site name="body_111_rear" class="segment_rear" />
+    </body>
+    <body name="body_112" pos="-186.835 0 0">
+      <joint name="body_112_x" type="slide" axis="1 0 0" />
+      <joint name="body_112_y" type="slide" axis="0 1 0" />
+      <joint name="body_112_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_112_board" class="segment_board" />
+      <geom name="body_112_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_112_front_handle" class="segment_front" />
+      <geom name="body_112_rear_handle" class="segment_rear" />
+      <site name="body_112_front" class="segment_front" />
+      <site name="body_112_rear" class="segment_rear" />
+    </body>
+    <body name="body_113" pos="-188.485 0 0">
+      <joint name="body_113_x" type="slide" axis="1 0 0" />
+      <joint name="body_113_y" type="slide" axis="0 1 0" />
+      <joint name="body_113_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_113_board" class="segment_board" />
+      <geom name="body_113_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_113_front_handle" class="segment_front" />
+      <geom name="body_113_rear_handle" class="segment_rear" />
+      <site name="body_113_front" class="segment_front" />
+      <site name="body_113_rear" class="segment_rear" />
+    </body>
+    <body name="body_114" pos="-190.135 0 0">
+      <joint name="body_114_x" type="slide" axis="1 0 0" />
+      <joint name="body_114_y" type="slide" axis="0 1 0" />
+      <joint name="body_114_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_114_board" class="segment_board" />
+      <geom name="body_114_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_114_front_handle" class="segment_front" />
+      <geom name="body_114_rear_handle" class="segment_rear" />
+      <site name="body_114_front" class="segment_front" />
+      <site name="body_114_rear" class="segment_rear" />
+    </body>
+    <body name="body_115" pos="-191.785 0 0">
+      <joint name="body_115_x" type="slide" axis="1 0 0" />
+      <joint name="body_115_y" type="slide" axis="0 1 0" />
+      <joint name="body_115_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_115_board" class="segment_board" />
+      <geom name="body_115_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_115_front_handle" class="segment_front" />
+      <geom name="body_115_rear_handle" class="segment_rear" />
+      <site name="body_115_front" class="segment_front" />
+      <site name="body_115_rear" class="segment_rear" />
+    </body>
+    <body name="body_116" pos="-193.435 0 0">
+      <joint name="body_116_x" type="slide" axis="1 0 0" />
+      <joint name="body_116_y" type="slide" axis="0 1 0" />
+      <joint name="body_116_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_116_board" class="segment_board" />
+      <geom name="body_116_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_116_front_handle" class="segment_front" />
+      <geom name="body_116_rear_handle" class="segment_rear" />
+      <site name="body_116_front" class="segment_front" />
+      <site name="body_116_rear" class="segment_rear" />
+    </body>
+    <body name="body_117" pos="-195.085 0 0">
+      <joint name="body_117_x" type="slide" axis="1 0 0" />
+      <joint name="body_117_y" type="slide" axis="0 1 0" />
+      <joint name="body_117_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_117_board" class="segment_board" />
+      <geom name="body_117_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_117_front_handle" class="segment_front" />
+      <geom name="body_117_rear_handle" class="segment_rear" />
+      <site name="body_117_front" class="segment_front" />
+      <site name="body_117_rear" class="segment_rear" />
+    </body>
+    <body name="body_118" pos="-196.735 0 0">
+      <joint name="body_118_x" type="slide" axis="1 0 0" />
+      <joint name="body_118_y" type="slide" axis="0 1 0" />
+      <joint name="body_118_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_118_board" class="segment_board" />
+      <geom name="body_118_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_118_front_handle" class="segment_front" />
+      <geom name="body_118_rear_handle" class="segment_rear" />
+      <site name="body_118_front" class="segment_front" />
+      <site name="body_118_rear" class="segment_rear" />
+    </body>
+    <body name="body_119" pos="-198.385 0 0">
+      <joint name="body_119_x" type="slide" axis="1 0 0" />
+      <joint name="body_119_y" type="slide" axis="0 1 0" />
+      <joint name="body_119_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_119_board" class="segment_board" />
+      <geom name="body_119_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_119_front_handle" class="segment_front" />
+      <geom name="body_119_rear_handle" class="segment_rear" />
+      <site name="body_119_front" class="segment_front" />
+      <site name="body_119_rear" class="segment_rear" />
+    </body>
+    <body name="body_120" pos="-200.035 0 0">
+      <joint name="body_120_x" type="slide" axis="1 0 0" />
+      <joint name="body_120_y" type="slide" axis="0 1 0" />
+      <joint name="body_120_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_120_board" class="segment_board" />
+      <geom name="body_120_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_120_front_handle" class="segment_front" />
+      <geom name="body_120_rear_handle" class="segment_rear" />
+      <site name="body_120_front" class="segment_front" />
+      <site name="body_120_rear" class="segment_rear" />
+    </body>
+    <body name="body_121" pos="-201.685 0 0">
+      <joint name="body_121_x" type="slide" axis="1 0 0" />
+      <joint name="body_121_y" type="slide" axis="0 1 0" />
+      <joint name="body_121_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_121_board" class="segment_board" />
+      <geom name="body_121_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_121_front_handle" class="segment_front" />
+      <geom name="body_121_rear_handle" class="segment_rear" />
+      <site name="body_121_front" class="segment_front" />
+      <site name="body_121_rear" class="segment_rear" />
+    </body>
+    <body name="body_122" pos="-203.335 0 0">
+      <joint name="body_122_x" type="slide" axis="1 0 0" />
+      <joint name="body_122_y" type="slide" axis="0 1 0" />
+      <joint name="body_122_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_122_board" class="segment_board" />
+      <geom name="body_122_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_122_front_handle" class="segment_front" />
+      <geom name="body_122_rear_handle" class="segment_rear" />
+      <site name="body_122_front" class="segment_front" />
+      <site name="body_122_rear" class="segment_rear" />
+    </body>
+    <body name="body_123" pos="-204.985 0 0">
+      <joint name="body_123_x" type="slide" axis="1 0 0" />
+      <joint name="body_123_y" type="slide" axis="0 1 0" />
+      <joint name="body_123_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_123_board" class="segment_board" />
+      <geom name="body_123_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_123_front_handle" class="segment_front" />
+      <geom name="body_123_rear_handle" class="segment_rear" />
+      <site name="body_123_front" class="segment_front" />
+      <site name="body_123_rear" class="segment_rear" />
+    </body>
+    <body name="body_124" pos="-206.635 0 0">
+      <joint name="body_124_x" type="slide" axis="1 0 0" />
+      <joint name="body_124_y" type="slide" axis="0 1 0" />
+      <joint name="body_124_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_124_board" class="segment_board" />
+      <geom name="body_124_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_124_front_handle" class="segment_front" />
+      <geom name="body_124_rear_handle" class="segment_rear" />
+      <site name="body_124_front" class="segment_front" />
+      <site name="body_124_rear" class="segment_rear" />
+    </body>
+    <body name="body_125" pos="-208.285 0 0">
+      <joint name="body_125_x" type="slide" axis="1 0 0" />
+      <joint name="body_125_y" type="slide" axis="0 1 0" />
+      <joint name="body_125_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_125_board" class="segment_board" />
+      <geom name="body_125_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_125_front_handle" class="segment_front" />
+      <geom name="body_125_rear_handle" class="segment_rear" />
+      <site name="body_125_front" class="segment_front" />
+      <site name="body_125_rear" class="segment_rear" />
+    </body>
+    <body name="body_126" pos="-209.935 0 0">
+      <joint name="body_126_x" type="slide" axis="1 0 0" />
+      <joint name="body_126_y" type="slide" axis="0 1 0" />
+      <joint name="body_126_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_126_board" class="segment_board" />
+      <geom name="body_126_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_126_front_handle" class="segment_front" />
+      <geom name="body_126_rear_handle" class="segment_rear" />
+      <site name="body_126_front" class="segment_front" />
+      <site name="body_126_rear" class="segment_rear" />
+    </body>
+    <body name="body_127" pos="-211.585 0 0">
+      <joint name="body_127_x" type="slide" axis="1 0 0" />
+      <joint name="body_127_y" type="slide" axis="0 1 0" />
+      <joint name="body_127_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_127_board" class="segment_board" />
+      <geom name="body_127_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_127_front_handle" class="segment_front" />
+      <geom name="body_127_rear_handle" class="segment_rear" />
+      <site name="body_127_front" class="segment_front" />
+      <site name="body_127_rear" class="segment_rear" />
+    </body>
+    <body name="body_128" pos="-213.235 0 0">
+      <joint name="body_128_x" type="slide" axis="1 0 0" />
+      <joint name="body_128_y" type="slide" axis="0 1 0" />
+      <joint name="body_128_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_128_board" class="segment_board" />
+      <geom name="body_128_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_128_front_handle" class="segment_front" />
+      <geom name="body_128_rear_handle" class="segment_rear" />
+      <site name="body_128_front" class="segment_front" />
+      <site name="body_128_rear" class="segment_rear" />
+    </body>
+    <body name="body_129" pos="-214.885 0 0">
+      <joint name="body_129_x" type="slide" axis="1 0 0" />
+      <joint name="body_129_y" type="slide" axis="0 1 0" />
+      <joint name="body_129_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_129_board" class="segment_board" />
+      <geom name="body_129_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_129_front_handle" class="segment_front" />
+      <geom name="body_129_rear_handle" class="segment_rear" />
+      <site name="body_129_front" class="segment_front" />
+      <site name="body_129_rear" class="segment_rear" />
+    </body>
+    <body name="body_130" pos="-216.535 0 0">
+      <joint name="body_130_x" type="slide" axis="1 0 0" />
+      <joint name="body_130_y" type="slide" axis="0 1 0" />
+      <joint name="body_130_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_130_board" class="segment_board" />
+      <geom name="body_130_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_130_front_handle" class="segment_front" />
+      <geom name="body_130_rear_handle" class="segment_rear" />
+      <site name="body_130_front" class="segment_front" />
+      <site name="body_130_rear" class="segment_rear" />
+    </body>
+    <body name="body_131" pos="-218.185 0 0">
+      <joint name="body_131_x" type="slide" axis="1 0 0" />
+      <joint name="body_131_y" type="slide" axis="0 1 0" />
+      <joint name="body_131_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_131_board" class="segment_board" />
+      <geom name="body_131_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_131_front_handle" class="segment_front" />
+      <geom name="body_131_rear_handle" class="segment_rear" />
+      <site name="body_131_front" class="segment_front" />
+      <site name="body_131_rear" class="segment_rear" />
+    </body>
+    <body name="body_132" pos="-219.835 0 0">
+      <joint name="body_132_x" type="slide" axis="1 0 0" />
+      <joint name="body_132_y" type="slide" axis="0 1 0" />
+      <joint name="body_132_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_132_board" class="segment_board" />
+      <geom name="body_132_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_132_front_handle" class="segment_front" />
+      <geom name="body_132_rear_handle" class="segment_rear" />
+      <site name="body_132_front" class="segment_front" />
+      <site name="body_132_rear" class="segment_rear" />
+    </body>
+    <body name="body_133" pos="-221.485 0 0">
+      <joint name="body_133_x" type="slide" axis="1 0 0" />
+      <joint name="body_133_y" type="slide" axis="0 1 0" />
+      <joint name="body_133_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_133_board" class="segment_board" />
+      <geom name="body_133_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_133_front_handle" class="segment_front" />
+      <geom name="body_133_rear_handle" class="segment_rear" />
+      <site name="body_133_front" class="segment_front" />
+      <site name="body_133_rear" class="segment_rear" />
+    </body>
+    <body name="body_134" pos="-223.135 0 0">
+      <joint name="body_134_x" type="slide" axis="1 0 0" />
+      <joint name="body_134_y" type="slide" axis="0 1 0" />
+      <joint name="body_134_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_134_board" class="segment_board" />
+      <geom name="body_134_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_134_front_handle" class="segment_front" />
+      <geom name="body_134_rear_handle" class="segment_rear" />
+      <site name="body_134_front" class="segment_front" />
+      <site name="body_134_rear" class="segment_rear" />
+    </body>
+    <body name="body_135" pos="-224.785 0 0">
+      <joint name="body_135_x" type="slide" axis="1 0 0" />
+      <joint name="body_135_y" type="slide" axis="0 1 0" />
+      <joint name="body_135_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_135_board" class="segment_board" />
+      <geom name="body_135_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_135_front_handle" class="segment_front" />
+      <geom name="body_135_rear_handle" class="segment_rear" />
+      <site name="body_135_front" class="segment_front" />
+      <site name="body_135_rear" class="segment_rear" />
+    </body>
+    <body name="body_136" pos="-226.435 0 0">
+      <joint name="body_136_x" type="slide" axis="1 0 0" />
+      <joint name="body_136_y" type="slide" axis="0 1 0" />
+      <joint name="body_136_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_136_board" class="segment_board" />
+      <geom name="body_136_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_136_front_handle" class="segment_front" />
+      <geom name="body_136_rear_handle" class="segment_rear" />
+      <site name="body_136_front" class="segment_front" />
+      <site name="body_136_rear" class="segment_rear" />
+    </body>
+    <body name="body_137" pos="-228.085 0 0">
+      <joint name="body_137_x" type="slide" axis="1 0 0" />
+      <joint name="body_137_y" type="slide" axis="0 1 0" />
+      <joint name="body_137_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_137_board" class="segment_board" />
+      <geom name="body_137_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_137_front_handle" class="segment_front" />
+      <geom name="body_137_rear_handle" class="segment_rear" />
+      <site name="body_137_front" class="segment_front" />
+      <site name="body_137_rear" class="segment_rear" />
+    </body>
+    <body name="body_138" pos="-229.735 0 0">
+      <joint name="body_138_x" type="slide" axis="1 0 0" />
+      <joint name="body_138_y" type="slide" axis="0 1 0" />
+      <joint name="body_138_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_138_board" class="segment_board" />
+      <geom name="body_138_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_138_front_handle" class="segment_front" />
+      <geom name="body_138_rear_handle" class="segment_rear" />
+      <site name="body_138_front" class="segment_front" />
+      <site name="body_138_rear" class="segment_rear" />
+    </body>
+    <body name="body_139" pos="-231.385 0 0">
+      <joint name="body_139_x" type="slide" axis="1 0 0" />
+      <joint name="body_139_y" type="slide" axis="0 1 0" />
+      <joint name="body_139_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_139_board" class="segment_board" />
+      <geom name="body_139_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_139_front_handle" class="segment_front" />
+      <geom name="body_139_rear_handle" class="segment_rear" />
+      <site name="body_139_front" class="segment_front" />
+      <site name="body_139_rear" class="segment_rear" />
+    </body>
+    <body name="body_140" pos="-233.035 0 0">
+      <joint name="body_140_x" type="slide" axis="1 0 0" />
+      <joint name="body_140_y" type="slide" axis="0 1 0" />
+      <joint name="body_140_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_140_board" class="segment_board" />
+      <geom name="body_140_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_140_front_handle" class="segment_front" />
+      <geom name="body_140_rear_handle" class="segment_rear" />
+      <site name="body_140_front" class="segment_front" />
+      <site name="body_140_rear" class="segment_rear" />
+    </body>
+    <body name="body_141" pos="-234.685 0 0">
+      <joint name="body_141_x" type="slide" axis="1 0 0" />
+      <joint name="body_141_y" type="slide" axis="0 1 0" />
+      <joint name="body_141_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_141_board" class="segment_board" />
+      <geom name="body_141_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_141_front_handle" class="segment_front" />
+      <geom name="body_141_rear_handle" class="segment_rear" />
+      <site name="body_141_front" class="segment_front" />
+      <site name="body_141_rear" class="segment_rear" />
+    </body>
+    <body name="body_142" pos="-236.335 0 0">
+      <joint name="body_142_x" type="slide" axis="1 0 0" />
+      <joint name="body_142_y" type="slide" axis="0 1 0" />
+      <joint name="body_142_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_142_board" class="segment_board" />
+      <geom name="body_142_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_142_front_handle" class="segment_front" />
+      <geom name="body_142_rear_handle" class="segment_rear" />
+      <site name="body_142_front" class="segment_front" />
+      <site name="body_142_rear" class="segment_rear" />
+    </body>
+    <body name="body_143" pos="-237.985 0 0">
+      <joint name="body_143_x" type="slide" axis="1 0 0" />
+      <joint name="body_143_y" type="slide" axis="0 1 0" />
+      <joint name="body_143_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_143_board" class="segment_board" />
+      <geom name="body_143_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_143_front_handle" class="segment_front" />
+      <geom name="body_143_rear_handle" class="segment_rear" />
+      <site name="body_143_front" class="segment_front" />
+      <site name="body_143_rear" class="segment_rear" />
+    </body>
+    <body name="body_144" pos="-239.635 0 0">
+      <joint name="body_144_x" type="slide" axis="1 0 0" />
+      <joint name="body_144_y" type="slide" axis="0 1 0" />
+      <joint name="body_144_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_144_board" class="segment_board" />
+      <geom name="body_144_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_144_front_handle" class="segment_front" />
+      <geom name="body_144_rear_handle" class="segment_rear" />
+      <site name="body_144_front" class="segment_front" />
+      <site name="body_144_rear" class="segment_rear" />
+    </body>
+    <body name="body_145" pos="-241.285 0 0">
+      <joint name="body_145_x" type="slide" axis="1 0 0" />
+      <joint name="body_145_y" type="slide" axis="0 1 0" />
+      <joint name="body_145_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_145_board" class="segment_board" />
+      <geom name="body_145_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_145_front_handle" class="segment_front" />
+      <geom name="body_145_rear_handle" class="segment_rear" />
+      <site name="body_145_front" class="segment_front" />
+      <site name="body_145_rear" class="segment_rear" />
+    </body>
+    <body name="body_146" pos="-242.935 0 0">
+      <joint name="body_146_x" type="slide" axis="1 0 0" />
+      <joint name="body_146_y" type="slide" axis="0 1 0" />
+      <joint name="body_146_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_146_board" class="segment_board" />
+      <geom name="body_146_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_146_front_handle" class="segment_front" />
+      <geom name="body_146_rear_handle" class="segment_rear" />
+      <site name="body_146_front" class="segment_front" />
+      <site name="body_146_rear" class="segment_rear" />
+    </body>
+    <body name="body_147" pos="-244.585 0 0">
+      <joint name="body_147_x" type="slide" axis="1 0 0" />
+      <joint name="body_147_y" type="slide" axis="0 1 0" />
+      <joint name="body_147_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_147_board" class="segment_board" />
+      <geom name="body_147_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_147_front_handle" class="segment_front" />
+      <geom name="body_147_rear_handle" class="segment_rear" />
+      <site name="body_147_front" class="segment_front" />
+      <site name="body_147_rear" class="segment_rear" />
+    </body>
+    <body name="body_148" pos="-246.235 0 0">
+      <joint name="body_148_x" type="slide" axis="1 0 0" />
+      <joint name="body_148_y" type="slide" axis="0 1 0" />
+      <joint name="body_148_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_148_board" class="segment_board" />
+      <geom name="body_148_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_148_front_handle" class="segment_front" />
+      <geom name="body_148_rear_handle" class="segment_rear" />
+      <site name="body_148_front" class="segment_front" />
+      <site name="body_148_rear" class="segment_rear" />
+    </body>
+    <body name="body_149" pos="-247.885 0 0">
+      <joint name="body_149_x" type="slide" axis="1 0 0" />
+      <joint name="body_149_y" type="slide" axis="0 1 0" />
+      <joint name="body_149_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_149_board" class="segment_board" />
+      <geom name="body_149_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_149_front_handle" class="segment_front" />
+      <geom name="body_149_rear_handle" class="segment_rear" />
+      <site name="body_149_front" class="segment_front" />
+      <site name="body_149_rear" class="segment_rear" />
+    </body>
+    <body name="body_150" pos="-249.535 0 0">
+      <joint name="body_150_x" type="slide" axis="1 0 0" />
+      <joint name="body_150_y" type="slide" axis="0 1 0" />
+      <joint name="body_150_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_150_board" class="segment_board" />
+      <geom name="body_150_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_150_front_handle" class="segment_front" />
+      <geom name="body_150_rear_handle" class="segment_rear" />
+      <site name="body_150_front" class="segment_front" />
+      <site name="body_150_rear" class="segment_rear" />
+    </body>
+    <body name="body_151" pos="-251.185 0 0">
+      <joint name="body_151_x" type="slide" axis="1 0 0" />
+      <joint name="body_151_y" type="slide" axis="0 1 0" />
+      <joint name="body_151_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_151_board" class="segment_board" />
+      <geom name="body_151_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_151_front_handle" class="segment_front" />
+      <geom name="body_151_rear_handle" class="segment_rear" />
+      <site name="body_151_front" class="segment_front" />
+      <site name="body_151_rear" class="segment_rear" />
+    </body>
+    <body name="body_152" pos="-252.835 0 0">
+      <joint name="body_152_x" type="slide" axis="1 0 0" />
+      <joint name="body_152_y" type="slide" axis="0 1 0" />
+      <joint name="body_152_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_152_board" class="segment_board" />
+      <geom name="body_152_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_152_front_handle" class="segment_front" />
+      <geom name="body_152_rear_handle" class="segment_rear" />
+      <site name="body_152_front" class="segment_front" />
+      <site name="body_152_rear" class="segment_rear" />
+    </body>
+    <body name="body_153" pos="-254.485 0 0">
+      <joint name="body_153_x" type="slide" axis="1 0 0" />
+      <joint name="body_153_y" type="slide" axis="0 1 0" />
+      <joint name="body_153_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_153_board" class="segment_board" />
+      <geom name="body_153_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_153_front_handle" class="segment_front" />
+      <geom name="body_153_rear_handle" class="segment_rear" />
+      <site name="body_153_front" class="segment_front" />
+      <site name="body_153_rear" class="segment_rear" />
+    </body>
+    <body name="body_154" pos="-256.135 0 0">
+      <joint name="body_154_x" type="slide" axis="1 0 0" />
+      <joint name="body_154_y" type="slide" axis="0 1 0" />
+      <joint name="body_154_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_154_board" class="segment_board" />
+      <geom name="body_154_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_154_front_handle" class="segment_front" />
+      <geom name="body_154_rear_handle" class="segment_rear" />
+      <site name="body_154_front" class="segment_front" />
+      <site name="body_154_rear" class="segment_rear" />
+    </body>
+    <body name="body_155" pos="-257.785 0 0">
+      <joint name="body_155_x" type="slide" axis="1 0 0" />
+      <joint name="body_155_y" type="slide" axis="0 1 0" />
+      <joint name="body_155_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_155_board" class="segment_board" />
+      <geom name="body_155_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_155_front_handle" class="segment_front" />
+      <geom name="body_155_rear_handle" class="segment_rear" />
+      <site name="body_155_front" class="segment_front" />
+      <site name="body_155_rear" class="segment_rear" />
+    </body>
+    <body name="body_156" pos="-259.435 0 0">
+      <joint name="body_156_x" type="slide" axis="1 0 0" />
+      <joint name="body_156_y" type="slide" axis="0 1 0" />
+      <joint name="body_156_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_156_board" class="segment_board" />
+      <geom name="body_156_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_156_front_handle" class="segment_front" />
+      <geom name="body_156_rear_handle" class="segment_rear" />
+      <site name="body_156_front" class="segment_front" />
+      <site name="body_156_rear" class="segment_rear" />
+    </body>
+    <body name="body_157" pos="-261.085 0 0">
+      <joint name="body_157_x" type="slide" axis="1 0 0" />
+      <joint name="body_157_y" type="slide" axis="0 1 0" />
+      <joint name="body_157_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_157_board" class="segment_board" />
+      <geom name="body_157_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_157_front_handle" class="segment_front" />
+      <geom name="body_157_rear_handle" class="segment_rear" />
+      <site name="body_157_front" class="segment_front" />
+      <site name="body_157_rear" class="segment_rear" />
+    </body>
+    <body name="body_158" pos="-262.735 0 0">
+      <joint name="body_158_x" type="slide" axis="1 0 0" />
+      <joint name="body_158_y" type="slide" axis="0 1 0" />
+      <joint name="body_158_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_158_board" class="segment_board" />
+      <geom name="body_158_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_158_front_handle" class="segment_front" />
+      <geom name="body_158_rear_handle" class="segment_rear" />
+      <site name="body_158_front" class="segment_front" />
+      <site name="body_158_rear" class="segment_rear" />
+    </body>
+    <body name="body_159" pos="-264.385 0 0">
+      <joint name="body_159_x" type="slide" axis="1 0 0" />
+      <joint name="body_159_y" type="slide" axis="0 1 0" />
+      <joint name="body_159_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_159_board" class="segment_board" />
+      <geom name="body_159_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_159_front_handle" class="segment_front" />
+      <geom name="body_159_rear_handle" class="segment_rear" />
+      <site name="body_159_front" class="segment_front" />
+      <site name="body_159_rear" class="segment_rear" />
+    </body>
+    <body name="body_160" pos="-266.035 0 0">
+      <joint name="body_160_x" type="slide" axis="1 0 0" />
+      <joint name="body_160_y" type="slide" axis="0 1 0" />
+      <joint name="body_160_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_160_board" class="segment_board" />
+      <geom name="body_160_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_160_front_handle" class="segment_front" />
+      <geom name="body_160_rear_handle" class="segment_rear" />
+      <site name="body_160_front" class="segment_front" />
+      <site name="body_160_rear" class="segment_rear" />
+    </body>
+    <body name="body_161" pos="-267.685 0 0">
+      <joint name="body_161_x" type="slide" axis="1 0 0" />
+      <joint name="body_161_y" type="slide" axis="0 1 0" />
+      <joint name="body_161_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_161_board" class="segment_board" />
+      <geom name="body_161_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_161_front_handle" class="segment_front" />
+      <geom name="body_161_rear_handle" class="segment_rear" />
+      <site name="body_161_front" class="segment_front" />
+      <site name="body_161_rear" class="segment_rear" />
+    </body>
+    <body name="body_162" pos="-269.335 0 0">
+      <joint name="body_162_x" type="slide" axis="1 0 0" />
+      <joint name="body_162_y" type="slide" axis="0 1 0" />
+      <joint name="body_162_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_162_board" class="segment_board" />
+      <geom name="body_162_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_162_front_handle" class="segment_front" />
+      <geom name="body_162_rear_handle" class="segment_rear" />
+      <site name="body_162_front" class="segment_front" />
+      <site name="body_162_rear" class="segment_rear" />
+    </body>
+    <body name="body_163" pos="-270.985 0 0">
+      <joint name="body_163_x" type="slide" axis="1 0 0" />
+      <joint name="body_163_y" type="slide" axis="0 1 0" />
+      <joint name="body_163_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_163_board" class="segment_board" />
+      <geom name="body_163_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_163_front_handle" class="segment_front" />
+      <geom name="body_163_rear_handle" class="segment_rear" />
+      <site name="body_163_front" class="segment_front" />
+      <site name="body_163_rear" class="segment_rear" />
+    </body>
+    <body name="body_164" pos="-272.635 0 0">
+      <joint name="body_164_x" type="slide" axis="1 0 0" />
+      <joint name="body_164_y" type="slide" axis="0 1 0" />
+      <joint name="body_164_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_164_board" class="segment_board" />
+      <geom name="body_164_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_164_front_handle" class="segment_front" />
+      <geom name="body_164_rear_handle" class="segment_rear" />
+      <site name="body_164_front" class="segment_front" />
+      <site name="body_164_rear" class="segment_rear" />
+    </body>
+    <body name="body_165" pos="-274.285 0 0">
+      <joint name="body_165_x" type="slide" axis="1 0 0" />
+      <joint name="body_165_y" type="slide" axis="0 1 0" />
+      <joint name="body_165_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_165_board" class="segment_board" />
+      <geom name="body_165_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_165_front_handle" class="segment_front" />
+      <geom name="body_165_rear_handle" class="segment_rear" />
+      <site name="body_165_front" class="segment_front" />
+      <site name="body_165_rear" class="segment_rear" />
+    </body>
+    <body name="body_166" pos="-275.935 0 0">
+      <joint name="body_166_x" type="slide" axis="1 0 0" />
+      <joint name="body_166_y" type="slide" axis="0 1 0" />
+      <joint name="body_166_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_166_board" class="segment_board" />
+      <geom name="body_166_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_166_front_handle" class="segment_front" />
+      <geom name="body_166_rear_handle" class="segment_rear" />
+      <site name="body_166_front" class="segment_front" />
+      <site name="body_166_rear" class="segment_rear" />
+    </body>
+    <body name="body_167" pos="-277.585 0 0">
+      <joint name="body_167_x" type="slide" axis="1 0 0" />
+      <joint name="body_167_y" type="slide" axis="0 1 0" />
+      <joint name="body_167_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_167_board" class="segment_board" />
+      <geom name="body_167_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_167_front_handle" class="segment_front" />
+      <geom name="body_167_rear_handle" class="segment_rear" />
+      <site name="body_167_front" class="segment_front" />
+      <site name="body_167_rear" class="segment_rear" />
+    </body>
+    <body name="body_168" pos="-279.235 0 0">
+      <joint name="body_168_x" type="slide" axis="1 0 0" />
+      <joint name="body_168_y" type="slide" axis="0 1 0" />
+      <joint name="body_168_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_168_board" class="segment_board" />
+      <geom name="body_168_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_168_front_handle" class="segment_front" />
+      <geom name="body_168_rear_handle" class="segment_rear" />
+      <site name="body_168_front" class="segment_front" />
+      <site name="body_168_rear" class="segment_rear" />
+    </body>
+    <body name="body_169" pos="-280.885 0 0">
+      <joint name="body_169_x" type="slide" axis="1 0 0" />
+      <joint name="body_169_y" type="slide" axis="0 1 0" />
+      <joint name="body_169_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_169_board" class="segment_board" />
+      <geom name="body_169_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_169_front_handle" class="segment_front" />
+      <geom name="body_169_rear_handle" class="segment_rear" />
+      <site name="body_169_front" class="segment_front" />
+      <site name="body_169_rear" class="segment_rear" />
+    </body>
+    <body name="body_170" pos="-282.535 0 0">
+      <joint name="body_170_x" type="slide" axis="1 0 0" />
+      <joint name="body_170_y" type="slide" axis="0 1 0" />
+      <joint name="body_170_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_170_board" class="segment_board" />
+      <geom name="body_170_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_170_front_handle" class="segment_front" />
+      <geom name="body_170_rear_handle" class="segment_rear" />
+      <site name="body_170_front" class="segment_front" />
+      <site name="body_170_rear" class="segment_rear" />
+    </body>
+    <body name="body_171" pos="-284.185 0 0">
+      <joint name="body_171_x" type="slide" axis="1 0 0" />
+      <joint name="body_171_y" type="slide" axis="0 1 0" />
+      <joint name="body_171_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_171_board" class="segment_board" />
+      <geom name="body_171_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_171_front_handle" class="segment_front" />
+      <geom name="body_171_rear_handle" class="segment_rear" />
+      <site name="body_171_front" class="segment_front" />
+      <site name="body_171_rear" class="segment_rear" />
+    </body>
+    <body name="body_172" pos="-285.835 0 0">
+      <joint name="body_172_x" type="slide" axis="1 0 0" />
+      <joint name="body_172_y" type="slide" axis="0 1 0" />
+      <joint name="body_172_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_172_board" class="segment_board" />
+      <geom name="body_172_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_172_front_handle" class="segment_front" />
+      <geom name="body_172_rear_handle" class="segment_rear" />
+      <site name="body_172_front" class="segment_front" />
+      <site name="body_172_rear" class="segment_rear" />
+    </body>
+    <body name="body_173" pos="-287.485 0 0">
+      <joint name="body_173_x" type="slide" axis="1 0 0" />
+      <joint name="body_173_y" type="slide" axis="0 1 0" />
+      <joint name="body_173_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_173_board" class="segment_board" />
+      <geom name="body_173_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_173_front_handle" class="segment_front" />
+      <geom name="body_173_rear_handle" class="segment_rear" />
+      <site name="body_173_front" class="segment_front" />
+      <site name="body_173_rear" class="segment_rear" />
+    </body>
+    <body name="body_174" pos="-289.135 0 0">
+      <joint name="body_174_x" type="slide" axis="1 0 0" />
+      <joint name="body_174_y" type="slide" axis="0 1 0" />
+      <joint name="body_174_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_174_board" class="segment_board" />
+      <geom name="body_174_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_174_front_handle" class="segment_front" />
+      <geom name="body_174_rear_handle" class="segment_rear" />
+      <site name="body_174_front" class="segment_front" />
+      <site name="body_174_rear" class="segment_rear" />
+    </body>
+    <body name="body_175" pos="-290.785 0 0">
+      <joint name="body_175_x" type="slide" axis="1 0 0" />
+      <joint name="body_175_y" type="slide" axis="0 1 0" />
+      <joint name="body_175_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_175_board" class="segment_board" />
+      <geom name="body_175_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_175_front_handle" class="segment_front" />
+      <geom name="body_175_rear_handle" class="segment_rear" />
+      <site name="body_175_front" class="segment_front" />
+      <site name="body_175_rear" class="segment_rear" />
+    </body>
+    <body name="body_176" pos="-292.435 0 0">
+      <joint name="body_176_x" type="slide" axis="1 0 0" />
+      <joint name="body_176_y" type="slide" axis="0 1 0" />
+      <joint name="body_176_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_176_board" class="segment_board" />
+      <geom name="body_176_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_176_front_handle" class="segment_front" />
+      <geom name="body_176_rear_handle" class="segment_rear" />
+      <site name="body_176_front" class="segment_front" />
+      <site name="body_176_rear" class="segment_rear" />
+    </body>
+    <body name="body_177" pos="-294.085 0 0">
+      <joint name="body_177_x" type="slide" axis="1 0 0" />
+      <joint name="body_177_y" type="slide" axis="0 1 0" />
+      <joint name="body_177_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_177_board" class="segment_board" />
+      <geom name="body_177_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_177_front_handle" class="segment_front" />
+      <geom name="body_177_rear_handle" class="segment_rear" />
+      <site name="body_177_front" class="segment_front" />
+      <site name="body_177_rear" class="segment_rear" />
+    </body>
+    <body name="body_178" pos="-295.735 0 0">
+      <joint name="body_178_x" type="slide" axis="1 0 0" />
+      <joint name="body_178_y" type="slide" axis="0 1 0" />
+      <joint name="body_178_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_178_board" class="segment_board" />
+      <geom name="body_178_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_178_front_handle" class="segment_front" />
+      <geom name="body_178_rear_handle" class="segment_rear" />
+      <site name="body_178_front" class="segment_front" />
+      <site name="body_178_rear" class="segment_rear" />
+    </body>
+    <body name="body_179" pos="-297.385 0 0">
+      <joint name="body_179_x" type="slide" axis="1 0 0" />
+      <joint name="body_179_y" type="slide" axis="0 1 0" />
+      <joint name="body_179_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_179_board" class="segment_board" />
+      <geom name="body_179_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_179_front_handle" class="segment_front" />
+      <geom name="body_179_rear_handle" class="segment_rear" />
+      <site name="body_179_front" class="segment_front" />
+      <site name="body_179_rear" class="segment_rear" />
+    </body>
+    <body name="body_180" pos="-299.035 0 0">
+      <joint name="body_180_x" type="slide" axis="1 0 0" />
+      <joint name="body_180_y" type="slide" axis="0 1 0" />
+      <joint name="body_180_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_180_board" class="segment_board" />
+      <geom name="body_180_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_180_front_handle" class="segment_front" />
+      <geom name="body_180_rear_handle" class="segment_rear" />
+      <site name="body_180_front" class="segment_front" />
+      <site name="body_180_rear" class="segment_rear" />
+    </body>
+    <body name="body_181" pos="-300.685 0 0">
+      <joint name="body_181_x" type="slide" axis="1 0 0" />
+      <joint name="body_181_y" type="slide" axis="0 1 0" />
+      <joint name="body_181_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_181_board" class="segment_board" />
+      <geom name="body_181_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_181_front_handle" class="segment_front" />
+      <geom name="body_181_rear_handle" class="segment_rear" />
+      <site name="body_181_front" class="segment_front" />
+      <site name="body_181_rear" class="segment_rear" />
+    </body>
+    <body name="body_182" pos="-302.335 0 0">
+      <joint name="body_182_x" type="slide" axis="1 0 0" />
+      <joint name="body_182_y" type="slide" axis="0 1 0" />
+      <joint name="body_182_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_182_board" class="segment_board" />
+      <geom name="body_182_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_182_front_handle" class="segment_front" />
+      <geom name="body_182_rear_handle" class="segment_rear" />
+      <site name="body_182_front" class="segment_front" />
+      <site name="body_182_rear" class="segment_rear" />
+    </body>
+    <body name="body_183" pos="-303.985 0 0">
+      <joint name="body_183_x" type="slide" axis="1 0 0" />
+      <joint name="body_183_y" type="slide" axis="0 1 0" />
+      <joint name="body_183_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_183_board" class="segment_board" />
+      <geom name="body_183_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_183_front_handle" class="segment_front" />
+      <geom name="body_183_rear_handle" class="segment_rear" />
+      <site name="body_183_front" class="segment_front" />
+      <site name="body_183_rear" class="segment_rear" />
+    </body>
+    <body name="body_184" pos="-305.635 0 0">
+      <joint name="body_184_x" type="slide" axis="1 0 0" />
+      <joint name="body_184_y" type="slide" axis="0 1 0" />
+      <joint name="body_184_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_184_board" class="segment_board" />
+      <geom name="body_184_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_184_front_handle" class="segment_front" />
+      <geom name="body_184_rear_handle" class="segment_rear" />
+      <site name="body_184_front" class="segment_front" />
+      <site name="body_184_rear" class="segment_rear" />
+    </body>
+    <body name="body_185" pos="-307.285 0 0">
+      <joint name="body_185_x" type="slide" axis="1 0 0" />
+      <joint name="body_185_y" type="slide" axis="0 1 0" />
+      <joint name="body_185_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_185_board" class="segment_board" />
+      <geom name="body_185_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_185_front_handle" class="segment_front" />
+      <geom name="body_185_rear_handle" class="segment_rear" />
+      <site name="body_185_front" class="segment_front" />
+      <site name="body_185_rear" class="segment_rear" />
+    </body>
+    <body name="body_186" pos="-308.935 0 0">
+      <joint name="body_186_x" type="slide" axis="1 0 0" />
+      <joint name="body_186_y" type="slide" axis="0 1 0" />
+      <joint name="body_186_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_186_board" class="segment_board" />
+      <geom name="body_186_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_186_front_handle" class="segment_front" />
+      <geom name="body_186_rear_handle" class="segment_rear" />
+      <site name="body_186_front" class="segment_front" />
+      <site name="body_186_rear" class="segment_rear" />
+    </body>
+    <body name="body_187" pos="-310.585 0 0">
+      <joint name="body_187_x" type="slide" axis="1 0 0" />
+      <joint name="body_187_y" type="slide" axis="0 1 0" />
+      <joint name="body_187_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_187_board" class="segment_board" />
+      <geom name="body_187_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_187_front_handle" class="segment_front" />
+      <geom name="body_187_rear_handle" class="segment_rear" />
+      <site name="body_187_front" class="segment_front" />
+      <site name="body_187_rear" class="segment_rear" />
+    </body>
+    <body name="body_188" pos="-312.235 0 0">
+      <joint name="body_188_x" type="slide" axis="1 0 0" />
+      <joint name="body_188_y" type="slide" axis="0 1 0" />
+      <joint name="body_188_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_188_board" class="segment_board" />
+      <geom name="body_188_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_188_front_handle" class="segment_front" />
+      <geom name="body_188_rear_handle" class="segment_rear" />
+      <site name="body_188_front" class="segment_front" />
+      <site name="body_188_rear" class="segment_rear" />
+    </body>
+    <body name="body_189" pos="-313.885 0 0">
+      <joint name="body_189_x" type="slide" axis="1 0 0" />
+      <joint name="body_189_y" type="slide" axis="0 1 0" />
+      <joint name="body_189_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_189_board" class="segment_board" />
+      <geom name="body_189_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_189_front_handle" class="segment_front" />
+      <geom name="body_189_rear_handle" class="segment_rear" />
+      <site name="body_189_front" class="segment_front" />
+      <site name="body_189_rear" class="segment_rear" />
+    </body>
+    <body name="body_190" pos="-315.535 0 0">
+      <joint name="body_190_x" type="slide" axis="1 0 0" />
+      <joint name="body_190_y" type="slide" axis="0 1 0" />
+      <joint name="body_190_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_190_board" class="segment_board" />
+      <geom name="body_190_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_190_front_handle" class="segment_front" />
+      <geom name="body_190_rear_handle" class="segment_rear" />
+      <site name="body_190_front" class="segment_front" />
+      <site name="body_190_rear" class="segment_rear" />
+    </body>
+    <body name="body_191" pos="-317.185 0 0">
+      <joint name="body_191_x" type="slide" axis="1 0 0" />
+      <joint name="body_191_y" type="slide" axis="0 1 0" />
+      <joint name="body_191_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_191_board" class="segment_board" />
+      <geom name="body_191_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_191_front_handle" class="segment_front" />
+      <geom name="body_191_rear_handle" class="segment_rear" />
+      <site name="body_191_front" class="segment_front" />
+      <site name="body_191_rear" class="segment_rear" />
+    </body>
+    <body name="body_192" pos="-318.835 0 0">
+      <joint name="body_192_x" type="slide" axis="1 0 0" />
+      <joint name="body_192_y" type="slide" axis="0 1 0" />
+      <joint name="body_192_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_192_board" class="segment_board" />
+      <geom name="body_192_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_192_front_handle" class="segment_front" />
+      <geom name="body_192_rear_handle" class="segment_rear" />
+      <site name="body_192_front" class="segment_front" />
+      <site name="body_192_rear" class="segment_rear" />
+    </body>
+    <body name="body_193" pos="-320.485 0 0">
+      <joint name="body_193_x" type="slide" axis="1 0 0" />
+      <joint name="body_193_y" type="slide" axis="0 1 0" />
+      <joint name="body_193_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_193_board" class="segment_board" />
+      <geom name="body_193_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_193_front_handle" class="segment_front" />
+      <geom name="body_193_rear_handle" class="segment_rear" />
+      <site name="body_193_front" class="segment_front" />
+      <site name="body_193_rear" class="segment_rear" />
+    </body>
+    <body name="body_194" pos="-322.135 0 0">
+      <joint name="body_194_x" type="slide" axis="1 0 0" />
+      <joint name="body_194_y" type="slide" axis="0 1 0" />
+      <joint name="body_194_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_194_board" class="segment_board" />
+      <geom name="body_194_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_194_front_handle" class="segment_front" />
+      <geom name="body_194_rear_handle" class="segment_rear" />
+      <site name="body_194_front" class="segment_front" />
+      <site name="body_194_rear" class="segment_rear" />
+    </body>
+    <body name="body_195" pos="-323.785 0 0">
+      <joint name="body_195_x" type="slide" axis="1 0 0" />
+      <joint name="body_195_y" type="slide" axis="0 1 0" />
+      <joint name="body_195_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_195_board" class="segment_board" />
+      <geom name="body_195_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_195_front_handle" class="segment_front" />
+      <geom name="body_195_rear_handle" class="segment_rear" />
+      <site name="body_195_front" class="segment_front" />
+      <site name="body_195_rear" class="segment_rear" />
+    </body>
+    <body name="body_196" pos="-325.435 0 0">
+      <joint name="body_196_x" type="slide" axis="1 0 0" />
+      <joint name="body_196_y" type="slide" axis="0 1 0" />
+      <joint name="body_196_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_196_board" class="segment_board" />
+      <geom name="body_196_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_196_front_handle" class="segment_front" />
+      <geom name="body_196_rear_handle" class="segment_rear" />
+      <site name="body_196_front" class="segment_front" />
+      <site name="body_196_rear" class="segment_rear" />
+    </body>
+    <body name="body_197" pos="-327.085 0 0">
+      <joint name="body_197_x" type="slide" axis="1 0 0" />
+      <joint name="body_197_y" type="slide" axis="0 1 0" />
+      <joint name="body_197_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_197_board" class="segment_board" />
+      <geom name="body_197_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_197_front_handle" class="segment_front" />
+      <geom name="body_197_rear_handle" class="segment_rear" />
+      <site name="body_197_front" class="segment_front" />
+      <site name="body_197_rear" class="segment_rear" />
+    </body>
+    <body name="body_198" pos="-328.735 0 0">
+      <joint name="body_198_x" type="slide" axis="1 0 0" />
+      <joint name="body_198_y" type="slide" axis="0 1 0" />
+      <joint name="body_198_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_198_board" class="segment_board" />
+      <geom name="body_198_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_198_front_handle" class="segment_front" />
+      <geom name="body_198_rear_handle" class="segment_rear" />
+      <site name="body_198_front" class="segment_front" />
+      <site name="body_198_rear" class="segment_rear" />
+    </body>
+    <body name="body_199" pos="-330.385 0 0">
+      <joint name="body_199_x" type="slide" axis="1 0 0" />
+      <joint name="body_199_y" type="slide" axis="0 1 0" />
+      <joint name="body_199_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_199_board" class="segment_board" />
+      <geom name="body_199_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_199_front_handle" class="segment_front" />
+      <geom name="body_199_rear_handle" class="segment_rear" />
+      <site name="body_199_front" class="segment_front" />
+      <site name="body_199_rear" class="segment_rear" />
+    </body>
+    <body name="body_200" pos="-332.035 0 0">
+      <joint name="body_200_x" type="slide" axis="1 0 0" />
+      <joint name="body_200_y" type="slide" axis="0 1 0" />
+      <joint name="body_200_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_200_board" class="segment_board" />
+      <geom name="body_200_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_200_front_handle" class="segment_front" />
+      <geom name="body_200_rear_handle" class="segment_rear" />
+      <site name="body_200_front" class="segment_front" />
+      <site name="body_200_rear" class="segment_rear" />
+    </body>
+    <body name="body_201" pos="-333.685 0 0">
+      <joint name="body_201_x" type="slide" axis="1 0 0" />
+      <joint name="body_201_y" type="slide" axis="0 1 0" />
+      <joint name="body_201_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_201_board" class="segment_board" />
+      <geom name="body_201_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_201_front_handle" class="segment_front" />
+      <geom name="body_201_rear_handle" class="segment_rear" />
+      <site name="body_201_front" class="segment_front" />
+      <site name="body_201_rear" class="segment_rear" />
+    </body>
+    <body name="body_202" pos="-335.335 0 0">
+      <joint name="body_202_x" type="slide" axis="1 0 0" />
+      <joint name="body_202_y" type="slide" axis="0 1 0" />
+      <joint name="body_202_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_202_board" class="segment_board" />
+      <geom name="body_202_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_202_front_handle" class="segment_front" />
+      <geom name="body_202_rear_handle" class="segment_rear" />
+      <site name="body_202_front" class="segment_front" />
+      <site name="body_202_rear" class="segment_rear" />
+    </body>
+    <body name="body_203" pos="-336.985 0 0">
+      <joint name="body_203_x" type="slide" axis="1 0 0" />
+      <joint name="body_203_y" type="slide" axis="0 1 0" />
+      <joint name="body_203_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_203_board" class="segment_board" />
+      <geom name="body_203_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_203_front_handle" class="segment_front" />
+      <geom name="body_203_rear_handle" class="segment_rear" />
+      <site name="body_203_front" class="segment_front" />
+      <site name="body_203_rear" class="segment_rear" />
+    </body>
+    <body name="body_204" pos="-338.635 0 0">
+      <joint name="body_204_x" type="slide" axis="1 0 0" />
+      <joint name="body_204_y" type="slide" axis="0 1 0" />
+      <joint name="body_204_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_204_board" class="segment_board" />
+      <geom name="body_204_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_204_front_handle" class="segment_front" />
+      <geom name="body_204_rear_handle" class="segment_rear" />
+      <site name="body_204_front" class="segment_front" />
+      <site name="body_204_rear" class="segment_rear" />
+    </body>
+    <body name="body_205" pos="-340.285 0 0">
+      <joint name="body_205_x" type="slide" axis="1 0 0" />
+      <joint name="body_205_y" type="slide" axis="0 1 0" />
+      <joint name="body_205_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_205_board" class="segment_board" />
+      <geom name="body_205_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_205_front_handle" class="segment_front" />
+      <geom name="body_205_rear_handle" class="segment_rear" />
+      <site name="body_205_front" class="segment_front" />
+      <site name="body_205_rear" class="segment_rear" />
+    </body>
+    <body name="body_206" pos="-341.935 0 0">
+      <joint name="body_206_x" type="slide" axis="1 0 0" />
+      <joint name="body_206_y" type="slide" axis="0 1 0" />
+      <joint name="body_206_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_206_board" class="segment_board" />
+      <geom name="body_206_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_206_front_handle" class="segment_front" />
+      <geom name="body_206_rear_handle" class="segment_rear" />
+      <site name="body_206_front" class="segment_front" />
+      <site name="body_206_rear" class="segment_rear" />
+    </body>
+    <body name="body_207" pos="-343.585 0 0">
+      <joint name="body_207_x" type="slide" axis="1 0 0" />
+      <joint name="body_207_y" type="slide" axis="0 1 0" />
+      <joint name="body_207_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_207_board" class="segment_board" />
+      <geom name="body_207_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_207_front_handle" class="segment_front" />
+      <geom name="body_207_rear_handle" class="segment_rear" />
+      <site name="body_207_front" class="segment_front" />
+      <site name="body_207_rear" class="segment_rear" />
+    </body>
+    <body name="body_208" pos="-345.235 0 0">
+      <joint name="body_208_x" type="slide" axis="1 0 0" />
+      <joint name="body_208_y" type="slide" axis="0 1 0" />
+      <joint name="body_208_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_208_board" class="segment_board" />
+      <geom name="body_208_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_208_front_handle" class="segment_front" />
+      <geom name="body_208_rear_handle" class="segment_rear" />
+      <site name="body_208_front" class="segment_front" />
+      <site name="body_208_rear" class="segment_rear" />
+    </body>
+    <body name="body_209" pos="-346.885 0 0">
+      <joint name="body_209_x" type="slide" axis="1 0 0" />
+      <joint name="body_209_y" type="slide" axis="0 1 0" />
+      <joint name="body_209_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_209_board" class="segment_board" />
+      <geom name="body_209_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_209_front_handle" class="segment_front" />
+      <geom name="body_209_rear_handle" class="segment_rear" />
+      <site name="body_209_front" class="segment_front" />
+      <site name="body_209_rear" class="segment_rear" />
+    </body>
+    <body name="body_210" pos="-348.535 0 0">
+      <joint name="body_210_x" type="slide" axis="1 0 0" />
+      <joint name="body_210_y" type="slide" axis="0 1 0" />
+      <joint name="body_210_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_210_board" class="segment_board" />
+      <geom name="body_210_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_210_front_handle" class="segment_front" />
+      <geom name="body_210_rear_handle" class="segment_rear" />
+      <site name="body_210_front" class="segment_front" />
+      <site name="body_210_rear" class="segment_rear" />
+    </body>
+    <body name="body_211" pos="-350.185 0 0">
+      <joint name="body_211_x" type="slide" axis="1 0 0" />
+      <joint name="body_211_y" type="slide" axis="0 1 0" />
+      <joint name="body_211_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_211_board" class="segment_board" />
+      <geom name="body_211_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_211_front_handle" class="segment_front" />
+      <geom name="body_211_rear_handle" class="segment_rear" />
+      <site name="body_211_front" class="segment_front" />
+      <site name="body_211_rear" class="segment_rear" />
+    </body>
+    <body name="body_212" pos="-351.835 0 0">
+      <joint name="body_212_x" type="slide" axis="1 0 0" />
+      <joint name="body_212_y" type="slide" axis="0 1 0" />
+      <joint name="body_212_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_212_board" class="segment_board" />
+      <geom name="body_212_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_212_front_handle" class="segment_front" />
+      <geom name="body_212_rear_handle" class="segment_rear" />
+      <site name="body_212_front" class="segment_front" />
+      <site name="body_212_rear" class="segment_rear" />
+    </body>
+    <body name="body_213" pos="-353.485 0 0">
+      <joint name="body_213_x" type="slide" axis="1 0 0" />
+      <joint name="body_213_y" type="slide" axis="0 1 0" />
+      <joint name="body_213_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_213_board" class="segment_board" />
+      <geom name="body_213_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_213_front_handle" class="segment_front" />
+      <geom name="body_213_rear_handle" class="segment_rear" />
+      <site name="body_213_front" class="segment_front" />
+      <site name="body_213_rear" class="segment_rear" />
+    </body>
+    <body name="body_214" pos="-355.135 0 0">
+      <joint name="body_214_x" type="slide" axis="1 0 0" />
+      <joint name="body_214_y" type="slide" axis="0 1 0" />
+      <joint name="body_214_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_214_board" class="segment_board" />
+      <geom name="body_214_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_214_front_handle" class="segment_front" />
+      <geom name="body_214_rear_handle" class="segment_rear" />
+      <site name="body_214_front" class="segment_front" />
+      <site name="body_214_rear" class="segment_rear" />
+    </body>
+    <body name="body_215" pos="-356.785 0 0">
+      <joint name="body_215_x" type="slide" axis="1 0 0" />
+      <joint name="body_215_y" type="slide" axis="0 1 0" />
+      <joint name="body_215_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_215_board" class="segment_board" />
+      <geom name="body_215_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_215_front_handle" class="segment_front" />
+      <geom name="body_215_rear_handle" class="segment_rear" />
+      <site name="body_215_front" class="segment_front" />
+      <site name="body_215_rear" class="segment_rear" />
+    </body>
+    <body name="body_216" pos="-358.435 0 0">
+      <joint name="body_216_x" type="slide" axis="1 0 0" />
+      <joint name="body_216_y" type="slide" axis="0 1 0" />
+      <joint name="body_216_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_216_board" class="segment_board" />
+      <geom name="body_216_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_216_front_handle" class="segment_front" />
+      <geom name="body_216_rear_handle" class="segment_rear" />
+      <site name="body_216_front" class="segment_front" />
+      <site name="body_216_rear" class="segment_rear" />
+    </body>
+    <body name="body_217" pos="-360.085 0 0">
+      <joint name="body_217_x" type="slide" axis="1 0 0" />
+      <joint name="body_217_y" type="slide" axis="0 1 0" />
+      <joint name="body_217_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_217_board" class="segment_board" />
+      <geom name="body_217_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_217_front_handle" class="segment_front" />
+      <geom name="body_217_rear_handle" class="segment_rear" />
+      <site name="body_217_front" class="segment_front" />
+      <site name="body_217_rear" class="segment_rear" />
+    </body>
+    <body name="body_218" pos="-361.735 0 0">
+      <joint name="body_218_x" type="slide" axis="1 0 0" />
+      <joint name="body_218_y" type="slide" axis="0 1 0" />
+      <joint name="body_218_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_218_board" class="segment_board" />
+      <geom name="body_218_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_218_front_handle" class="segment_front" />
+      <geom name="body_218_rear_handle" class="segment_rear" />
+      <site name="body_218_front" class="segment_front" />
+      <site name="body_218_rear" class="segment_rear" />
+    </body>
+    <body name="body_219" pos="-363.385 0 0">
+      <joint name="body_219_x" type="slide" axis="1 0 0" />
+      <joint name="body_219_y" type="slide" axis="0 1 0" />
+      <joint name="body_219_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_219_board" class="segment_board" />
+      <geom name="body_219_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_219_front_handle" class="segment_front" />
+      <geom name="body_219_rear_handle" class="segment_rear" />
+      <site name="body_219_front" class="segment_front" />
+      <site name="body_219_rear" class="segment_rear" />
+    </body>
+    <body name="body_220" pos="-365.035 0 0">
+      <joint name="body_220_x" type="slide" axis="1 0 0" />
+      <joint name="body_220_y" type="slide" axis="0 1 0" />
+      <joint name="body_220_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_220_board" class="segment_board" />
+      <geom name="body_220_look" class="segment_look" pos="0 0 0.5" />
+      <geom name="body_220_front_handle" class="segment_front" />
+      <geom name="body_220_rear_handle" class="segment_rear" />
+      <site name="body_220_front" class="segment_front" />
+      <site name="body_220_rear" class="segment_rear" />
+    </body>
+    <body name="body_221" pos="-366.685 0 0">
+      <joint name="body_221_x" type="slide" axis="1 0 0" />
+      <joint name="body_221_y" type="slide" axis="0 1 0" />
+      <joint name="body_221_yaw" type="hinge" axis="0 0 1" />
+      <geom name="body_221_board" class="segment_board" />
+      <geom name="body_221_look" class="segment_look" pos="0 0 0.55" />
+      <geom name="body_221_front_handle" class="segment_front" />
+      <geom name="body_221_rear_handle" class="segment_rear" />
+      <site name="body_221_front" class="segment_front" />
+      <site name="body_221_rear" class="segment_rear" />
+    </body>
+    <body name="tail" pos="-368.335 0 0">
+      <joint name="tail_x" type="slide" axis="1 0 0" />
+      <joint name="tail_y" type="slide" axis="0 1 0" />
+      <joint name="tail_yaw" type="hinge" axis="0 0 1" />
       <geom name="tail_board" class="tail_board" />
       <geom name="tail_look" class="tail_look" pos="0 0 0.5" />
       <geom name="tail_front_handle" class="tail_front" />

@@ -28,8 +28,8 @@ def test_a_missing_site_names_the_bench():
 
 def test_a_board_that_does_not_contain_its_handles_names_the_bench():
     text = DEFAULT_MODEL.read_text().replace(
-        '<geom name="body_042_board" class="body_board" />',
-        '<geom name="body_042_board" class="body_board" size="0.7 0.15 1" />')
+        '<geom name="body_042_board" class="segment_board" />',
+        '<geom name="body_042_board" class="segment_board" size="0.7 0.15 1" />')
     with pytest.raises(ModelError, match="body_042.*does not contain its handles"):
         read_geometry(mujoco.MjModel.from_xml_string(text))
 
@@ -43,7 +43,7 @@ def test_a_non_positive_size_names_the_bench(default_model):
 
 def test_a_hand_edit_of_one_bench_is_read():
     text = DEFAULT_MODEL.read_text().replace(
-        '<site name="body_100_rear" class="body_rear" />', '<site name="body_100_rear" class="body_rear" pos="-0.725 0 0" />')
+        '<site name="body_100_rear" class="segment_rear" />', '<site name="body_100_rear" class="segment_rear" pos="-0.725 0 0" />')
     g = read_geometry(mujoco.MjModel.from_xml_string(text))
     assert g.handle_distance_m[100] == pytest.approx(1.55, abs=1e-12)
     assert g.rear_reach_m[100] == pytest.approx(0.375, abs=1e-12)

@@ -6,7 +6,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from conftest import DEFAULT_MODEL
+from conftest import DEFAULT_MODEL, REPO
 from dragon_mj import model as gen
 from dragon_mj.geometry import read_geometry
 
@@ -22,7 +22,12 @@ def test_every_bench_has_its_parts(default_model):
     assert names[0] == "head" and names[1] == "body_001" and names[-2] == "body_221" and names[-1] == "tail"
     for name in names:
         body = m.body(name)
-        assert body.jntnum[0] == 1 and m.jnt_type[body.jntadr[0]] == mujoco.mjtJoint.mjJNT_FREE
+        assert body.jntnum[0] == 3
+        joints = [m.joint(body.jntadr[0] + k) for k in range(3)]
+        assert [j.name for j in joints] == [f"{name}_x", f"{name}_y", f"{name}_yaw"]
+        assert [int(j.type[0]) for j in joints] == [mujoco.mjtJoint.mjJNT_SLIDE, mujoco.mjtJoint.mjJNT_SLIDE,
+                                                    mujoco.mjtJoint.mjJNT_HINGE]
+        np.testing.assert_array_equal([j.axis for j in joints], np.eye(3))
         for geom in (f"{name}_board", f"{name}_look", f"{name}_front_handle", f"{name}_rear_handle"):
             assert m.geom_bodyid[m.geom(geom).id] == body.id
         for site in (f"{name}_front", f"{name}_rear"):
@@ -80,20 +85,33 @@ def test_model_loads_and_steps_without_warnings(default_model):
     assert np.max(np.abs(d.efc_pos[: d.ne])) < 1e-12
 
 
-def test_visual_settings_keep_offscreen_rendering_fast(default_model):
-    m = default_model
+def test_the_model_is_the_dragon_alone_and_the_stage_keeps_rendering_fast():
+    text = DEFAULT_MODEL.read_text()
+    assert "<visual" not in text and "<statistic" not in text and 'class="main"' not in text
+    assert "childclass" not in text
+    stage = REPO / "render" / "stage.xml"
+    wrapper = (f'<mujoco><include file="{DEFAULT_MODEL}"/><include file="{stage}"/></mujoco>')
+    m = mujoco.MjModel.from_xml_string(wrapper)
     assert m.vis.quality.shadowsize == 0 and m.vis.quality.offsamples == 0
     assert m.vis.global_.offwidth >= 1280 and m.vis.global_.offheight >= 720
+
+
+def test_the_arena_is_sized_from_the_dragon(default_model):
+    # MuJoCo's default arena grows as the square of the degrees of freedom; the model's is explicit.
+    assert default_model.narena == gen.arena_mib(223) * 2**20 < 16 * 2**20
+    assert default_model.nv == 3 * 223
 
 
 def test_one_class_edit_changes_every_body_bench():
     text = DEFAULT_MODEL.read_text()
     # Longer body benches: the board's half length and both handle positions, in the body class only.
-    start = text.index('<default class="body">')
-    end = text.index('<default class="tail">')
-    block = text[start:end].replace('size="1.1 0.15 1"', 'size="1.2 0.15 1"')
-    block = block.replace('pos="0.825 0 0"', 'pos="0.925 0 0"').replace('pos="-0.825 0 0"', 'pos="-0.925 0 0"')
-    text = text[:start] + block + text[end:]
+    for cls, old, new in (("segment_board", 'size="1.1 0.15 1"', 'size="1.2 0.15 1"'),
+                          ("segment_front", 'pos="0.825 0 0"', 'pos="0.925 0 0"'),
+                          ("segment_rear", 'pos="-0.825 0 0"', 'pos="-0.925 0 0"')):
+        start = text.index(f'<default class="{cls}">')
+        end = text.index("</default>", start)
+        assert old in text[start:end]
+        text = text[:start] + text[start:end].replace(old, new) + text[end:]
     geometry = read_geometry(mujoco.MjModel.from_xml_string(text))
     assert geometry.handle_distance_m[0] == pytest.approx(2.86)
     np.testing.assert_allclose(geometry.handle_distance_m[1:-1], 1.85, atol=1e-12)
@@ -106,7 +124,8 @@ def test_generator_options(tmp_path):
                        tmp_path / "small.xml")
     geometry = read_geometry(mujoco.MjModel.from_xml_path(str(out)))
     assert geometry.benches == 10
-    np.testing.assert_allclose(geometry.handle_distance_m, [3.01] + [1.6] * 8 + [1.8], atol=1e-12)
+    # The tail takes the body length unless told (--tail-length defaults to --body-length).
+    np.testing.assert_allclose(geometry.handle_distance_m, [3.01] + [1.6] * 9, atol=1e-12)
     np.testing.assert_allclose(geometry.half_width_m, 0.125)
     np.testing.assert_allclose(geometry.front_reach_m, 0.2, atol=1e-12)
 
@@ -114,5 +133,5 @@ def test_generator_options(tmp_path):
 def test_generator_rejects_impossible_designs():
     with pytest.raises(ValueError, match="too short"):
         gen.DragonDesign(body_length_m=0.5).validate()
-    with pytest.raises(ValueError, match="at least 2"):
+    with pytest.raises(ValueError, match="from 2"):
         gen.DragonDesign(benches=1).validate()

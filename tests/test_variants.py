@@ -157,7 +157,7 @@ def test_q5_peak_against_finite_differences(variant):
 
 def test_a_hand_edit_of_one_bench_is_respected_by_every_question(tmp_path):
     text = DEFAULT_MODEL.read_text().replace(
-        '<site name="body_100_rear" class="body_rear" />', '<site name="body_100_rear" class="body_rear" pos="-0.625 0 0" />')
+        '<site name="body_100_rear" class="segment_rear" />', '<site name="body_100_rear" class="segment_rear" pos="-0.625 0 0" />')
     model = tmp_path / "edited.xml"
     model.write_text(text)
     out = tmp_path / "results"
