@@ -1,0 +1,293 @@
+"""The collision oracle: signed distances between non-neighbour benches, from MuJoCo.
+
+The oracle compiles one small model of its own from the dragon's boards: one
+body per bench, in the dragon's order, moving in the plane (slide x, slide y,
+hinge z, all at the world origin, so a body's position is its joint
+coordinates exactly), holding two geoms:
+
+* ``<name>_probe``, the capsule that encloses the board (radius: half the
+  width, around the board's axis segment), which collides (neighbours
+  excluded); and
+* ``<name>_board``, the board itself (a box, as in the dragon), which does not
+  collide and is only measured by ``mj_geomDistance``.
+
+:meth:`CollisionOracle.collide` poses it, lists the pairs through the capsules'
+contact buffer and measures the listed pairs on the boards.
+
+MuJoCo workarounds, all in this module (measured on MuJoCo 4.0.1):
+
+* **Corner-corner pairs.** The box-box collider of the contact buffer is
+  exact when the closest features of two boards are a corner and a side, but
+  a pair whose closest features are a corner of each is missing or listed too
+  far. So pairs are found on the enclosing capsules (capsule-capsule is exact,
+  and two boards are at least as far apart as their capsules) and measured on
+  the boxes by ``mj_geomDistance``.
+* **GJK tolerance.** ``mj_geomDistance`` runs the native GJK for two boxes; at
+  MuJoCo's default ``ccd_tolerance`` (1e-6) it reads 0 for gaps of a few
+  1e-9 m. The oracle's tolerance is tightened to :data:`CCD_TOLERANCE`.
+* **Saturated depth.** Box-box penetration deeper than the thinner box reads
+  as that thickness along z; the generated boards are 2 m tall, so in-plane
+  depths are true far beyond any overlap a search meets.
+* **Detection distance at run time.** A geom's ``margin`` and ``gap`` add over
+  the two geoms of a pair, and a pair enters ``mjData.contact`` when its
+  distance is below the summed margin plus gap (the capsules carry the
+  boards' margins, and ``gap`` contacts take no part in dynamics, which is
+  never stepped here). The compiler folds margin + gap into each body's
+  ``body_margin`` (the midphase's bound), so a gap changed at run time
+  changes ``body_margin`` too (:meth:`CollisionOracle.set_board_gaps`).
+* **Mocap and welded bodies never collide with each other**, so the oracle's
+  bodies are jointed: planar joints, 3 degrees of freedom each (MuJoCo's
+  compile time grows as the square of the degrees of freedom).
+* **The arena.** MuJoCo's default arena grows as the square of the degrees of
+  freedom (gigabytes at a few thousand bodies); the oracle's is sized from the
+  number of benches (:data:`ARENA_KIB_PER_BENCH`), and a full contact buffer is
+  an error, never a silent truncation.
+
+Benches are numbered 0 (head) .. N-1 (tail) here.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+
+# Tolerance of MuJoCo's convex collision (GJK) used by mj_geomDistance (dimensionless, as MuJoCo's).
+CCD_TOLERANCE = 1e-12
+# The oracle's arena per bench (KiB): room for its contact buffer.
+ARENA_KIB_PER_BENCH = 64
+ARENA_MIN_MIB = 8
+_PLANAR = ((mujoco.mjtJoint.mjJNT_SLIDE, (1.0, 0.0, 0.0)), (mujoco.mjtJoint.mjJNT_SLIDE, (0.0, 1.0, 0.0)),
+           (mujoco.mjtJoint.mjJNT_HINGE, (0.0, 0.0, 1.0)))
+
+
+@dataclasses.dataclass(frozen=True)
+class Contacts:
+    """Non-neighbour bench pairs closer than the detection distance, one row per pair.
+
+    Attributes:
+      benches: 0-based bench indices (i, j), i < j - 1, shape (n, 2), sorted by distance.
+      distance_m: signed distance of each pair (m), negative for overlap, shape (n,).
+      detection_m: the detection distance in force (m): every pair not listed is at least this far
+        apart (the smallest over pairs when the boards' gaps differ, see :meth:`CollisionOracle.set_board_gaps`).
+      exact: per pair, whether ``distance_m`` is its distance (True) or a lower bound of it (False,
+        see :meth:`CollisionOracle.collide`); None when all are exact.
+    """
+
+    benches: np.ndarray
+    distance_m: np.ndarray
+    detection_m: float
+    exact: np.ndarray | None = None
+
+
+@dataclasses.dataclass(frozen=True)
+class Clearance:
+    """The smallest signed distance between non-neighbour benches.
+
+    Attributes:
+      distance_m: the smallest listed distance (m), or ``detection_m`` when no pair is listed.
+      benches: the 0-based pair (i, j) at that distance, or None when no pair is listed.
+      detection_m: the detection distance in force (m).
+    """
+
+    distance_m: float
+    benches: tuple[int, int] | None
+    detection_m: float
+
+    @classmethod
+    def of(cls, found: Contacts) -> "Clearance":
+        """The closest pair of ``found`` (or the detection distance when none is listed)."""
+        if found.distance_m.size == 0:
+            return cls(found.detection_m, None, found.detection_m)
+        i, j = found.benches[0]
+        return cls(float(found.distance_m[0]), (int(i), int(j)), found.detection_m)
+
+
+def buffer_pairs(data: mujoco.MjData, bench_of_geom: np.ndarray, benches: int) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct non-neighbour bench pairs (i < j) of a contact buffer and their smallest distances.
+
+    Args:
+      data: after ``mj_collision``.
+      bench_of_geom: bench index of each geom of the model, -1 for geoms of no bench.
+      benches: number of benches.
+
+    Returns:
+      pairs, shape (n, 2), in increasing (i, j) order, and each pair's smallest contact distance (m).
+    """
+    if data.ncon == 0:
+        return np.empty((0, 2), dtype=int), np.empty(0)
+    contact = data.contact
+    bench = bench_of_geom[contact.geom]
+    dist = contact.dist
+    lo, hi = np.minimum(bench[:, 0], bench[:, 1]), np.maximum(bench[:, 0], bench[:, 1])
+    keep = (lo >= 0) & (hi - lo >= 2)
+    if not np.any(keep):
+        return np.empty((0, 2), dtype=int), np.empty(0)
+    key = lo[keep] * benches + hi[keep]
+    dist = dist[keep]
+    order = np.argsort(key, kind="stable")
+    key, dist = key[order], dist[order]
+    start = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
+    return np.column_stack(np.divmod(key[start], benches)), np.minimum.reduceat(dist, start)
+
+
+def by_distance(pairs: np.ndarray, dist: np.ndarray, detection_m: float) -> Contacts:
+    """The pairs as Contacts, sorted by distance (stable)."""
+    order = np.argsort(dist, kind="stable")
+    return Contacts(pairs[order], dist[order], detection_m)
+
+
+def _check_buffer(data: mujoco.MjData, what: str) -> None:
+    if data.warning[mujoco.mjtWarning.mjWARN_CONTACTFULL].number:
+        raise RuntimeError(f"{what}: MuJoCo's contact buffer is full (its arena is too small); "
+                           "raise ARENA_KIB_PER_BENCH in dragon_mj/collision.py")
+
+
+class CollisionOracle:
+    """Signed distances between the boards of non-neighbour benches.
+
+    Args:
+      model: the compiled dragon model (its boards are copied).
+      board_geoms: the board geom id of every bench, front to back.
+      names: the bench names, front to back.
+    """
+
+    def __init__(self, model: mujoco.MjModel, board_geoms: np.ndarray, names: tuple[str, ...]):
+        self.benches = len(names)
+        self.margin_m = model.geom_margin[board_geoms].copy()
+        self.reach_m = self.margin_m + model.geom_gap[board_geoms]
+        self._detection_m: float | None = None
+        self._contacts: Contacts | None = None
+        self._distance_buf = np.zeros(6)
+        spec = mujoco.MjSpec()
+        spec.modelname = "bench_dragon_collision"
+        spec.option.gravity = [0.0, 0.0, 0.0]
+        spec.option.ccd_tolerance = min(float(model.opt.ccd_tolerance), CCD_TOLERANCE)
+        spec.memory = max(ARENA_MIN_MIB, math.ceil(ARENA_KIB_PER_BENCH * self.benches / 1024)) * 2**20
+        for k, name in enumerate(names):
+            g = int(board_geoms[k])
+            half_length, half_width = float(model.geom_size[g, 0]), float(model.geom_size[g, 1])
+            rot = np.zeros(9)
+            mujoco.mju_quat2Mat(rot, model.geom_quat[g])
+            axis = rot.reshape(3, 3)[:, 0] * half_length
+            body = spec.worldbody.add_body(name=name)
+            for jtype, jaxis in _PLANAR:
+                body.add_joint(type=jtype, axis=list(jaxis))
+            capsule = body.add_geom(name=f"{name}_probe", type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                                    size=[half_width, 0.0, 0.0], margin=float(model.geom_margin[g]))
+            capsule.fromto = np.concatenate((model.geom_pos[g] - axis, model.geom_pos[g] + axis))
+            body.add_geom(name=f"{name}_board", type=mujoco.mjtGeom.mjGEOM_BOX, size=model.geom_size[g].copy(),
+                          pos=model.geom_pos[g].copy(), quat=model.geom_quat[g].copy(), contype=0, conaffinity=0)
+        for front, rear in zip(names[:-1], names[1:]):
+            spec.add_exclude(bodyname1=front, bodyname2=rear)
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        self._probes = np.array([self.model.geom(f"{n}_probe").id for n in names])
+        self._boards = np.array([self.model.geom(f"{n}_board").id for n in names])
+        self._bodies = self.model.geom_bodyid[self._probes].copy()
+        self._bench_of_geom = np.full(self.model.ngeom, -1, dtype=int)
+        self._bench_of_geom[self._probes] = np.arange(self.benches)
+
+    # -- detection distance ----------------------------------------------------------
+
+    @property
+    def detection_m(self) -> float:
+        """Detection distance (m): summed margins and gaps of two boards (the smallest such sum)."""
+        if self._detection_m is None:
+            part = np.sort(self.reach_m)
+            self._detection_m = float(part[0] + part[1])
+        return self._detection_m
+
+    def set_detection_distance(self, distance_m: float) -> np.ndarray:
+        """List every non-neighbour pair closer than ``distance_m`` (m); returns the boards' new gaps (m).
+
+        Raises:
+          ValueError: when ``distance_m`` is below the boards' summed margins.
+        """
+        gap = self.set_board_gaps(distance_m / 2.0 - self.margin_m)
+        self._detection_m = float(distance_m)
+        return gap
+
+    def set_board_gaps(self, gap_m) -> np.ndarray:
+        """Set every board's ``gap`` (m; one for all, or one per bench): pair (i, j) is then listed
+        when closer than margin_i + gap_i + margin_j + gap_j. Returns the gaps, one per bench.
+
+        Raises:
+          ValueError: when a gap is negative.
+        """
+        gap = np.broadcast_to(np.asarray(gap_m, dtype=float), self.margin_m.shape)
+        if np.any(gap < 0):
+            raise ValueError("board gaps must be >= 0: the detection distance is below the boards' summed margins")
+        self._detection_m = None
+        self.reach_m = self.margin_m + gap
+        self.model.geom_gap[self._probes] = gap
+        self.model.body_margin[self._bodies] = self.reach_m
+        return gap
+
+    # -- posing and measuring ------------------------------------------------------------
+
+    def set_pose(self, planar: np.ndarray) -> None:
+        """Pose the first K benches at planar coordinates (x m, y m, angle rad), shape (K, 3), and run kinematics.
+
+        Benches beyond K keep their previous pose.
+        """
+        planar = np.asarray(planar, dtype=float)
+        self.data.qpos[:planar.size] = planar.reshape(-1)
+        mujoco.mj_kinematics(self.model, self.data)
+
+    def board_distance(self, i: int, j: int, distmax_m: float = 1.0) -> float:
+        """Signed distance (m) between the boards of benches ``i`` and ``j`` as posed, by ``mj_geomDistance``.
+
+        Distances above ``distmax_m`` (m) read as ``distmax_m``.
+        """
+        return float(mujoco.mj_geomDistance(self.model, self.data, int(self._boards[i]), int(self._boards[j]),
+                                            distmax_m, self._distance_buf))
+
+    def collide(self, planar: np.ndarray, exact_below_m: float = np.inf) -> Contacts:
+        """Every non-neighbour pair closer than the detection distance, with its signed distance.
+
+        Args:
+          planar: every bench's planar coordinates (x m, y m, angle rad), shape (N, 3).
+          exact_below_m: only pairs whose capsules are closer than this (m) get ``mj_geomDistance``;
+            the others keep their capsules' distance, a lower bound of theirs (``Contacts.exact``).
+
+        Returns:
+          the pairs, sorted by distance (also kept for :meth:`contacts`).
+        """
+        self.set_pose(planar)
+        mujoco.mj_collision(self.model, self.data)
+        _check_buffer(self.data, "the collision oracle")
+        detection = self.detection_m
+        pairs, dist = buffer_pairs(self.data, self._bench_of_geom, self.benches)
+        pair_detection = self.reach_m[pairs[:, 0]] + self.reach_m[pairs[:, 1]]
+        exact = dist < exact_below_m
+        for k in np.flatnonzero(exact):
+            dist[k] = mujoco.mj_geomDistance(self.model, self.data, int(self._boards[pairs[k, 0]]),
+                                             int(self._boards[pairs[k, 1]]), float(pair_detection[k]),
+                                             self._distance_buf)
+        keep = dist < pair_detection
+        order = np.argsort(dist[keep], kind="stable")
+        self._contacts = Contacts(pairs[keep][order], dist[keep][order], detection,
+                                  None if np.all(exact) else exact[keep][order])
+        return self._contacts
+
+    def contacts(self) -> Contacts:
+        """The pairs found by the last :meth:`collide`."""
+        if self._contacts is None:
+            raise RuntimeError("call collide() after posing the dragon, then contacts()")
+        return self._contacts
+
+
+def box_contacts(model: mujoco.MjModel, data: mujoco.MjData, bench_of_geom: np.ndarray, benches: int,
+                 detection_m: float) -> Contacts:
+    """MuJoCo's own contact buffer of a posed dragon's boxes (``mj_collision``), one row per pair, by distance.
+
+    Exact for a pair whose closest features are a corner and a side; a pair whose closest features are
+    two corners is missing or listed with too large a distance (see the module docstring), which is why
+    the searches use :class:`CollisionOracle`.
+    """
+    mujoco.mj_collision(model, data)
+    _check_buffer(data, "the dragon model")
+    return by_distance(*buffer_pairs(data, bench_of_geom, benches), detection_m)

@@ -1,0 +1,112 @@
+"""Planar poses of rigid benches from their handles: pure kinematics, no MuJoCo call.
+
+Each bench's body frame has its origin and x axis fixed in the bench; its two
+handle sites are given in that frame (:class:`BenchFrames`, read from the
+model). From the handle centres (and velocities) of the first K benches at T
+moments, :func:`bench_poses` gives every bench's body-frame origin, rotation
+about z, and planar twist.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+
+
+@dataclasses.dataclass(frozen=True)
+class BenchFrames:
+    """Where each bench's handles sit in its body frame.
+
+    Attributes:
+      front_local_m: the front handle site in the body frame (m), planar part, shape (N, 2).
+      axis_angle_rad: angle of the rear-to-front handle axis in the body frame (rad), shape (N,).
+    """
+
+    front_local_m: np.ndarray
+    axis_angle_rad: np.ndarray
+
+    @classmethod
+    def from_model(cls, model: mujoco.MjModel, front_sites: np.ndarray, rear_sites: np.ndarray) -> "BenchFrames":
+        """The frames of the benches whose front and rear handle sites are given (site ids, front to back)."""
+        front = model.site_pos[front_sites][:, :2].copy()
+        axis = front - model.site_pos[rear_sites][:, :2]
+        return cls(front, np.arctan2(axis[:, 1], axis[:, 0]))
+
+    @property
+    def benches(self) -> int:
+        """Number of benches."""
+        return len(self.axis_angle_rad)
+
+
+@dataclasses.dataclass(frozen=True)
+class BenchPoses:
+    """Planar poses and twists of the first K benches at T moments.
+
+    Attributes:
+      origin_m: world position of each bench's body frame origin (m), shape (K, T, 2).
+      angle_rad: rotation of each body frame about z (rad), shape (K, T).
+      linear_mps: velocity of the body origin (m/s), shape (K, T, 2), or None at rest.
+      omega_radps: angular velocity about z (rad/s), shape (K, T), or None at rest.
+      head_front_m: the head's front handle (m), where the mocap goes, shape (T, 2).
+    """
+
+    origin_m: np.ndarray
+    angle_rad: np.ndarray
+    linear_mps: np.ndarray | None
+    omega_radps: np.ndarray | None
+    head_front_m: np.ndarray
+
+    @property
+    def benches(self) -> int:
+        """Number of benches posed (a prefix of the dragon, from the head)."""
+        return self.angle_rad.shape[0]
+
+    def planar(self, column: int) -> np.ndarray:
+        """Moment ``column`` as planar coordinates (x m, y m, angle rad) per bench, shape (K, 3)."""
+        return np.column_stack((self.origin_m[:, column], self.angle_rad[:, column]))
+
+    def planar_velocity(self, column: int) -> np.ndarray | None:
+        """Moment ``column`` as planar velocities (vx, vy m/s, omega rad/s) per bench, shape (K, 3); None at rest."""
+        if self.linear_mps is None:
+            return None
+        return np.column_stack((self.linear_mps[:, column], self.omega_radps[:, column]))
+
+
+def bench_poses(frames: BenchFrames, xy_m: np.ndarray, velocity_mps: np.ndarray | None = None) -> BenchPoses:
+    """Poses and twists of the benches carried by the given handles.
+
+    Args:
+      frames: the benches' handle sites in their body frames.
+      xy_m: handle centres (m), shape (K+1, ..., 2) for the first K benches (K+1 handles).
+      velocity_mps: handle velocity vectors (m/s), same shape, or None for rest.
+
+    Returns:
+      the bench poses, with the handle axes' trailing shape (...) flattened to T.
+
+    Raises:
+      ValueError: when there are not 2 .. N+1 handles.
+    """
+    xy_m = np.asarray(xy_m, dtype=float)
+    xy = xy_m.reshape(xy_m.shape[0], -1, 2)
+    k = xy.shape[0] - 1
+    if not 1 <= k <= frames.benches:
+        raise ValueError(f"need 2 to {frames.benches + 1} handles, got {xy.shape[0]}")
+    front, rear = xy[:-1], xy[1:]
+    bench = front - rear
+    angle = np.arctan2(bench[..., 1], bench[..., 0]) - frames.axis_angle_rad[:k, None]
+    c, s = np.cos(angle), np.sin(angle)
+    fx, fy = frames.front_local_m[:k, 0, None], frames.front_local_m[:k, 1, None]
+    origin = front - np.stack((c * fx - s * fy, s * fx + c * fy), axis=-1)
+    if velocity_mps is None:
+        return BenchPoses(origin, angle, None, None, xy[0])
+    vel = np.asarray(velocity_mps, dtype=float).reshape(xy.shape)
+    vf, vr = vel[:-1], vel[1:]
+    length2 = bench[..., 0] ** 2 + bench[..., 1] ** 2
+    # Planar rigid motion: omega = ((v_f - v_r) x (f - r)) / |f - r|^2 (z component).
+    dv = vf - vr
+    omega = (bench[..., 0] * dv[..., 1] - bench[..., 1] * dv[..., 0]) / length2
+    arm = origin - front
+    lin = vf + omega[..., None] * np.stack((-arm[..., 1], arm[..., 0]), axis=-1)
+    return BenchPoses(origin, angle, lin, omega, xy[0])
