@@ -16,10 +16,19 @@ from .files import atomic_path
 NUMBER_FORMAT = "0.000000"
 
 
-def write_workbook(path: Path, sheets: dict[str, pd.DataFrame]) -> Path:
-    """Write ``sheets`` (sheet name -> table) to ``path`` through a temporary file and a rename."""
+def write_workbook(path: Path, sheets: dict[str, pd.DataFrame], properties: dict | None = None) -> Path:
+    """Write ``sheets`` (sheet name -> table) to ``path`` through a temporary file and a rename.
+
+    Args:
+      properties: document properties (``Workbook.set_properties``: title, comments, ...), or None.
+    """
     with atomic_path(path) as tmp:
+        # constant_memory streams each row to disk as it is written: measured against the
+        # in-memory mode and against writing the sheets concurrently, it is the fastest on
+        # this machine and holds one row at a time (see README, "Scaling").
         workbook = xlsxwriter.Workbook(str(tmp), {"constant_memory": True})
+        if properties:
+            workbook.set_properties(properties)
         number = workbook.add_format({"num_format": NUMBER_FORMAT})
         for name, table in sheets.items():
             sheet = workbook.add_worksheet(name)
