@@ -40,8 +40,9 @@ MuJoCo workarounds, all in this module (measured on MuJoCo 4.0.1):
   compile time grows as the square of the degrees of freedom).
 * **The arena.** MuJoCo's default arena grows as the square of the degrees of
   freedom (gigabytes at a few thousand bodies); the oracle's is sized from the
-  number of benches (:data:`ARENA_KIB_PER_BENCH`), and a full contact buffer is
-  an error, never a silent truncation.
+  number of benches (:data:`ARENA_KIB_PER_BENCH`), and when a pose fills its
+  contact buffer the oracle is compiled again with twice the arena and the
+  pose collided again: never a silent truncation.
 
 Benches are numbered 0 (head) .. N-1 (tail) here.
 """
@@ -182,6 +183,7 @@ class CollisionOracle:
                           pos=model.geom_pos[g].copy(), quat=model.geom_quat[g].copy(), contype=0, conaffinity=0)
         for front, rear in zip(names[:-1], names[1:]):
             spec.add_exclude(bodyname1=front, bodyname2=rear)
+        self._spec = spec
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         self._probes = np.array([self.model.geom(f"{n}_probe").id for n in names])
@@ -258,7 +260,10 @@ class CollisionOracle:
         """
         self.set_pose(planar)
         mujoco.mj_collision(self.model, self.data)
-        _check_buffer(self.data, "the collision oracle")
+        while self.data.warning[mujoco.mjtWarning.mjWARN_CONTACTFULL].number:
+            self._grow_arena()
+            self.set_pose(planar)
+            mujoco.mj_collision(self.model, self.data)
         detection = self.detection_m
         pairs, dist = buffer_pairs(self.data, self._bench_of_geom, self.benches)
         pair_detection = self.reach_m[pairs[:, 0]] + self.reach_m[pairs[:, 1]]
@@ -272,6 +277,14 @@ class CollisionOracle:
         self._contacts = Contacts(pairs[keep][order], dist[keep][order], detection,
                                   None if np.all(exact) else exact[keep][order])
         return self._contacts
+
+    def _grow_arena(self) -> None:
+        """Compile the oracle again with twice the arena, keeping the gaps set at run time."""
+        gap, margin = self.model.geom_gap.copy(), self.model.body_margin.copy()
+        self._spec.memory = 2 * self.model.narena
+        self.model = self._spec.compile()
+        self.model.geom_gap[:], self.model.body_margin[:] = gap, margin
+        self.data = mujoco.MjData(self.model)
 
     def contacts(self) -> Contacts:
         """The pairs found by the last :meth:`collide`."""

@@ -34,3 +34,19 @@ def templates() -> Path:
     if not TEMPLATES.is_dir():
         pytest.skip("../shared/templates is not beside this checkout")
     return TEMPLATES
+
+
+@pytest.fixture(scope="session")
+def answers(dragon):
+    """The default dragon's answers with the default scenario (``api.Answer`` by question), each computed once."""
+    from dragon_mj import api
+    from dragon_mj.scenario import Scenario
+
+    cache = {}
+
+    def answer(question: int):
+        if question not in cache:
+            cache[question] = api.QUESTIONS[question](dragon, Scenario())
+        return cache[question]
+
+    return answer

@@ -16,8 +16,8 @@ PUBLISHED_MIN_PITCH_M = 0.450337
 
 
 @pytest.fixture(scope="module")
-def min_pitch(dragon):
-    return find_min_pitch(dragon, Scenario())
+def min_pitch(answers):
+    return answers(3).detail
 
 
 def _scan(dragon, pitch_m: float, scenario: Scenario = Scenario()):

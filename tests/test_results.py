@@ -34,8 +34,8 @@ def test_result1_has_the_templates_layout(batch, templates):
         assert len(ours[1]) == len(theirs[1])
 
 
-def test_result1_values_are_the_solvers_to_six_decimals(batch, dragon):
-    q1 = api.question1(dragon)
+def test_result1_values_are_the_solvers_to_six_decimals(batch, answers):
+    q1 = answers(1)
     rows = _sheet_rows(batch / "result1.xlsx", tables.POSITION_SHEET)
     values = np.array([r[1:] for r in rows[1:]], dtype=float)
     state = q1.detail
@@ -53,8 +53,8 @@ def test_summary_json(batch):
     assert summary["q1"] == {"pitch_m": 0.55, "head_speed_mps": 1.0, "times_s": [0.0, 300.0]}
 
 
-def test_api_returns_template_labelled_frames(dragon, templates):
-    q1 = api.question1(dragon)
+def test_api_returns_template_labelled_frames(answers, templates):
+    q1 = answers(1)
     pos = q1.tables[tables.POSITION_SHEET]
     theirs = _sheet_rows(templates / "result1_template.xlsx", tables.POSITION_SHEET)
     assert list(pos.index) == [r[0] for r in theirs[1:]]
@@ -74,10 +74,10 @@ def test_unknown_question_is_a_one_line_error(tmp_path, capsys):
     assert not (tmp_path / "r").exists()
 
 
-def test_result4_has_the_templates_layout(dragon, templates, tmp_path):
+def test_result4_has_the_templates_layout(answers, templates, tmp_path):
     from dragon_mj.xlsx import write_workbook
 
-    q4 = api.question4(dragon)
+    q4 = answers(4)
     path = write_workbook(tmp_path / "result4.xlsx", q4.tables)
     for sheet in (tables.POSITION_SHEET, tables.SPEED_SHEET):
         ours = _sheet_rows(path, sheet)

@@ -16,8 +16,9 @@ SCENARIO = Scenario()
 
 
 @pytest.fixture(scope="module")
-def q5(geometry):
-    return find_speed_limit(geometry, SCENARIO)
+def q5(answers):
+    assert SCENARIO == Scenario()
+    return answers(5).detail
 
 
 def ratios(geometry, head_s: np.ndarray, handles: int | None = None) -> np.ndarray:

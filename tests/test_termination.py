@@ -21,8 +21,8 @@ PUBLISHED_HEAD_XY = (1.209931, 1.942784)
 
 
 @pytest.fixture(scope="module")
-def termination(dragon):
-    return find_termination(dragon, Scenario())
+def termination(answers):
+    return answers(2).detail
 
 
 def test_termination_time_pair_and_head(termination):

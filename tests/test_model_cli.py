@@ -1,0 +1,98 @@
+"""The model and timing commands as a user meets them: one stderr line and exit 2 for bad input, no file lost."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+
+import pytest
+
+from conftest import DEFAULT_MODEL, REPO
+from dragon_mj.model import MAX_BENCHES
+
+
+def run_cli(*args: str, module: str, cwd=REPO) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", module, *args], cwd=cwd, capture_output=True, text=True,
+                          timeout=120)
+
+
+def assert_one_line_error(proc: subprocess.CompletedProcess, *words: str) -> None:
+    """Exit status 2 and stderr exactly one line, ``error: ...``, holding every word."""
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
+    for word in words:
+        assert word in lines[0], lines[0]
+
+
+def model(*args, cwd=REPO):
+    return run_cli(*args, module="dragon_mj.model", cwd=cwd)
+
+
+def test_no_out_is_refused_and_the_shipped_model_is_untouched(tmp_path):
+    before = DEFAULT_MODEL.read_bytes()
+    assert_one_line_error(model("--benches", "10", cwd=tmp_path), "--out", "--overwrite")
+    assert DEFAULT_MODEL.read_bytes() == before
+
+
+def test_a_hand_edited_file_is_kept_unless_overwrite(tmp_path):
+    out = tmp_path / "mine.xml"
+    assert model("--benches", "12", "--out", str(out)).returncode == 0
+    generated = out.read_bytes()
+    assert model("--benches", "12", "--out", str(out)).returncode == 0  # the same text: nothing lost
+    assert out.read_bytes() == generated
+    edited = generated.replace(b'size="1.1 0.15 1"', b'size="1.15 0.15 1"')
+    out.write_bytes(edited)
+    assert_one_line_error(model("--benches", "12", "--out", str(out)), "differs", "--overwrite")
+    assert out.read_bytes() == edited
+    assert model("--benches", "12", "--out", str(out), "--overwrite").returncode == 0
+    assert out.read_bytes() == generated
+
+
+@pytest.mark.parametrize("flag, value", [("--width", "inf"), ("--body-length", "nan"), ("--head-length", "-1"),
+                                         ("--hole-offset", "0"), ("--tail-length", "inf")])
+def test_bad_sizes_name_the_flag(tmp_path, flag, value):
+    proc = model(flag, value, "--out", str(tmp_path / "m.xml"))
+    assert_one_line_error(proc, flag)
+    assert "_m " not in proc.stderr and "width_m" not in proc.stderr
+    assert not (tmp_path / "m.xml").exists()
+
+
+def test_too_many_benches_is_refused_before_any_work(tmp_path):
+    start = time.perf_counter()
+    proc = model("--benches", "20000", "--out", str(tmp_path / "m.xml"))
+    assert_one_line_error(proc, "--benches", str(MAX_BENCHES))
+    assert time.perf_counter() - start < 10
+    assert not (tmp_path / "m.xml").exists()
+
+
+def test_the_tail_takes_the_body_length_unless_told(tmp_path):
+    from dragon_mj.geometry import read_geometry
+    import mujoco
+
+    for args, tail_distance in ((("--body-length", "2.0"), 1.45), (("--body-length", "2.0", "--tail-length", "2.4"),
+                                                                    1.85)):
+        out = tmp_path / "m.xml"
+        assert model("--benches", "6", *args, "--out", str(out), "--overwrite").returncode == 0
+        geometry = read_geometry(mujoco.MjModel.from_xml_path(str(out)))
+        assert geometry.handle_distance_m[-1] == pytest.approx(tail_distance, abs=1e-12)
+        assert geometry.handle_distance_m[1] == pytest.approx(1.45, abs=1e-12)
+
+
+def test_timing_errors_are_one_line(tmp_path):
+    assert_one_line_error(run_cli("--model", str(tmp_path / "nope.xml"), module="dragon_mj.timing"), "not found")
+    assert_one_line_error(run_cli("--benches", "1", module="dragon_mj.timing"), "--benches")
+    assert_one_line_error(run_cli("--repeats", "x", module="dragon_mj.timing"), "--repeats")
+    assert_one_line_error(run_cli("--questions", "1,,2", module="dragon_mj.timing"), "--questions")
+
+
+def test_timing_prints_every_figure():
+    proc = run_cli("--benches", "30", "--questions", "1,4", "--json", module="dragon_mj.timing")
+    assert proc.returncode == 0, proc.stderr
+    import json
+
+    figures = json.loads(proc.stdout.splitlines()[-1])
+    assert figures["benches"] == 30
+    assert set(figures) == {"benches", "generate", "load", "q1", "q4", "workbooks", "peak_mib"}
+    assert all(v > 0 for v in figures.values())
