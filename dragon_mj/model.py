@@ -10,6 +10,7 @@ Run ``python -m dragon_mj.model --help`` for the command line.
 
 from __future__ import annotations
 
+import copy as copy_module
 import dataclasses
 import math
 import sys
@@ -43,7 +44,7 @@ VISUAL_GROUP = 1
 
 # The most benches the generator makes (head and tail included): generating and
 # loading stay under a few seconds up to here (see README's scaling table).
-MAX_BENCHES = 20_000
+MAX_BENCHES = 5_000
 # MuJoCo's arena per bench (bytes): MuJoCo's default sizing grows as the square
 # of the degrees of freedom (1.8 GB at 1,000 free bodies); this holds the
 # equality rows and the contacts of a posed dragon with room to spare.
@@ -292,17 +293,82 @@ def _same_vector(a: str | None, b: str) -> bool:
     return len(va) == len(vb) and all(abs(x - y) <= 1e-12 for x, y in zip(va, vb))
 
 
+# Benches of the small dragon that model_text builds with MjSpec (head, two body benches, tail).
+SMALL_BENCHES = 4
+
+
 def model_text(design: DragonDesign) -> str:
-    """The model's MJCF text, checked to compile to the spec's model."""
-    spec = build_spec(design)
+    """The model's MJCF text.
+
+    As dm_control generates only the repetition: MjSpec builds a dragon of
+    ``SMALL_BENCHES`` benches (every kind of bench, both visual heights), its
+    text is checked to compile to the spec's model, and the body benches are
+    then repeated in the XML. MuJoCo 4.0.1 builds a spec in a time that grows
+    as elements times bodies (4.6 s for 2,000 benches), the repetition in
+    linear time; the text is what MjSpec writes for the whole dragon
+    (tests/test_model.py compares them).
+    """
+    small = dataclasses.replace(design, benches=min(design.benches, SMALL_BENCHES))
+    spec = build_spec(small)
     expected = spec.compile()
-    text = to_xml(spec, design)
+    text = to_xml(spec, small)
     written = mujoco.MjModel.from_xml_string(text)
     if not (np.allclose(written.site_pos, expected.site_pos, atol=1e-12)
             and np.allclose(written.geom_pos, expected.geom_pos, atol=1e-12)
             and np.allclose(written.geom_size, expected.geom_size, atol=1e-12)):
         raise RuntimeError("the written MJCF does not compile to the spec's model")
-    return text
+    if design.benches == small.benches:
+        return text
+    return _repeat_benches(text, design)
+
+
+def _renamed(template: ET.Element, old: str, new: str) -> ET.Element:
+    """A copy of ``template`` with every name, body and site reference starting ``old`` starting ``new``."""
+    copy = copy_module.deepcopy(template)
+    for element in copy.iter():
+        for key, value in element.attrib.items():
+            if key in ("name", "body1", "body2", "site1", "site2") and value.startswith(old):
+                element.set(key, new + value[len(old):])
+    return copy
+
+
+def _repeat_benches(text: str, design: DragonDesign) -> str:
+    """The MJCF of a ``SMALL_BENCHES`` dragon, repeated out to ``design.benches`` benches."""
+    root = ET.fromstring(text)
+    root.find("size").set("memory", f"{arena_mib(design.benches)}M")
+    worldbody = root.find("worldbody")
+    old = {body.get("name"): body for body in worldbody.findall("body")}
+    for body in old.values():
+        worldbody.remove(body)
+    names = bench_names(design.benches)
+    lengths = design.lengths()
+    x_front = 0.0
+    for index, name in enumerate(names):
+        kind = bench_kind(index, design.benches)
+        half_span = lengths[kind] / 2 - design.hole_offset_m
+        if kind == "body":  # body_001 has the odd visual height, body_002 the even one
+            template = "body_001" if index % 2 else "body_002"
+            body = _renamed(old[template], template, name)
+        else:
+            body = old[name]
+            for geom in body.iter("geom"):
+                if geom.get("name") == f"{name}_look":  # neighbours alternate heights, the tail included
+                    geom.set("pos", f"0 0 {VISUAL_BOARD_Z_M[index % 2]:.12g}")
+        body.set("pos", f"{x_front - half_span:.12g} 0 0")
+        worldbody.append(body)
+        x_front -= 2 * half_span
+    worldbody.append(old["head_mocap"])
+    contact, equality = root.find("contact"), root.find("equality")
+    exclude, connect = contact.find("exclude"), equality.find("connect")
+    for element in list(contact) + equality.findall("connect"):
+        (contact if element.tag == "exclude" else equality).remove(element)
+    for front, rear in zip(names[:-1], names[1:]):
+        pair = {"name": None, "body1": front, "body2": rear}
+        contact.append(ET.Element("exclude", {**exclude.attrib, **pair, "name": f"{front}_{rear}_stacked"}))
+        equality.append(ET.Element("connect", {**connect.attrib, "name": f"{front}_{rear}_link",
+                                               "site1": f"{front}_rear", "site2": f"{rear}_front"}))
+    ET.indent(root, space="  ")
+    return ET.tostring(root, encoding="unicode") + "\n"
 
 
 def generate(design: DragonDesign, out: Path) -> Path:

@@ -135,3 +135,10 @@ def test_generator_rejects_impossible_designs():
         gen.DragonDesign(body_length_m=0.5).validate()
     with pytest.raises(ValueError, match="from 2"):
         gen.DragonDesign(benches=1).validate()
+
+
+@pytest.mark.parametrize("design", [gen.DragonDesign(benches=5), gen.DragonDesign(benches=8, body_length_m=2.0),
+                                    gen.DragonDesign(benches=9, tail_length_m=2.6, width_m=0.25)])
+def test_the_repeated_benches_are_what_mjspec_writes(design):
+    # model_text builds 4 benches with MjSpec and repeats the body benches in the XML (linear time).
+    assert gen.model_text(design) == gen.to_xml(gen.build_spec(design), design)
