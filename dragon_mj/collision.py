@@ -1,18 +1,18 @@
 """The collision oracle: signed distances between non-neighbour benches, from MuJoCo.
 
-The oracle compiles one small model of its own from the dragon's boards: one
-body per bench, in the dragon's order, moving in the plane (slide x, slide y,
-hinge z, all at the world origin, so a body's position is its joint
-coordinates exactly), holding two geoms:
+The oracle compiles two small models of its own from the dragon's boards, one
+body per bench in the dragon's order:
 
-* ``<name>_probe``, the capsule that encloses the board (radius: half the
-  width, around the board's axis segment), which collides (neighbours
-  excluded); and
-* ``<name>_board``, the board itself (a box, as in the dragon), which does not
-  collide and is only measured by ``mj_geomDistance``.
+* the **probe**: each board as the capsule that encloses it (radius: half the
+  width, around the board's axis segment), on a free joint, neighbours
+  excluded; its contact buffer lists the candidate pairs;
+* the **boards**: each board itself (a box, as in the dragon) on a mocap body,
+  measured by ``mj_geomDistance`` only (no degrees of freedom: nothing to
+  compile but the geoms, and MuJoCo's kinematics only copies the poses).
 
-:meth:`CollisionOracle.collide` poses it, lists the pairs through the capsules'
-contact buffer and measures the listed pairs on the boards.
+:meth:`CollisionOracle.collide` poses both from free-joint coordinates
+(``BenchPoses.free_qpos``: the driver keeps every bench's), lists the pairs
+through the probe's contact buffer and measures the listed pairs on the boards.
 
 MuJoCo workarounds, all in this module (measured on MuJoCo 4.0.1):
 
@@ -35,9 +35,12 @@ MuJoCo workarounds, all in this module (measured on MuJoCo 4.0.1):
   never stepped here). The compiler folds margin + gap into each body's
   ``body_margin`` (the midphase's bound), so a gap changed at run time
   changes ``body_margin`` too (:meth:`CollisionOracle.set_board_gaps`).
-* **Mocap and welded bodies never collide with each other**, so the oracle's
-  bodies are jointed: planar joints, 3 degrees of freedom each (MuJoCo's
-  compile time grows as the square of the degrees of freedom).
+* **Mocap and welded bodies never collide with each other**, so the probe's
+  bodies are jointed. Free joints: a free body's kinematics copies its pose,
+  measured faster per pose than three planar joints (and the scans pose the
+  probe thousands of times), at a compile time that grows as the square of
+  the degrees of freedom. ``mj_geomDistance`` does not filter bodies, so the
+  boards are mocap bodies.
 * **The arena.** MuJoCo's default arena grows as the square of the degrees of
   freedom (gigabytes at a few thousand bodies); the oracle's is sized from the
   number of benches (:data:`ARENA_KIB_PER_BENCH`), and when a pose fills its
@@ -60,8 +63,6 @@ CCD_TOLERANCE = 1e-12
 # The oracle's arena per bench (KiB): room for its contact buffer.
 ARENA_KIB_PER_BENCH = 64
 ARENA_MIN_MIB = 8
-_PLANAR = ((mujoco.mjtJoint.mjJNT_SLIDE, (1.0, 0.0, 0.0)), (mujoco.mjtJoint.mjJNT_SLIDE, (0.0, 1.0, 0.0)),
-           (mujoco.mjtJoint.mjJNT_HINGE, (0.0, 0.0, 1.0)))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -162,32 +163,38 @@ class CollisionOracle:
         self._detection_m: float | None = None
         self._contacts: Contacts | None = None
         self._distance_buf = np.zeros(6)
-        spec = mujoco.MjSpec()
-        spec.modelname = "bench_dragon_collision"
-        spec.option.gravity = [0.0, 0.0, 0.0]
-        spec.option.ccd_tolerance = min(float(model.opt.ccd_tolerance), CCD_TOLERANCE)
-        spec.memory = max(ARENA_MIN_MIB, math.ceil(ARENA_KIB_PER_BENCH * self.benches / 1024)) * 2**20
+        probe = mujoco.MjSpec()
+        probe.modelname = "bench_dragon_probe"
+        probe.option.gravity = [0.0, 0.0, 0.0]
+        probe.memory = max(ARENA_MIN_MIB, math.ceil(ARENA_KIB_PER_BENCH * self.benches / 1024)) * 2**20
+        boards = mujoco.MjSpec()
+        boards.modelname = "bench_dragon_boards"
+        boards.option.ccd_tolerance = min(float(model.opt.ccd_tolerance), CCD_TOLERANCE)
+        boards.memory = ARENA_MIN_MIB * 2**20
         for k, name in enumerate(names):
             g = int(board_geoms[k])
             half_length, half_width = float(model.geom_size[g, 0]), float(model.geom_size[g, 1])
             rot = np.zeros(9)
             mujoco.mju_quat2Mat(rot, model.geom_quat[g])
             axis = rot.reshape(3, 3)[:, 0] * half_length
-            body = spec.worldbody.add_body(name=name)
-            for jtype, jaxis in _PLANAR:
-                body.add_joint(type=jtype, axis=list(jaxis))
+            body = probe.worldbody.add_body(name=name)
+            body.add_freejoint()
             capsule = body.add_geom(name=f"{name}_probe", type=mujoco.mjtGeom.mjGEOM_CAPSULE,
                                     size=[half_width, 0.0, 0.0], margin=float(model.geom_margin[g]))
             capsule.fromto = np.concatenate((model.geom_pos[g] - axis, model.geom_pos[g] + axis))
-            body.add_geom(name=f"{name}_board", type=mujoco.mjtGeom.mjGEOM_BOX, size=model.geom_size[g].copy(),
-                          pos=model.geom_pos[g].copy(), quat=model.geom_quat[g].copy(), contype=0, conaffinity=0)
+            board = boards.worldbody.add_body(name=name, mocap=True)
+            board.add_geom(name=f"{name}_board", type=mujoco.mjtGeom.mjGEOM_BOX, size=model.geom_size[g].copy(),
+                           pos=model.geom_pos[g].copy(), quat=model.geom_quat[g].copy(), contype=0, conaffinity=0)
         for front, rear in zip(names[:-1], names[1:]):
-            spec.add_exclude(bodyname1=front, bodyname2=rear)
-        self._spec = spec
-        self.model = spec.compile()
+            probe.add_exclude(bodyname1=front, bodyname2=rear)
+        self._spec = probe
+        self.model = probe.compile()
         self.data = mujoco.MjData(self.model)
+        self.boards = boards.compile()
+        self.boards_data = mujoco.MjData(self.boards)
         self._probes = np.array([self.model.geom(f"{n}_probe").id for n in names])
-        self._boards = np.array([self.model.geom(f"{n}_board").id for n in names])
+        self._boards = np.array([self.boards.geom(f"{n}_board").id for n in names])
+        self._mocap = self.boards.body_mocapid[self.boards.geom_bodyid[self._boards]]
         self._bodies = self.model.geom_bodyid[self._probes].copy()
         self._bench_of_geom = np.full(self.model.ngeom, -1, dtype=int)
         self._bench_of_geom[self._probes] = np.arange(self.benches)
@@ -230,48 +237,53 @@ class CollisionOracle:
 
     # -- posing and measuring ------------------------------------------------------------
 
-    def set_pose(self, planar: np.ndarray) -> None:
-        """Pose the first K benches at planar coordinates (x m, y m, angle rad), shape (K, 3), and run kinematics.
+    def set_board_pose(self, free_qpos: np.ndarray) -> None:
+        """Pose the first K boards (free-joint coordinates, shape (K, 7), see ``BenchPoses.free_qpos``).
 
         Benches beyond K keep their previous pose.
         """
-        planar = np.asarray(planar, dtype=float)
-        self.data.qpos[:planar.size] = planar.reshape(-1)
-        mujoco.mj_kinematics(self.model, self.data)
+        k = len(free_qpos)
+        self.boards_data.mocap_pos[:k, :2] = free_qpos[:, :2]
+        self.boards_data.mocap_quat[:k] = free_qpos[:, 3:]
+        mujoco.mj_kinematics(self.boards, self.boards_data)
 
     def board_distance(self, i: int, j: int, distmax_m: float = 1.0) -> float:
         """Signed distance (m) between the boards of benches ``i`` and ``j`` as posed, by ``mj_geomDistance``.
 
         Distances above ``distmax_m`` (m) read as ``distmax_m``.
         """
-        return float(mujoco.mj_geomDistance(self.model, self.data, int(self._boards[i]), int(self._boards[j]),
-                                            distmax_m, self._distance_buf))
+        return float(mujoco.mj_geomDistance(self.boards, self.boards_data, int(self._boards[i]),
+                                            int(self._boards[j]), distmax_m, self._distance_buf))
 
-    def collide(self, planar: np.ndarray, exact_below_m: float = np.inf) -> Contacts:
+    def collide(self, free_qpos: np.ndarray, exact_below_m: float = np.inf) -> Contacts:
         """Every non-neighbour pair closer than the detection distance, with its signed distance.
 
         Args:
-          planar: every bench's planar coordinates (x m, y m, angle rad), shape (N, 3).
+          free_qpos: every bench's pose as free-joint coordinates, shape (N, 7) (``BenchPoses.free_qpos``).
           exact_below_m: only pairs whose capsules are closer than this (m) get ``mj_geomDistance``;
             the others keep their capsules' distance, a lower bound of theirs (``Contacts.exact``).
 
         Returns:
           the pairs, sorted by distance (also kept for :meth:`contacts`).
         """
-        self.set_pose(planar)
+        self.data.qpos[:] = free_qpos.reshape(-1)
+        mujoco.mj_kinematics(self.model, self.data)
         mujoco.mj_collision(self.model, self.data)
         while self.data.warning[mujoco.mjtWarning.mjWARN_CONTACTFULL].number:
             self._grow_arena()
-            self.set_pose(planar)
+            self.data.qpos[:] = free_qpos.reshape(-1)
+            mujoco.mj_kinematics(self.model, self.data)
             mujoco.mj_collision(self.model, self.data)
         detection = self.detection_m
         pairs, dist = buffer_pairs(self.data, self._bench_of_geom, self.benches)
         pair_detection = self.reach_m[pairs[:, 0]] + self.reach_m[pairs[:, 1]]
         exact = dist < exact_below_m
-        for k in np.flatnonzero(exact):
-            dist[k] = mujoco.mj_geomDistance(self.model, self.data, int(self._boards[pairs[k, 0]]),
-                                             int(self._boards[pairs[k, 1]]), float(pair_detection[k]),
-                                             self._distance_buf)
+        if np.any(exact):
+            self.set_board_pose(free_qpos)
+            for k in np.flatnonzero(exact):
+                dist[k] = mujoco.mj_geomDistance(self.boards, self.boards_data, int(self._boards[pairs[k, 0]]),
+                                                 int(self._boards[pairs[k, 1]]), float(pair_detection[k]),
+                                                 self._distance_buf)
         keep = dist < pair_detection
         order = np.argsort(dist[keep], kind="stable")
         self._contacts = Contacts(pairs[keep][order], dist[keep][order], detection,

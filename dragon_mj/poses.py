@@ -50,6 +50,11 @@ class BenchPoses:
       linear_mps: velocity of the body origin (m/s), shape (K, T, 2), or None at rest.
       omega_radps: angular velocity about z (rad/s), shape (K, T), or None at rest.
       head_front_m: the head's front handle (m), where the mocap goes, shape (T, 2).
+      planar: the same poses as planar joint coordinates (x m, y m, angle rad), shape (T, K, 3).
+      planar_velocity: the twists as planar joint velocities (vx, vy m/s, omega rad/s), shape (T, K, 3),
+        or None at rest.
+      free_qpos: the same poses as free-joint coordinates (x, y, 0 m, then the unit quaternion
+        cos(angle/2), 0, 0, sin(angle/2)), shape (T, K, 7).
     """
 
     origin_m: np.ndarray
@@ -57,21 +62,14 @@ class BenchPoses:
     linear_mps: np.ndarray | None
     omega_radps: np.ndarray | None
     head_front_m: np.ndarray
+    planar: np.ndarray
+    planar_velocity: np.ndarray | None
+    free_qpos: np.ndarray
 
     @property
     def benches(self) -> int:
         """Number of benches posed (a prefix of the dragon, from the head)."""
         return self.angle_rad.shape[0]
-
-    def planar(self, column: int) -> np.ndarray:
-        """Moment ``column`` as planar coordinates (x m, y m, angle rad) per bench, shape (K, 3)."""
-        return np.column_stack((self.origin_m[:, column], self.angle_rad[:, column]))
-
-    def planar_velocity(self, column: int) -> np.ndarray | None:
-        """Moment ``column`` as planar velocities (vx, vy m/s, omega rad/s) per bench, shape (K, 3); None at rest."""
-        if self.linear_mps is None:
-            return None
-        return np.column_stack((self.linear_mps[:, column], self.omega_radps[:, column]))
 
 
 def bench_poses(frames: BenchFrames, xy_m: np.ndarray, velocity_mps: np.ndarray | None = None) -> BenchPoses:
@@ -99,8 +97,16 @@ def bench_poses(frames: BenchFrames, xy_m: np.ndarray, velocity_mps: np.ndarray 
     c, s = np.cos(angle), np.sin(angle)
     fx, fy = frames.front_local_m[:k, 0, None], frames.front_local_m[:k, 1, None]
     origin = front - np.stack((c * fx - s * fy, s * fx + c * fy), axis=-1)
+    planar = np.empty((xy.shape[1], k, 3))
+    planar[..., 0] = origin[..., 0].T
+    planar[..., 1] = origin[..., 1].T
+    planar[..., 2] = angle.T
+    free_qpos = np.zeros((xy.shape[1], k, 7))
+    free_qpos[..., :2] = planar[..., :2]
+    free_qpos[..., 3] = np.cos(angle / 2).T
+    free_qpos[..., 6] = np.sin(angle / 2).T
     if velocity_mps is None:
-        return BenchPoses(origin, angle, None, None, xy[0])
+        return BenchPoses(origin, angle, None, None, xy[0], planar, None, free_qpos)
     vel = np.asarray(velocity_mps, dtype=float).reshape(xy.shape)
     vf, vr = vel[:-1], vel[1:]
     length2 = bench[..., 0] ** 2 + bench[..., 1] ** 2
@@ -109,4 +115,8 @@ def bench_poses(frames: BenchFrames, xy_m: np.ndarray, velocity_mps: np.ndarray 
     omega = (bench[..., 0] * dv[..., 1] - bench[..., 1] * dv[..., 0]) / length2
     arm = origin - front
     lin = vf + omega[..., None] * np.stack((-arm[..., 1], arm[..., 0]), axis=-1)
-    return BenchPoses(origin, angle, lin, omega, xy[0])
+    planar_velocity = np.empty_like(planar)
+    planar_velocity[..., 0] = lin[..., 0].T
+    planar_velocity[..., 1] = lin[..., 1].T
+    planar_velocity[..., 2] = omega.T
+    return BenchPoses(origin, angle, lin, omega, xy[0], planar, planar_velocity, free_qpos)

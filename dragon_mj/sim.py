@@ -160,11 +160,11 @@ class DragonSim:
         # See dragon_mj.collision: mj_geomDistance needs a tight GJK tolerance (pair_distance uses this model).
         model.opt.ccd_tolerance = min(float(model.opt.ccd_tolerance), CCD_TOLERANCE)
         self.oracle = CollisionOracle(model, self.board_geoms, names)
-        # Every bench's planar pose (x m, y m, angle rad) as last set: what the oracle is posed from.
+        # Every bench's pose as last set, as free-joint coordinates: what the oracle is posed from.
         mujoco.mj_kinematics(model, self.data)
-        xquat = self.data.xquat[self.geometry.body_ids]
-        self._planar = np.column_stack((self.data.xpos[self.geometry.body_ids, :2],
-                                        2 * np.arctan2(xquat[:, 3], xquat[:, 0])))
+        self._free_qpos = np.zeros((len(names), 7))
+        self._free_qpos[:, :2] = self.data.xpos[self.geometry.body_ids, :2]
+        self._free_qpos[:, 3:] = self.data.xquat[self.geometry.body_ids]
 
     @classmethod
     def from_xml_path(cls, path: str | Path) -> "DragonSim":
@@ -189,20 +189,16 @@ class DragonSim:
           kinematics: run ``mj_kinematics`` (else only the state is written; :meth:`collide` needs no more).
         """
         k = poses.benches
-        planar = poses.planar(column)
-        velocity = poses.planar_velocity(column)
-        self._planar[:k] = planar
+        velocity = None if poses.planar_velocity is None else poses.planar_velocity[column]
+        self._free_qpos[:k] = poses.free_qpos[column]
         if self._free:
-            qpos = np.zeros((k, 7))
-            qpos[:, :2] = planar[:, :2]
-            qpos[:, 3] = np.cos(planar[:, 2] / 2)
-            qpos[:, 6] = np.sin(planar[:, 2] / 2)
+            qpos = poses.free_qpos[column]
             qvel = np.zeros((k, 6))
             if velocity is not None:
                 # A free joint's angular velocity is in the body frame; about z it is the world's.
                 qvel[:, :2], qvel[:, 5] = velocity[:, :2], velocity[:, 2]
         else:
-            qpos = planar - self._offset[:k]
+            qpos = poses.planar[column] - self._offset[:k]
             qvel = np.zeros((k, 3)) if velocity is None else velocity
         self.data.qpos[self._qpos_index[:qpos.size]] = qpos.reshape(-1)
         self.data.qvel[self._qvel_index[:qvel.size]] = qvel.reshape(-1)
@@ -325,7 +321,7 @@ class DragonSim:
             ``mj_geomDistance``; the others keep their capsules' distance, a lower bound of theirs
             (``Contacts.exact`` tells which).
         """
-        self.oracle.collide(self._planar, exact_below_m)
+        self.oracle.collide(self._free_qpos, exact_below_m)
 
     def contacts(self) -> Contacts:
         """Non-neighbour bench pairs closer than the detection distance, sorted by signed distance.
@@ -352,7 +348,7 @@ class DragonSim:
 
     def set_board_pose(self, poses: BenchPoses, column: int = 0) -> None:
         """Pose the oracle's boards (see :meth:`board_distance`) at one moment of ``poses``."""
-        self.oracle.set_pose(poses.planar(column))
+        self.oracle.set_board_pose(poses.free_qpos[column])
 
     def board_distance(self, i: int, j: int, distmax_m: float = 1.0) -> float:
         """Like :meth:`pair_distance`, on the oracle's boards posed by :meth:`set_board_pose` (m)."""
