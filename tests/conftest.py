@@ -38,3 +38,19 @@ def templates() -> Path:
         pytest.skip(f"the official templates are absent ({TEMPLATES} does not exist; set DRAGON_MJ_TEMPLATES "
                     "to the folder holding result1_template.xlsx): the template comparison is not run")
     return TEMPLATES
+
+
+@pytest.fixture(scope="session")
+def answers(dragon):
+    """The default dragon's answers with the default scenario (``api.Answer`` by question), each computed once."""
+    from dragon_mj import api
+    from dragon_mj.scenario import Scenario
+
+    cache = {}
+
+    def answer(question: int):
+        if question not in cache:
+            cache[question] = api.QUESTIONS[question](dragon, Scenario())
+        return cache[question]
+
+    return answer
