@@ -52,6 +52,7 @@ Benches are numbered 0 (head) .. N-1 (tail) here.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 
@@ -63,6 +64,23 @@ CCD_TOLERANCE = 1e-12
 # The oracle's arena per bench (KiB): room for its contact buffer.
 ARENA_KIB_PER_BENCH = 64
 ARENA_MIN_MIB = 8
+
+
+@contextlib.contextmanager
+def _contact_full_handled():
+    """While inside, MuJoCo's warnings are not printed or logged (MUJOCO_LOG.TXT in the working folder):
+    the one the oracle meets, a full contact buffer, it handles itself by growing the arena; any other is
+    raised."""
+    previous = mujoco.get_mju_user_warning()
+    seen = []
+    mujoco.set_mju_user_warning(seen.append)
+    try:
+        yield
+    finally:
+        mujoco.set_mju_user_warning(previous)
+    other = [m for m in seen if "Too many contacts" not in m]
+    if other:
+        raise RuntimeError(f"MuJoCo warned: {other[0]}")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -266,14 +284,15 @@ class CollisionOracle:
         Returns:
           the pairs, sorted by distance (also kept for :meth:`contacts`).
         """
-        self.data.qpos[:] = free_qpos.reshape(-1)
-        mujoco.mj_kinematics(self.model, self.data)
-        mujoco.mj_collision(self.model, self.data)
-        while self.data.warning[mujoco.mjtWarning.mjWARN_CONTACTFULL].number:
-            self._grow_arena()
+        with _contact_full_handled():
             self.data.qpos[:] = free_qpos.reshape(-1)
             mujoco.mj_kinematics(self.model, self.data)
             mujoco.mj_collision(self.model, self.data)
+            while self.data.warning[mujoco.mjtWarning.mjWARN_CONTACTFULL].number:
+                self._grow_arena()
+                self.data.qpos[:] = free_qpos.reshape(-1)
+                mujoco.mj_kinematics(self.model, self.data)
+                mujoco.mj_collision(self.model, self.data)
         detection = self.detection_m
         pairs, dist = buffer_pairs(self.data, self._bench_of_geom, self.benches)
         pair_detection = self.reach_m[pairs[:, 0]] + self.reach_m[pairs[:, 1]]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import subprocess
 import sys
@@ -194,3 +195,15 @@ def test_an_impossible_s_curve_is_one_line_and_quick(tmp_path, args, words):
     assert len(lines) == 1 and lines[0].startswith("error: question 5: the turn-around is infeasible"), lines
     assert words in lines[0]
     assert not (tmp_path / "r").exists()
+
+
+def test_a_run_of_question_4_prints_and_leaves_nothing_of_mujocos_own(tmp_path):
+    # The turn's scan lists thousands of pairs: the oracle grows its contact buffer itself, and MuJoCo's
+    # "Too many contacts" warning must neither reach stderr nor drop MUJOCO_LOG.TXT into the working folder.
+    done = subprocess.run([sys.executable, "-m", "dragon_mj.run", "--questions", "4", "--no-figures",
+                           "--out", "r"], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert "WARNING" not in done.stderr and "arena" not in done.stderr
+    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
+    summary = json.loads((tmp_path / "r" / "summary.json").read_text())
+    assert summary["q4"]["feasible"] is True and summary["q4"]["min_clearance_m"] > 0
