@@ -74,7 +74,14 @@ def test_narrower_boards_need_a_smaller_pitch(tmp_path, min_pitch):
 
 
 def test_a_range_with_no_sign_change_is_refused(dragon):
-    with pytest.raises(MinPitchError, match="below the range"):
+    with pytest.raises(MinPitchError, match="the minimum pitch is below it"):
         find_min_pitch(dragon, Scenario(min_pitch_bounds_m=(0.47, 0.55)))
     with pytest.raises(MinPitchError, match="not feasible"):
         find_min_pitch(dragon, Scenario(min_pitch_bounds_m=(0.35, 0.44)))
+
+
+def test_a_turn_circle_the_head_starts_inside_names_the_flags_to_change(dragon):
+    with pytest.raises(MinPitchError) as err:
+        find_min_pitch(dragon, Scenario(turn_diameter_m=30.0))
+    assert "--turn-diameter" in str(err.value) and "--start-turn" in str(err.value)
+    assert "range" not in str(err.value).split(":")[-1]

@@ -101,7 +101,7 @@ class _Pitches:
             raise MinPitchError(
                 f"at pitch {pitch_m} m the head starts {coil.path.b * self.scenario.start_theta_rad:.4f} m from "
                 f"the centre, inside the turn-around circle of radius {self.scenario.turn_radius_m} m: "
-                "raise the low end of the pitch range")
+                "use a smaller --turn-diameter or a larger --start-turn")
         return coil, end
 
     def scan(self, pitch_m: float, dips: tuple[Dip, ...] = ()) -> ScanResult:
@@ -178,6 +178,14 @@ def _last_sign_change(pitches: _Pitches, scenario: Scenario):
       (feasible pitch, its scan, infeasible pitch below it, its scan, [(pitch, feasible), ...]).
     """
     lo, hi = scenario.min_pitch_bounds_m
+    # Below this pitch the head starts inside the turn-around circle (it starts start_turn pitches out).
+    inside = scenario.turn_radius_m / scenario.start_turn
+    if inside >= hi:
+        raise MinPitchError(
+            f"the head starts inside the turn-around circle (radius {scenario.turn_radius_m:g} m) at every "
+            f"pitch searched, up to {hi:g} m ({scenario.start_turn:g} turns out is {scenario.start_turn * hi:g} m "
+            f"from the centre): use a smaller --turn-diameter or a larger --start-turn")
+    lo = max(lo, inside * (1.0 + 1e-9))
     count = max(1, math.ceil((hi - lo) / PITCH_SCAN_STEP_M - 1e-9))
     grid = np.round(np.maximum(hi - PITCH_SCAN_STEP_M * np.arange(count + 1), lo), 12)
     scanned, above = [], None
@@ -188,10 +196,16 @@ def _last_sign_change(pitches: _Pitches, scenario: Scenario):
         if not feasible:
             if above is None:
                 raise MinPitchError(f"the top of the pitch range, {hi} m, is not feasible: "
-                                    "benches touch before the head reaches the turn-around circle; raise it")
+                                    "benches touch before the head reaches the turn-around circle even there; "
+                                    "use narrower or shorter benches, or a larger --turn-diameter")
             return above[0], above[1], float(pitch), result, scanned
         above = (float(pitch), result)
-    raise MinPitchError(f"every pitch down to {lo} m is feasible: the minimum pitch is below the range; lower it")
+    if lo > scenario.min_pitch_bounds_m[0]:
+        raise MinPitchError(f"every pitch down to {lo:.6g} m is feasible, and below it the head starts inside "
+                            f"the turn-around circle: no pitch is critical; use a smaller --turn-diameter or a "
+                            "larger --start-turn")
+    raise MinPitchError(f"every pitch down to {lo:g} m, the bottom of the range searched, is feasible: the minimum "
+                        "pitch is below it (from Python, lower Scenario.min_pitch_bounds_m)")
 
 
 def _refine(pitches: _Pitches, approaches: list[_Approach], p_lo: float, p_hi: float) -> float:
