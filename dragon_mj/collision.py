@@ -64,6 +64,8 @@ CCD_TOLERANCE = 1e-12
 # The oracle's arena per bench (KiB): room for its contact buffer.
 ARENA_KIB_PER_BENCH = 64
 ARENA_MIN_MIB = 8
+# Doublings of the arena tried when a pose overflows it.
+MAX_ARENA_GROWTH = 12
 
 
 @contextlib.contextmanager
@@ -285,14 +287,22 @@ class CollisionOracle:
           the pairs, sorted by distance (also kept for :meth:`contacts`).
         """
         with _contact_full_handled():
-            self.data.qpos[:] = free_qpos.reshape(-1)
-            mujoco.mj_kinematics(self.model, self.data)
-            mujoco.mj_collision(self.model, self.data)
-            while self.data.warning[mujoco.mjtWarning.mjWARN_CONTACTFULL].number:
-                self._grow_arena()
+            for _ in range(MAX_ARENA_GROWTH):
                 self.data.qpos[:] = free_qpos.reshape(-1)
                 mujoco.mj_kinematics(self.model, self.data)
-                mujoco.mj_collision(self.model, self.data)
+                try:
+                    mujoco.mj_collision(self.model, self.data)
+                except mujoco.FatalError as err:
+                    # The narrow phase's scratch space comes from the same arena.
+                    if "mj_stackAlloc" not in str(err):
+                        raise
+                    self._grow_arena()
+                    continue
+                if not self.data.warning[mujoco.mjtWarning.mjWARN_CONTACTFULL].number:
+                    break
+                self._grow_arena()
+            else:
+                raise RuntimeError("the collision oracle's arena kept overflowing")
         detection = self.detection_m
         pairs, dist = buffer_pairs(self.data, self._bench_of_geom, self.benches)
         pair_detection = self.reach_m[pairs[:, 0]] + self.reach_m[pairs[:, 1]]

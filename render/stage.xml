@@ -28,10 +28,7 @@
     <quality shadowsize="0" offsamples="0" numslices="12" numstacks="2" />
     <headlight ambient="0.35 0.35 0.35" diffuse="0.35 0.35 0.35" specular="0 0 0" />
     <rgba haze="0.12 0.13 0.15 1" />
-    <map znear="0.01" />
   </visual>
-  <!-- A fixed extent (m): MuJoCo scales the clip planes by it (znear above is 0.01 of it). -->
-  <statistic extent="20" center="0 0 0" />
 
   <asset>
     <!-- 1 m squares: texuniform with texrepeat 0.5 puts one 2x2-check texture on every 2 m. -->

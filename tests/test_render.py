@@ -369,9 +369,9 @@ def test_sigterm_leaves_no_file_and_exits_143(tmp_path):
 
 
 def test_a_narrower_board_class_renders_narrower_benches(tmp_path):
-    """One edit of body_board's width changes what collides and what is seen: the looks follow the boards."""
+    """One edit of segment_board's width changes what collides and what is seen: the looks follow the boards."""
     model = (REPO / "models" / "bench_dragon.xml").read_text()
-    marker = '<default class="body_board">'
+    marker = '<default class="segment_board">'
     head, rest = model.split(marker, 1)
     geom_end = rest.index("/>")
     geom = rest[:geom_end]

@@ -170,13 +170,13 @@ def _edited_model(tmp_path: Path, old: str | re.Pattern, new: str) -> Path:
 
 
 @pytest.mark.parametrize("old, new, words", [
-    ('<geom name="body_100_board" class="body_board" />', '<geom name="body_100_board" class="body_board" gap="nan" />',
+    ('<geom name="body_100_board" class="segment_board" />', '<geom name="body_100_board" class="segment_board" gap="nan" />',
      ('body_100_board', 'gap="nan"')),
     (re.compile(r'(<body name="body_100"[^>]*) pos="[^"]*"'), r'\1 pos="nan 0 0"', ('body_100', 'pos="nan 0 0"')),
-    ('<geom name="body_050_board" class="body_board" />',
-     '<geom name="body_050_board" class="body_board" size="1.1 inf 1" />', ("body_050_board", "size")),
-    ('<site name="body_033_front" class="body_front" />',
-     '<site name="body_033_front" class="body_front" pos="NaN 0 0" />', ("body_033_front", "pos")),
+    ('<geom name="body_050_board" class="segment_board" />',
+     '<geom name="body_050_board" class="segment_board" size="1.1 inf 1" />', ("body_050_board", "size")),
+    ('<site name="body_033_front" class="segment_front" />',
+     '<site name="body_033_front" class="segment_front" pos="NaN 0 0" />', ("body_033_front", "pos")),
     ('<geom name="tail_board" class="tail_board" />', '<geom name="tail_board" class="tail_board" margin="1e999" />',
      ("tail_board", "margin")),
 ])
@@ -190,8 +190,8 @@ def test_a_non_finite_number_in_the_model_is_one_line_naming_element_and_attribu
 
 
 def test_an_extra_collision_geom_is_one_warning_line(tmp_path):
-    model = _edited_model(tmp_path, '<geom name="body_100_board" class="body_board" />',
-                          '<geom name="body_100_board" class="body_board" />'
+    model = _edited_model(tmp_path, '<geom name="body_100_board" class="segment_board" />',
+                          '<geom name="body_100_board" class="segment_board" />'
                           '<geom name="prop" type="sphere" size="2" contype="1" />')
     proc = dragon_run("--model", str(model), "--questions", "1", "--out", "o", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
