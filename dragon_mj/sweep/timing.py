@@ -1,4 +1,4 @@
-"""Sweep throughput: ``python -m dragon_mj.sweep.bench [--json]``.
+"""Sweep throughput: ``python -m dragon_mj.sweep.timing [--json]``.
 
 Runs one grid of 16 configurations of question 2 (the full dragon, width by
 body length, so every configuration builds its own model) on a LocalCluster
@@ -45,7 +45,7 @@ def measure(workers: int, axes=GRID, questions=(2,)) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m dragon_mj.sweep.bench", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m dragon_mj.sweep.timing", description=__doc__.splitlines()[0])
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
     p.add_argument("--grid", choices=("model", "scenario"), default="model",
                    help="model: width by body length (a dragon built per configuration); scenario: pitch by "
