@@ -195,6 +195,12 @@ def turn_check(dragon: DragonSim, scenario: Scenario = Scenario()):
                                window_s=(found.window_s[0] / v, found.window_s[1] / v))
 
 
+def forget_turn_checks(dragon: DragonSim) -> DragonSim:
+    """Drop the turn-around proofs :func:`turn_check` remembers for ``dragon`` (for timing); return it."""
+    dragon.__dict__.pop("_turn_checks", None)
+    return dragon
+
+
 def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Speed limit: the largest head speed on the question-4 path with no handle above the limit."""
     from .search.speed import find_speed_limit

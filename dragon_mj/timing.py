@@ -92,7 +92,8 @@ def main(argv: list[str] | None = None) -> int:
         scenario = Scenario()
         answers = {}
         for q in questions:
-            seconds, answers[q] = best_of(lambda: api.QUESTIONS[q](dragon, scenario), args.repeats)
+            seconds, answers[q] = best_of(lambda: api.QUESTIONS[q](api.forget_turn_checks(dragon), scenario),
+                                          args.repeats)
             figures[f"q{q}"] = seconds
             print(f"{'question ' + str(q):>9}: {seconds:10.3f} s (best of {args.repeats})", flush=True)
         with tempfile.TemporaryDirectory() as folder:

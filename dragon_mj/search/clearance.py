@@ -91,6 +91,8 @@ MAX_COVER = 20000
 # Local minimisation (following a close approach): points per zoom round, resolution (s).
 ZOOM_POINTS = 13
 ZOOM_TOL_S = 1e-6
+# Whole samples are computed this many moments at a time (memory).
+WHOLE_BLOCK = 512
 # Distances above this (m) are reported as this by mj_geomDistance (a lower bound).
 PAIR_DISTMAX_M = 1.0
 
@@ -143,6 +145,23 @@ class CoilScan:
                 if out[-1].value < 0:
                     return out
                 return out + self.whole(times[split:], step_s[split:], detection_m[split:], True)
+        out = []
+        # In blocks of WHOLE_BLOCK moments (each with its neighbours, whose rate bounds widen its own):
+        # the same samples as all at once, in a fraction of the memory.
+        for first in range(0, times.size, WHOLE_BLOCK):
+            last = min(first + WHOLE_BLOCK, times.size)
+            lo, hi = max(0, first - 1), min(times.size, last + 1)
+            part = self._whole_block(times[lo:hi], step_s[lo:hi], detection_m[lo:hi], first - lo, last - lo,
+                                     stop_on_overlap)
+            out += part
+            if stop_on_overlap and part and part[-1].value < 0:
+                break
+        self.whole_samples += len(out)
+        return out
+
+    def _whole_block(self, times: np.ndarray, step_s: np.ndarray, detection_m: np.ndarray, first: int, last: int,
+                     stop_on_overlap: bool) -> list[WholeSample]:
+        """:meth:`whole` for ``times[first:last]``; the moments around them only widen the rate bounds."""
         state = self._chain(times)
         poses = self.sim.bench_poses(state.xy_m, state.velocity_mps)
         step = np.broadcast_to(np.asarray(step_s, dtype=float), state.times_s.shape)
@@ -151,7 +170,8 @@ class CoilScan:
         widened = np.maximum(np.maximum(padded[:-2], padded[1:-1]), padded[2:])
         detection = np.maximum(detection_m, DETECTION_SHARE * (1.0 + RATE_ALLOWANCE) * widened * step)
         out = []
-        for k, t in enumerate(state.times_s):
+        for k in range(first, last):
+            t = state.times_s[k]
             self.sim.set_pose(poses, k, kinematics=False)
             self.sim.set_detection_distance(float(detection[k]))
             # Capsule distances (lower bounds) will do for the farther pairs.
@@ -164,7 +184,6 @@ class CoilScan:
                 self._note(float(found.distance_m[0]), float(t), found.benches[0])
             if stop_on_overlap and out[-1].value < 0:
                 break
-        self.whole_samples += len(out)
         return out
 
     def pair_values(self, pairs: np.ndarray, times: np.ndarray) -> np.ndarray:
