@@ -132,20 +132,20 @@ def test_the_tight_dragon_on_a_gentler_turn_is_feasible(tight_dragon):
     assert check.min_clearance_m > 0
 
 
-def test_a_contact_on_a_narrow_turn_is_found_by_the_exact_rectangle_test(dragon):
-    scenario = Scenario(turn_diameter_m=3.0)
+def test_a_contact_on_a_narrow_turn_is_found_by_the_exact_rectangle_test():
+    # A turn pitch of 1.0 m: the head, on the S-curve, runs into the strand coiling in beside it.
+    dragon = api.from_design(DragonDesign(benches=40))
+    scenario = Scenario(turn_pitch_m=1.0)
     with pytest.raises(TurnInfeasibleError) as err:
         check_turn(dragon, scenario)
-    if err.value.reason == "contact":
-        motion = unit_speed_motion(dragon.geometry, scenario)
-        xy = motion.states(np.array([err.value.time_s])).xy_m[:, 0]
-        rects = rect_reference.corners(dragon.geometry, xy)
-        assert abs(rect_reference.signed_distance(rects[err.value.bench - 1],
-                                                  rects[err.value.other_bench - 1])) < 1e-8
-        before = motion.states(np.array([err.value.time_s - 1e-4])).xy_m[:, 0]
-        assert rect_reference.min_clearance(dragon.geometry, before)[0] > 0
-    else:
-        assert err.value.reason in ("jump", "fold")
+    assert err.value.reason == "contact" and err.value.bench == 1 and err.value.other_bench > 3
+    assert "touches bench" in str(err.value)
+    motion = unit_speed_motion(dragon.geometry, scenario)
+    rects = rect_reference.corners(dragon.geometry, motion.states(np.array([err.value.time_s])).xy_m[:, 0])
+    assert abs(rect_reference.signed_distance(rects[0], rects[err.value.other_bench - 1])) < 1e-8
+    # The first contact: a moment earlier no two benches touch, by the exact test over every pair.
+    before = motion.states(np.array([err.value.time_s - 1e-4])).xy_m[:, 0]
+    assert rect_reference.min_clearance(dragon.geometry, before)[0] > 0
 
 
 def dense_nearest_root(path, front_u: float, distance: float) -> float:
