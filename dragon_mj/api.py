@@ -91,8 +91,8 @@ def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     term = find_termination(dragon, scenario)
     benches = dragon.geometry.benches
     i, j = term.benches
-    lines = (f"termination at {term.time_s:.6f} s: bench {i} ({_bench_name(i, benches)}) touches "
-             f"bench {j} ({_bench_name(j, benches)})")
+    lines = (f"termination at {term.time_s:.6f} s: bench {i} ({tables.bench_name(i, benches)}) touches "
+             f"bench {j} ({tables.bench_name(j, benches)})")
     snapshot = tables.snapshot_table(term.state)
     return Answer(
         question=2,
@@ -115,22 +115,13 @@ def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     benches = dragon.geometry.benches
     lines = (f"minimum pitch {found.pitch_m:.6f} m: the head's front handle reaches r = {scenario.turn_radius_m:g} m "
              f"with no contact on the way; at that pitch the closest approach is {found.clearance_m:.2e} m, "
-             f"bench {i} ({_bench_name(i, benches)}) against bench {j} ({_bench_name(j, benches)}), "
+             f"bench {i} ({tables.bench_name(i, benches)}) against bench {j} ({tables.bench_name(j, benches)}), "
              f"at {found.time_s:.6f} s with the head at r = {found.head_radius_m:.6f} m "
              f"(theta = {found.head_theta_rad:.6f} rad), before the end at {found.end_time_s:.6f} s")
     summary = {**found.summary(), "critical_time_s": found.time_s, "critical_benches": list(found.benches),
                "critical_head_radius_m": found.head_radius_m, "turn_radius_m": scenario.turn_radius_m}
     return Answer(question=3, summary=summary, tables={}, workbook=None,
                   report=[("Question 3: minimum pitch", lines)], detail=found)
-
-
-def _bench_name(number: int, benches: int) -> str:
-    """The problem's name of bench ``number`` (1-based, head = 1)."""
-    if number == 1:
-        return "the head"
-    if number == benches:
-        return "the tail"
-    return f"body bench {number - 1}"
 
 
 def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
@@ -156,8 +147,8 @@ def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
         f"can the arcs be adjusted to shorten it? {summary['reason']}",
         f"feasible: every handle follows the S-curve continuously and no two benches touch; the smallest "
         f"clearance is {check.min_clearance_m:.6f} m, bench {check.min_clearance_benches[0]} "
-        f"({_bench_name(check.min_clearance_benches[0], dragon.geometry.benches)}) and bench "
-        f"{check.min_clearance_benches[1]} ({_bench_name(check.min_clearance_benches[1], dragon.geometry.benches)})"
+        f"({tables.bench_name(check.min_clearance_benches[0], dragon.geometry.benches)}) and bench "
+        f"{check.min_clearance_benches[1]} ({tables.bench_name(check.min_clearance_benches[1], dragon.geometry.benches)})"
         f", at {check.min_clearance_time_s:.6f} s",
     ])
     return Answer(

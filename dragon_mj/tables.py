@@ -25,6 +25,15 @@ def rounded(values: np.ndarray) -> np.ndarray:
     return np.round(values, DECIMALS) + 0.0
 
 
+def bench_name(number: int, benches: int) -> str:
+    """The problem's name of bench ``number`` (1-based: 1 the head, ``benches`` the tail), in English."""
+    if number == 1:
+        return "the head"
+    if number == benches:
+        return "the tail"
+    return f"body bench {number - 1}"
+
+
 def handle_names(handles: int) -> list[str]:
     """Names of the handles front to back, for a dragon with ``handles - 1`` benches."""
     benches = handles - 1

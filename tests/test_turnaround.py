@@ -16,7 +16,7 @@ from dragon_mj import api, chain
 from dragon_mj.model import DragonDesign, build_spec
 from dragon_mj.scenario import Scenario
 from dragon_mj.search.continuity import check_continuity, fold_margins, nearest_root_proved
-from dragon_mj.search.speed import max_curvature_per_m, scan_window_m, unit_speed_motion
+from dragon_mj.search.speed import scan_window_m, unit_speed_motion
 from dragon_mj.search.turnaround import TurnInfeasibleError, check_turn
 from dragon_mj.sim import DragonSim
 
@@ -67,8 +67,7 @@ def test_default_answers_unchanged_and_summary_gains_feasibility(dragon):
 def test_the_default_chain_is_proved_continuous_at_every_sample(dragon):
     motion = unit_speed_motion(dragon.geometry, Scenario())
     start, end = scan_window_m(motion)
-    found = check_continuity(motion.path, dragon.geometry.handle_distance_m, start, end,
-                             max_curvature_per_m(motion.turn))
+    found = check_continuity(motion.path, dragon.geometry.handle_distance_m, start, end)
     assert found.discontinuity is None and found.samples > (end - start) / 0.5
 
 
@@ -95,7 +94,7 @@ def test_a_jump_on_the_tight_turn_is_found_at_the_moment_a_scalar_march_sees_it(
     motion = unit_speed_motion(tight_dragon.geometry, TIGHT_TURN)
     start, end = scan_window_m(motion)
     d = tight_dragon.geometry.handle_distance_m
-    found = check_continuity(motion.path, d, start, end, max_curvature_per_m(motion.turn)).discontinuity
+    found = check_continuity(motion.path, d, start, end).discontinuity
     assert found is not None and found.bench == 0 and found.kind == "jump"
     assert 2.0 < found.jump_m < 2.6        # a couple of metres forward along the path
 
@@ -164,7 +163,7 @@ def dense_nearest_root(path, front_u: float, distance: float) -> float:
 def test_nearest_root_proof_refuses_a_root_that_is_not_the_nearest(tight_dragon):
     motion = unit_speed_motion(tight_dragon.geometry, TIGHT_TURN)
     d = float(tight_dragon.geometry.handle_distance_m[0])
-    kappa = max_curvature_per_m(motion.turn)
+    kappa = motion.path.max_curvature_per_m()
     # Just after the jump the branch followed before still solves the chord equation (Newton from the
     # earlier position finds it), but a nearer root has appeared.
     front = motion.path.param(np.array([13.16]))

@@ -17,9 +17,10 @@ from ..search.pitch import MinPitch
 from ..sim import DragonSim
 from ..turn import TurnMotion
 
-# Pitches (m) above the minimum whose whole coil-in is scanned for question 3's curve (the minimum pitch
-# itself and the infeasible pitch below it come from question 3's own search).
-SWEEP_PITCHES_M = (0.475, 0.55)
+# Pitches above the minimum whose whole coil-in is scanned for question 3's curve, as shares of the way
+# from the minimum pitch to the top of the range searched (the minimum pitch itself and the infeasible
+# pitch below it come from question 3's own search).
+SWEEP_SHARES = (0.25, 1.0)
 # Pitches for the final-position-only curve: this many, evenly spaced ...
 FINAL_ONLY_POINTS = 12
 # ... from this far (m) below the minimum pitch (or the bottom of the pitch range) to its top.
@@ -59,7 +60,7 @@ def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSwe
 
     The curve holds the minimum pitch with its clearance and the pitches its
     search found infeasible (question 3's :class:`MinPitch`), and the pitches
-    of :data:`SWEEP_PITCHES_M` above it, each scanned over the whole coil-in.
+    at :data:`SWEEP_SHARES` of the way up to the top of the range, each scanned over the whole coil-in.
     """
     pitches, smallest, contact = [found.pitch_m], [found.clearance_m], [False]
     for pitch, feasible in found.scanned:
@@ -67,8 +68,10 @@ def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSwe
             pitches.append(pitch)
             smallest.append(0.0)
             contact.append(True)
-    for pitch in SWEEP_PITCHES_M:
-        if not found.pitch_m < pitch <= scenario.min_pitch_bounds_m[1]:
+    top = scenario.min_pitch_bounds_m[1]
+    for share in SWEEP_SHARES:
+        pitch = found.pitch_m + share * (top - found.pitch_m)
+        if not found.pitch_m < pitch <= top:
             continue
         coil = CoilIn(sim.geometry, dataclasses.replace(scenario, pitch_m=pitch))
         scan = CoilScan(sim, coil).scan(0.0, coil.time_at_head_radius(scenario.turn_radius_m), need_root=False)

@@ -7,6 +7,7 @@ language; :func:`handle_name` names a handle as the result tables do
 
 from __future__ import annotations
 
+from .. import tables
 from ..tables import handle_names
 
 LANGUAGES = ("en", "zh")
@@ -92,4 +93,4 @@ def bench_name(number: int, benches: int, lang: str = "en") -> str:
     """Name of bench ``number`` (1-based, 1 = the head)."""
     if lang == "zh":
         return "龙头" if number == 1 else "龙尾" if number == benches else f"第{number - 1}节龙身"
-    return "the head" if number == 1 else "the tail" if number == benches else f"body bench {number - 1}"
+    return tables.bench_name(number, benches)

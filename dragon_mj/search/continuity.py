@@ -162,20 +162,19 @@ def fold_margins(path: CompositePath, u: np.ndarray) -> np.ndarray:
     return (ex * dx[1:] + ey * dy[1:]) / (np.hypot(ex, ey) * np.hypot(dx[1:], dy[1:]))
 
 
-def check_continuity(path: CompositePath, distances_m: np.ndarray, start_m: float, end_m: float,
-                     kappa_per_m: float) -> Continuity:
+def check_continuity(path: CompositePath, distances_m: np.ndarray, start_m: float, end_m: float) -> Continuity:
     """Prove that every handle follows ``path`` continuously while the head walks [start_m, end_m].
 
     Args:
-      path: the composite path (its tangent angles are used).
+      path: the composite path (its tangent angles and largest curvature are used).
       distances_m: the benches' handle distances (m), front to back.
       start_m, end_m: the head's arc length window (m).
-      kappa_per_m: the largest curvature of the path over the window (1/m).
 
     Returns:
       the :class:`Continuity`, with the first discontinuity if there is one.
     """
     d = np.asarray(distances_m, dtype=float)
+    kappa_per_m = path.max_curvature_per_m()
     step = STEP_FRACTION * float(d.min())
     count = max(2, int(math.ceil((end_m - start_m) / step)) + 1)
     samples = _Samples(path, d, np.linspace(start_m, end_m, count))

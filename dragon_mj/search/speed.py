@@ -32,7 +32,7 @@ from .. import chain, tables
 from ..errors import DragonError
 from ..geometry import DragonGeometry
 from ..scenario import Scenario
-from ..turn import PIECE_NAMES, TurnGeometry, TurnMotion
+from ..turn import PIECE_NAMES, TurnMotion
 from .numerics import golden_max
 
 # Coarse scan step in the head's arc length (m): this fraction of the shortest bench.
@@ -114,18 +114,6 @@ def _arc_bound_m(chord_m: np.ndarray, curvature_per_m: float) -> np.ndarray | No
     return 2.0 * np.arcsin(half) / curvature_per_m
 
 
-def max_curvature_per_m(turn: TurnGeometry) -> float:
-    """Largest curvature (1/m) on the turn path at or beyond the turn-around disc.
-
-    The arcs have 1/r; the spirals, r >= R, have curvature (2 + theta^2) / (b (1 + theta^2)^1.5),
-    which decreases with theta, so its value at the entry bounds it.
-    """
-    b = turn.pitch_m / (2.0 * math.pi)
-    th = turn.entry_theta_rad
-    spiral = (2.0 + th * th) / (b * (1.0 + th * th) ** 1.5)
-    return max(1.0 / turn.radii_m[0], 1.0 / turn.radii_m[1], spiral)
-
-
 def scan_window_m(motion: TurnMotion) -> tuple[float, float]:
     """Head arc lengths (m) from one head bench before the entry until the tail's rear handle has left the turn.
 
@@ -139,7 +127,7 @@ def scan_window_m(motion: TurnMotion) -> tuple[float, float]:
       SpeedLimitError: when the tail has still not left the turn after ``_MAX_EXTEND`` extensions.
     """
     d = motion.geometry.handle_distance_m
-    bound = _arc_bound_m(d, max_curvature_per_m(motion.turn))
+    bound = _arc_bound_m(d, motion.path.max_curvature_per_m())
     start = -float(np.max(d))
     if bound is not None:
         return start, motion.turn.length_m + float(np.sum(bound))

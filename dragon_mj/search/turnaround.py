@@ -22,11 +22,13 @@ import dataclasses
 import numpy as np
 
 from ..errors import DragonError
+from ..tables import bench_name
+from ..turn import TurnGeometry
 from ..scenario import Scenario
 from ..sim import DragonSim
 from .clearance import CoilScan
 from .continuity import check_continuity
-from .speed import max_curvature_per_m, scan_window_m, unit_speed_motion
+from .speed import scan_window_m, unit_speed_motion
 
 # The closest approach is minimised over this many metres of head arc length either side of its sample.
 CLOSEST_HALF_WINDOW_M = 0.5
@@ -77,25 +79,15 @@ class TurnCheck:
                 "min_clearance_benches": list(self.min_clearance_benches)}
 
 
-def bench_name(number: int, benches: int) -> str:
-    """The problem's name of bench ``number`` (1-based, head = 1)."""
-    if number == 1:
-        return "the head"
-    if number == benches:
-        return "the tail"
-    return f"body bench {number - 1}"
-
-
-def check_geometry(sim: DragonSim, scenario: Scenario) -> None:
+def check_geometry(sim: DragonSim, scenario: Scenario, turn: TurnGeometry) -> None:
     """Refuse an S-curve the benches cannot walk at all, before any scan.
 
     Raises:
       TurnInfeasibleError: an arc narrower than half the widest board, or the turn circle not inside
         the coil-in's start.
     """
-    motion = unit_speed_motion(sim.geometry, scenario)
     half_width = float(np.max(sim.geometry.half_width_m))
-    r1, r2 = motion.turn.radii_m
+    r1, r2 = turn.radii_m
     if min(r1, r2) < half_width:
         which = "second" if r2 <= r1 else "first"
         raise TurnInfeasibleError(
@@ -123,13 +115,12 @@ def check_turn(sim: DragonSim, scenario: Scenario) -> TurnCheck:
     Raises:
       TurnInfeasibleError: naming the first bench, the moment and why.
     """
-    check_geometry(sim, scenario)
     motion = unit_speed_motion(sim.geometry, scenario)
+    check_geometry(sim, scenario, motion.turn)
     speed = scenario.head_speed_mps
     benches = sim.geometry.benches
     start, end = scan_window_m(motion)
-    continuity = check_continuity(motion.path, sim.geometry.handle_distance_m, start, end,
-                                  max_curvature_per_m(motion.turn))
+    continuity = check_continuity(motion.path, sim.geometry.handle_distance_m, start, end)
     gap = continuity.discontinuity
     if gap is not None:
         number = gap.bench + 1
