@@ -28,12 +28,16 @@ from ..scenario import Scenario
 from ..sim import DragonSim
 from .clearance import CoilScan
 from .continuity import check_continuity
+from .strands import STEP_S as STRAND_STEP_S
+from .strands import alike_behind_head, certify_strands
 from .speed import scan_window_m, unit_speed_motion
 
 # The closest approach is minimised over this many metres of head arc length either side of its sample.
 CLOSEST_HALF_WINDOW_M = 0.5
 # ... to this resolution (m of head arc length).
 CLOSEST_TOL_M = 1e-9
+# The MuJoCo scan stops when handle 1 is this many pitches beyond the turn circle on the coil-out spiral.
+HORIZON_WINDINGS = 2
 
 
 class TurnInfeasibleError(DragonError, ValueError):
@@ -77,6 +81,40 @@ class TurnCheck:
         return {"feasible": True, "min_clearance_m": self.min_clearance_m,
                 "min_clearance_time_s": self.min_clearance_time_s,
                 "min_clearance_benches": list(self.min_clearance_benches)}
+
+
+def scan_horizon_s(motion, start_s: float, end_s: float) -> float | None:
+    """Where the MuJoCo scan may stop (s, head at 1 m/s): when handle 1 is two windings out on the coil-out
+    spiral (:mod:`dragon_mj.search.strands` proves the rest), or None when that proof does not apply
+    (benches behind the head not alike) or would not shorten the scan."""
+    if not alike_behind_head(motion.geometry):
+        return None
+    turn = motion.turn
+    # The coil-out spiral from the exit: the arc length (m) at which it is HORIZON_WINDINGS pitches out.
+    radius = turn.radius_m + HORIZON_WINDINGS * turn.pitch_m
+    ahead = turn.length_m + np.linspace(0.0, 2.0 * np.pi * radius * (HORIZON_WINDINGS + 1), 4096)
+    rho = np.hypot(*motion.path.point(ahead).T)
+    if not np.any(rho >= radius):
+        return None
+    s_out = float(ahead[np.argmax(rho >= radius)])
+    # Handle 1 trails the head by at least its chord; this much more of arc will do on these curvatures.
+    horizon = s_out + 1.05 * float(motion.geometry.handle_distance_m[0])
+    return horizon if start_s < horizon < end_s else None
+
+
+def _handle_s(motion, head_s_m: float, handle: int) -> float:
+    """Path arc length (m) of ``handle`` when the head is at ``head_s_m``."""
+    state = motion.states(np.array([head_s_m]), benches=handle)
+    return float(motion.path.arclength(state.u[handle])[0])
+
+
+def _closest(scan: CoilScan, found, start: float, end: float):
+    """The scan's closest approach, minimised locally within [start, end]."""
+    closest = found.closest
+    lo = max(start, closest.time_s - CLOSEST_HALF_WINDOW_M)
+    hi = min(end, closest.time_s + CLOSEST_HALF_WINDOW_M)
+    best = scan.local_min(np.array([closest.benches]), lo, hi, tol_s=CLOSEST_TOL_M)
+    return closest if best.distance_m > closest.distance_m else best
 
 
 def check_geometry(sim: DragonSim, scenario: Scenario, turn: TurnGeometry) -> None:
@@ -138,7 +176,16 @@ def check_turn(sim: DragonSim, scenario: Scenario) -> TurnCheck:
             "use a larger --turn-diameter, a --radius-ratio nearer 1 or shorter benches",
             bench=number, time_s=t, reason=gap.kind)
     scan = CoilScan(sim, motion)
-    found = scan.scan(start, end)
+    horizon = scan_horizon_s(motion, start, end)
+    found = scan.scan(start, end if horizon is None else horizon)
+    if horizon is not None and found.contact is None:
+        # The scan stopped at the horizon: the rest is proved by the strands, or scanned after all.
+        closest = _closest(scan, found, start, horizon)
+        proof = certify_strands(sim.geometry, motion, np.linspace(horizon, end, max(2, int(np.ceil(
+            (end - horizon) / STRAND_STEP_S)) + 1)), closest.distance_m, _handle_s(motion, horizon, 1),
+                                _handle_s(motion, start, 1))
+        if not proof.proved:
+            found = scan.scan(start, end)
     if found.contact is not None:
         i, j = (b + 1 for b in found.contact.benches)
         t = found.contact.time_s / speed
@@ -146,12 +193,7 @@ def check_turn(sim: DragonSim, scenario: Scenario) -> TurnCheck:
             f"bench {i} ({bench_name(i, benches)}) touches bench {j} ({bench_name(j, benches)}) at {t:.6f} s "
             f"into the turn; use a larger --turn-diameter or --turn-pitch",
             bench=i, time_s=t, reason="contact", other_bench=j)
-    closest = found.closest
-    lo = max(start, closest.time_s - CLOSEST_HALF_WINDOW_M)
-    hi = min(end, closest.time_s + CLOSEST_HALF_WINDOW_M)
-    best = scan.local_min(np.array([closest.benches]), lo, hi, tol_s=CLOSEST_TOL_M)
-    if best.distance_m > closest.distance_m:
-        best = closest
+    best = _closest(scan, found, start, end)
     i, j = (b + 1 for b in best.benches)
     return TurnCheck(float(best.distance_m), float(best.time_s / speed), (i, j), (start / speed, end / speed),
                      continuity.samples, found.whole_samples)

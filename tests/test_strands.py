@@ -1,0 +1,149 @@
+"""The clearance scan of the turn-around stops early, and the strands' proof covers the rest: against the
+full scan and the exact rectangle test."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from reference import rectangles as rect_reference
+from dragon_mj import api
+from dragon_mj.model import DragonDesign
+from dragon_mj.scenario import Scenario
+from dragon_mj.search.clearance import CoilScan
+from dragon_mj.search.speed import scan_window_m, unit_speed_motion
+from dragon_mj.search.strands import alike_behind_head, certify_strands
+from dragon_mj.search.turnaround import check_turn, scan_horizon_s
+
+
+def _handle_s(motion, head_s: float, handle: int) -> float:
+    state = motion.states(np.array([head_s]))
+    return float(motion.path.arclength(state.u[handle])[0])
+
+
+@pytest.fixture(scope="module")
+def default_proof(dragon):
+    """The default turn's horizon, the strands' proof from it and its limits."""
+    motion = unit_speed_motion(dragon.geometry, Scenario())
+    start, end = scan_window_m(motion)
+    horizon = scan_horizon_s(motion, start, end)
+    times = np.linspace(horizon, end, int(np.ceil(end - horizon)) + 1)
+    outer_from, inner_behind = _handle_s(motion, horizon, 1), _handle_s(motion, start, 1)
+    delta = check_turn(dragon, Scenario()).min_clearance_m
+    return motion, times, outer_from, inner_behind, delta
+
+
+def test_the_default_scan_stops_two_windings_out_and_the_strands_are_proved(dragon, default_proof):
+    motion, times, outer_from, inner_behind, delta = default_proof
+    start, end = scan_window_m(motion)
+    # The scan stops about a quarter of the way through the window.
+    assert times[0] < 0.3 * end
+    proof = certify_strands(dragon.geometry, motion, times, delta, outer_from, inner_behind)
+    assert proof.proved, proof.reason
+    assert proof.intervals == len(times) - 1
+
+
+def test_the_proved_pairs_keep_their_distance_by_the_exact_rectangle_test(dragon, default_proof):
+    """At moments through the proved range, every pair with an outer or inner front bench is at least
+    delta apart (exact rectangle distances)."""
+    motion, times, outer_from, inner_behind, delta = default_proof
+    g = dragon.geometry
+    rng = np.random.default_rng(7)
+    moments = np.sort(rng.uniform(times[0], times[-1], 12))
+    state = motion.states(moments)
+    arc = motion.path.arclength(state.u)
+    checked = 0
+    for t in range(moments.size):
+        xy = state.xy_m[:, t]
+        rects = rect_reference.corners(g, xy)
+        centres = np.array([r.mean(axis=0) for r in rects])
+        reach = np.array([np.linalg.norm(r[0] - r[2]) / 2 for r in rects])
+        fronts = np.flatnonzero((arc[:-1, t] >= outer_from) | (arc[:-1, t] < inner_behind))
+        for i in fronts:
+            for j in range(i + 2, g.benches):
+                if np.linalg.norm(centres[i] - centres[j]) > reach[i] + reach[j] + delta:
+                    continue
+                checked += 1
+                assert rect_reference.signed_distance(rects[i], rects[j]) >= delta
+    assert checked > 100
+
+
+def test_the_proof_refuses_a_distance_an_exact_test_shows_is_not_kept(dragon, default_proof):
+    """Just above the exact distance of the closest outer pair at the first moment, the proof fails."""
+    motion, times, outer_from, inner_behind, _ = default_proof
+    g = dragon.geometry
+    state = motion.states(times[:1])
+    arc = motion.path.arclength(state.u)[:, 0]
+    rects = rect_reference.corners(g, state.xy_m[:, 0])
+    outer = np.flatnonzero(arc[:-1] >= outer_from)
+    closest = min(rect_reference.signed_distance(rects[i], rects[j]) for i in outer for j in range(i + 2, g.benches))
+    assert closest > 0.25
+    proof = certify_strands(g, motion, times, closest + 1e-3, outer_from, inner_behind)
+    assert not proof.proved and proof.intervals == 0 and proof.reason
+
+
+def test_the_early_stop_gives_the_full_scans_answer():
+    """A 100-bench dragon: the early-stopped check and a full MuJoCo scan of the window agree."""
+    dragon = api.from_design(DragonDesign(benches=100))
+    scenario = Scenario()
+    motion = unit_speed_motion(dragon.geometry, scenario)
+    start, end = scan_window_m(motion)
+    horizon = scan_horizon_s(motion, start, end)
+    assert horizon is not None and horizon < 0.7 * end
+    check = check_turn(dragon, scenario)
+    scan = CoilScan(dragon, motion)
+    full = scan.scan(start, end)
+    assert full.contact is None
+    best = scan.local_min(np.array([full.closest.benches]), full.closest.time_s - 0.5, full.closest.time_s + 0.5,
+                          tol_s=1e-9)
+    assert check.min_clearance_m == pytest.approx(best.distance_m, abs=1e-9)
+    assert check.min_clearance_benches == tuple(b + 1 for b in best.benches)
+    assert check.min_clearance_time_s == pytest.approx(best.time_s, abs=1e-6)
+    assert check.whole_samples < full.whole_samples
+
+
+def test_benches_behind_the_head_not_alike_scan_the_whole_window(dragon):
+    g = dragon.geometry
+    assert alike_behind_head(g)
+    half = g.half_width_m.copy()
+    half[5] *= 1.1
+    varied = dataclasses.replace(g, half_width_m=half)
+    assert not alike_behind_head(varied)
+    motion = unit_speed_motion(varied, Scenario())
+    assert scan_horizon_s(motion, *scan_window_m(motion)) is None
+
+
+def test_every_board_stays_inside_its_swept_spiral_ranges(dragon):
+    """Dense moments inside intervals of the turn (boards on the spirals and on the S-curve): every point of
+    every board has rho, eta and Theta (its winding followed from the interval's start) inside the ranges
+    the certificate sweeps."""
+    from dragon_mj.search.spiral import spiral_boxes
+    from dragon_mj.search.strands import _sweep
+
+    motion = unit_speed_motion(dragon.geometry, Scenario())
+    g, p = dragon.geometry, Scenario().turn_pitch_m
+    b = p / (2 * np.pi)
+    for a in (-2.0, 8.0, 20.0, 150.0):
+        ends = np.array([a, a + 1.0])
+        state = motion.states(ends)
+        sw = _sweep(spiral_boxes(g, state.xy_m, state.velocity_mps, p), 0, 1.0, p)
+        start_angle = 0.5 * (sw.theta[0] + sw.theta[1])           # each board's Theta at the start
+        inner = np.linspace(a, a + 1.0, 41)
+        dense = motion.states(inner)
+        previous = start_angle.copy()
+        for t in range(inner.size):
+            rects = rect_reference.corners(g, dense.xy_m[:, t])
+            for k, r in enumerate(rects):
+                # The board's corners, edge midpoints and centre.
+                pts = np.vstack((r, 0.5 * (r + np.roll(r, 1, axis=0)), r.mean(axis=0, keepdims=True)))
+                rho = np.hypot(pts[:, 0], pts[:, 1])
+                phi = np.arctan2(pts[:, 1], pts[:, 0])
+                theta = previous[k] + np.remainder(phi - previous[k] + np.pi, 2 * np.pi) - np.pi
+                previous[k] = theta[-1]
+                eta = rho - b * theta
+                assert sw.rho_lo[k] - 1e-9 <= rho.min() and rho.max() <= sw.rho_hi[k] + 1e-9
+                if sw.rho_floor[k] >= 1.0:
+                    assert sw.theta_lo[k] - 1e-9 <= theta.min() and theta.max() <= sw.theta_hi[k] + 1e-9
+                    assert sw.eta_lo[k] - 1e-9 <= eta.min() and eta.max() <= sw.eta_hi[k] + 1e-9
