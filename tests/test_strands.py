@@ -29,7 +29,7 @@ def default_proof(dragon):
     motion = unit_speed_motion(dragon.geometry, Scenario())
     start, end = scan_window_m(motion)
     horizon = scan_horizon_s(motion, start, end)
-    times = np.linspace(horizon, end, int(np.ceil(end - horizon)) + 1)
+    times = np.linspace(horizon, end, int(np.ceil(end - horizon)) + 1)    # the outer pairs' part
     outer_from, inner_behind = _handle_s(motion, horizon, 1), _handle_s(motion, start, 1)
     delta = check_turn(dragon, Scenario()).min_clearance_m
     return motion, times, outer_from, inner_behind, delta
@@ -40,9 +40,10 @@ def test_the_default_scan_stops_two_windings_out_and_the_strands_are_proved(drag
     start, end = scan_window_m(motion)
     # The scan stops about a quarter of the way through the window.
     assert times[0] < 0.3 * end
-    proof = certify_strands(dragon.geometry, motion, times, delta, outer_from, inner_behind)
+    proof = certify_strands(dragon.geometry, motion, times, delta, outer_from, inner_behind, times[0])
     assert proof.proved, proof.reason
     assert proof.intervals == len(times) - 1
+    assert check_turn(dragon, Scenario()).clearance_method == "front benches and strands"
 
 
 def test_the_proved_pairs_keep_their_distance_by_the_exact_rectangle_test(dragon, default_proof):
@@ -80,12 +81,12 @@ def test_the_proof_refuses_a_distance_an_exact_test_shows_is_not_kept(dragon, de
     outer = np.flatnonzero(arc[:-1] >= outer_from)
     closest = min(rect_reference.signed_distance(rects[i], rects[j]) for i in outer for j in range(i + 2, g.benches))
     assert closest > 0.25
-    proof = certify_strands(g, motion, times, closest + 1e-3, outer_from, inner_behind)
+    proof = certify_strands(g, motion, times, closest + 1e-3, outer_from, inner_behind, times[0])
     assert not proof.proved and proof.intervals == 0 and proof.reason
 
 
 def test_the_early_stop_gives_the_full_scans_answer():
-    """A 100-bench dragon: the early-stopped check and a full MuJoCo scan of the window agree."""
+    """A 100-bench dragon: the check (front benches and strands) and a full MuJoCo scan of the window agree."""
     dragon = api.from_design(DragonDesign(benches=100))
     scenario = Scenario()
     motion = unit_speed_motion(dragon.geometry, scenario)
@@ -101,7 +102,7 @@ def test_the_early_stop_gives_the_full_scans_answer():
     assert check.min_clearance_m == pytest.approx(best.distance_m, abs=1e-9)
     assert check.min_clearance_benches == tuple(b + 1 for b in best.benches)
     assert check.min_clearance_time_s == pytest.approx(best.time_s, abs=1e-6)
-    assert check.whole_samples < full.whole_samples
+    assert check.clearance_method == "front benches and strands"
 
 
 def test_benches_behind_the_head_not_alike_scan_the_whole_window(dragon):

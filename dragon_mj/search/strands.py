@@ -38,6 +38,9 @@ from .spiral import RATE_ALLOWANCE, RHO_FLOOR_M, SpiralBoxes, spiral_boxes
 
 # Interval between the certificate's moments (s, with the head at 1 m/s: metres of the head's path).
 STEP_S = 1.0
+# Along a strand, benches up to this many places apart beyond a neighbour are compared by their relative
+# motion; farther ones by their swept ranges.
+RELATIVE_REACH = 4
 
 
 @dataclasses.dataclass(frozen=True)
@@ -140,22 +143,24 @@ def _strand_clear(sw: _Swept, members: np.ndarray, outward: bool, h: float, delt
         lo_a, hi_a, lo_b, hi_b = (x[members] for x in sw.theta)
         lo_sw, hi_sw = sw.theta_lo[members], sw.theta_hi[members]
     need = delta_m / rho0
-    # Benches i and i+2, by their relative motion: the gap's rate is at most
+    # Benches i and i+n, n = 2 .. RELATIVE_REACH + 1, by their relative motion: the gap's rate is at most
     # |omega_i - omega_j| + |c_i| / rho_i + |c_j| / rho_j (or their point speeds over rho).
     om = sw.omega[members]
     grow = 1.0 + RATE_ALLOWANCE
-    d_omega = grow * np.max(np.abs(om[:-2] - om[2:]), axis=-1)
     c_over = sw.centre_speed[members] / floor
     v_over = sw.point_speed[members] / floor
-    rate = np.minimum(d_omega + c_over[:-2] + c_over[2:], v_over[:-2] + v_over[2:])
-    gap_a = lo_a[2:] - hi_a[:-2]
-    gap_b = lo_b[2:] - hi_b[:-2]
-    if np.any(0.5 * (gap_a + gap_b - rate * h) < need):
-        return "two benches of a strand come near each other"
-    # Benches i and j >= i+3, by their swept ranges.
-    if members.size > 3:
+    for n in range(2, min(RELATIVE_REACH + 2, members.size)):
+        d_omega = grow * np.max(np.abs(om[:-n] - om[n:]), axis=-1)
+        rate = np.minimum(d_omega + c_over[:-n] + c_over[n:], v_over[:-n] + v_over[n:])
+        gap_a = lo_a[n:] - hi_a[:-n]
+        gap_b = lo_b[n:] - hi_b[:-n]
+        if np.any(0.5 * (gap_a + gap_b - rate * h) < need):
+            return "two benches of a strand come near each other"
+    # Benches farther apart along the strand, by their swept ranges.
+    far = RELATIVE_REACH + 2
+    if members.size > far:
         later_min = np.minimum.accumulate(lo_sw[::-1])[::-1]
-        if np.any(later_min[3:] - hi_sw[:-3] < need):
+        if np.any(later_min[far:] - hi_sw[:-far] < need):
             return "two benches of a strand come near each other"
     return ""
 
@@ -201,10 +206,10 @@ def _outer_clear(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, delta_m: 
 
 
 def certify_strands(geometry, motion, times_s: np.ndarray, delta_m: float, outer_from_m: float,
-                    inner_behind_m: float) -> StrandProof:
-    """Prove that, over [times_s[0], times_s[-1]], every non-neighbour pair whose front bench is outer
-    (front handle at or past ``outer_from_m`` of path) or inner (front handle behind ``inner_behind_m``)
-    stays at least ``delta_m`` apart.
+                    inner_behind_m: float, outer_after_s: float) -> StrandProof:
+    """Prove that, over [times_s[0], times_s[-1]], every non-neighbour pair whose front bench is inner
+    (front handle behind ``inner_behind_m`` of path) and, from ``outer_after_s`` on, every one whose front
+    bench is outer (front handle at or past ``outer_from_m``) stays at least ``delta_m`` apart.
 
     Args:
       geometry: the dragon's geometry.
@@ -212,6 +217,7 @@ def certify_strands(geometry, motion, times_s: np.ndarray, delta_m: float, outer
       times_s: the certificate's moments (s), increasing.
       delta_m: the distance to keep (m), positive.
       outer_from_m, inner_behind_m: path arc lengths (m) of the outer and inner limits.
+      outer_after_s: when the outer pairs start to count (s), one of ``times_s``.
     """
     pitch = float(motion.turn.pitch_m)
     path = motion.path
@@ -227,12 +233,13 @@ def certify_strands(geometry, motion, times_s: np.ndarray, delta_m: float, outer
         front_u, rear_u = state.u[:-1], state.u[1:]
         out_strand = np.flatnonzero(rear_u[:, k] >= exit_u)        # both handles on the coil-out spiral from a on
         in_strand = np.flatnonzero(front_u[:, k + 1] <= entry_u)   # both on the coil-in spiral until b
-        outer = np.flatnonzero(s[:-1, k + 1] >= outer_from_m)
+        late = times_s[k] >= outer_after_s
+        outer = np.flatnonzero(s[:-1, k + 1] >= outer_from_m) if late else np.zeros(0, dtype=int)
         inner = np.flatnonzero(s[:-1, k] < inner_behind_m)
         where = f"at {times_s[k]:.3f} .. {times_s[k + 1]:.3f} s"
         if not (np.isin(outer, out_strand).all() and np.isin(inner, in_strand).all()):
             return StrandProof(False, f"an outer or inner bench is not on its spiral {where}", k)
-        for members, outward in ((in_strand, False), (out_strand, True)):
+        for members, outward in ((in_strand, False), (out_strand, True))[:2 if late else 1]:
             why = _strand_clear(sw, members, outward, h, delta_m, pitch)
             if why:
                 return StrandProof(False, f"{why} {where}", k)

@@ -27,7 +27,8 @@ from ..turn import TurnGeometry
 from ..scenario import Scenario
 from ..sim import DragonSim
 from .clearance import CoilScan
-from .continuity import check_continuity
+from .probe import front_clearance
+from .continuity import Continuity, check_continuity
 from .strands import STEP_S as STRAND_STEP_S
 from .strands import alike_behind_head, certify_strands
 from .speed import scan_window_m, unit_speed_motion
@@ -66,7 +67,8 @@ class TurnCheck:
       min_clearance_benches: that pair, 1-based (head = 1), front bench first.
       window_s: the window checked (s, scenario head speed).
       continuity_samples: moments the continuity proof evaluated.
-      whole_samples: samples of the whole dragon the clearance scan took.
+      clearance_method: ``"front benches and strands"`` (:mod:`dragon_mj.search.probe` and
+        :mod:`dragon_mj.search.strands`) or ``"whole-dragon scan"`` (:mod:`dragon_mj.search.clearance`).
     """
 
     min_clearance_m: float
@@ -74,7 +76,7 @@ class TurnCheck:
     min_clearance_benches: tuple[int, int]
     window_s: tuple[float, float]
     continuity_samples: int
-    whole_samples: int
+    clearance_method: str
 
     def summary(self) -> dict:
         """The values ``summary.json`` ``q4`` gains."""
@@ -84,9 +86,9 @@ class TurnCheck:
 
 
 def scan_horizon_s(motion, start_s: float, end_s: float) -> float | None:
-    """Where the MuJoCo scan may stop (s, head at 1 m/s): when handle 1 is two windings out on the coil-out
-    spiral (:mod:`dragon_mj.search.strands` proves the rest), or None when that proof does not apply
-    (benches behind the head not alike) or would not shorten the scan."""
+    """Where the front benches' scan may stop (s, head at 1 m/s): when handle 1 is two windings out on the
+    coil-out spiral (:mod:`dragon_mj.search.strands` proves the rest), or at the window's end if sooner; None
+    when that proof does not apply (benches behind the head not alike)."""
     if not alike_behind_head(motion.geometry):
         return None
     turn = motion.turn
@@ -99,7 +101,57 @@ def scan_horizon_s(motion, start_s: float, end_s: float) -> float | None:
     s_out = float(ahead[np.argmax(rho >= radius)])
     # Handle 1 trails the head by at least its chord; this much more of arc will do on these curvatures.
     horizon = s_out + 1.05 * float(motion.geometry.handle_distance_m[0])
-    return horizon if start_s < horizon < end_s else None
+    return min(horizon, end_s) if horizon > start_s else None
+
+
+def _continuity(motion, start: float, end: float) -> Continuity:
+    """The continuity proof of every handle over the window.
+
+    With benches behind the head alike, the handle behind each of them is one
+    function F of the handle ahead; so it is enough to prove the head's rear
+    handle over the window, and F over every place a front handle takes: the
+    first two benches over the window (handle 2 follows handle 1 wherever it
+    goes), and one body bench led from where the last front handle starts to
+    where handle 1 starts. Any discontinuity found is then reported by the
+    whole chain's proof, which names the first bench and moment.
+    """
+    d = motion.geometry.handle_distance_m
+    path = motion.path
+    if alike_behind_head(motion.geometry):
+        first = check_continuity(path, d[:2], start, end)
+        if first.discontinuity is None:
+            last = _handle_s(motion, start, len(d) - 1)
+            rest = check_continuity(path, d[1:2], last, _handle_s(motion, start, 1))
+            if rest.discontinuity is None:
+                return Continuity((start, end), first.samples + rest.samples, None)
+    return check_continuity(path, d, start, end)
+
+
+def _clearance(scan: CoilScan, start: float, end: float):
+    """The first contact (or None), the closest approach, and the method that proved them.
+
+    With benches behind the head alike: the front benches' proved clearance up
+    to the horizon, and the strands' certificate for the pairs it leaves (see
+    :mod:`dragon_mj.search.strands`); otherwise, or when either finds a contact
+    or cannot prove its part, the whole-dragon MuJoCo scan of the window, which
+    also finds the first contact's moment.
+    """
+    motion = scan.coil
+    horizon = scan_horizon_s(motion, start, end)
+    if horizon is not None:
+        front = front_clearance(scan, start, horizon)
+        if not front.contact and front.closest.distance_m > 0:
+            before = np.linspace(start, horizon, max(2, int(np.ceil((horizon - start) / STRAND_STEP_S)) + 1))
+            after = np.linspace(horizon, end, max(2, int(np.ceil((end - horizon) / STRAND_STEP_S)) + 1))
+            times = np.concatenate((before, after[1:])) if end > horizon else before
+            proof = certify_strands(motion.geometry, motion, times, front.closest.distance_m,
+                                    _handle_s(motion, horizon, 1), _handle_s(motion, start, 1), horizon)
+            if proof.proved:
+                return None, front.closest, "front benches and strands"
+    found = scan.scan(start, end)
+    if found.contact is not None:
+        return found.contact, found.contact, "whole-dragon scan"
+    return None, _closest(scan, found, start, end), "whole-dragon scan"
 
 
 def _handle_s(motion, head_s_m: float, handle: int) -> float:
@@ -158,7 +210,7 @@ def check_turn(sim: DragonSim, scenario: Scenario) -> TurnCheck:
     speed = scenario.head_speed_mps
     benches = sim.geometry.benches
     start, end = scan_window_m(motion)
-    continuity = check_continuity(motion.path, sim.geometry.handle_distance_m, start, end)
+    continuity = _continuity(motion, start, end)
     gap = continuity.discontinuity
     if gap is not None:
         number = gap.bench + 1
@@ -176,24 +228,14 @@ def check_turn(sim: DragonSim, scenario: Scenario) -> TurnCheck:
             "use a larger --turn-diameter, a --radius-ratio nearer 1 or shorter benches",
             bench=number, time_s=t, reason=gap.kind)
     scan = CoilScan(sim, motion)
-    horizon = scan_horizon_s(motion, start, end)
-    found = scan.scan(start, end if horizon is None else horizon)
-    if horizon is not None and found.contact is None:
-        # The scan stopped at the horizon: the rest is proved by the strands, or scanned after all.
-        closest = _closest(scan, found, start, horizon)
-        proof = certify_strands(sim.geometry, motion, np.linspace(horizon, end, max(2, int(np.ceil(
-            (end - horizon) / STRAND_STEP_S)) + 1)), closest.distance_m, _handle_s(motion, horizon, 1),
-                                _handle_s(motion, start, 1))
-        if not proof.proved:
-            found = scan.scan(start, end)
-    if found.contact is not None:
-        i, j = (b + 1 for b in found.contact.benches)
-        t = found.contact.time_s / speed
+    contact, best, method = _clearance(scan, start, end)
+    if contact is not None:
+        i, j = (b + 1 for b in contact.benches)
+        t = contact.time_s / speed
         raise TurnInfeasibleError(
             f"bench {i} ({bench_name(i, benches)}) touches bench {j} ({bench_name(j, benches)}) at {t:.6f} s "
             f"into the turn; use a larger --turn-diameter or --turn-pitch",
             bench=i, time_s=t, reason="contact", other_bench=j)
-    best = _closest(scan, found, start, end)
     i, j = (b + 1 for b in best.benches)
     return TurnCheck(float(best.distance_m), float(best.time_s / speed), (i, j), (start / speed, end / speed),
-                     continuity.samples, found.whole_samples)
+                     continuity.samples, method)

@@ -1,0 +1,247 @@
+"""The front two benches against the rest of the dragon over a window: their closest approach, proved, from
+MuJoCo.
+
+With benches 1 .. N-1 alike (:mod:`dragon_mj.search.strands`), every pair of
+the turn-around is, at some moment of the window, a pair whose front bench is
+the head or bench 1, or a pair that module proves apart. So the turn's
+clearance needs only the pairs (0, j), j >= 2, and (1, j), j >= 3.
+
+The proof is a branch and bound over (pair, interval) items, in time:
+
+* **Bounds.** On an interval [a, b] of length h with the pair's distance d(a),
+  d(b) (or lower bounds of them), and its rate of change at most R, the
+  distance stays at least (d(a) + d(b) - R h) / 2 in between.
+* **Rate.** Distances are invariant under a common rigid motion, so |d'| is at
+  most the largest speed of bench i's points in bench j's frame: with the
+  relative twist taken at the centre O of bench i, |v_i(O) - v_j(O)| +
+  |omega_i - omega_j| r_i, r_i the half diagonal of bench i (or the same with
+  i and j swapped, whichever is smaller). Over an interval it is the larger of
+  the two ends' bounds, widened by ``RATE_ALLOWANCE`` (as the clearance scan's).
+* **Lower bounds first.** The boards' enclosing capsules (the axis, reaches
+  included, thickened by the half width) give lower bounds of every pair at
+  every moment of a grid; ``mj_geomDistance`` gives the distance where needed.
+* **Branch and bound.** The smallest distance found is an upper bound U of the
+  clearance; an item whose lower bound is within ``TOL_M`` of U or above is
+  done; the others are evaluated exactly at their ends, then split in two.
+  When none is left, the clearance is U to within ``TOL_M``, and a local
+  minimisation of the pair and moment that hold it gives it to 1e-9 m.
+
+A negative distance (a contact) stops the search: the caller then runs the
+full scan, which finds the first contact's moment.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .certify import Event, ScanError
+from .clearance import CoilScan
+
+# Grid of the first lower bounds (s, with the head at 1 m/s: metres of the head's path).
+GRID_STEP_S = 0.25
+# Pairs whose capsules come nearer than this (m) at a grid moment are measured there first.
+NEAR_M = 0.5
+# The clearance is proved to within this (m) before the local minimisation.
+TOL_M = 1e-6
+REL_MARGIN = 0.0
+# Relative allowance for the change of the rate bound within one interval.
+RATE_ALLOWANCE = 0.1
+# Intervals shorter than this (s) are not split further (their bound is within R * MIN_STEP_S / 2).
+MIN_STEP_S = 1e-9
+# mj_geomDistance reports distances above this (m) as this: a lower bound.
+DISTMAX_M = 1.0
+# Safeguards: branch-and-bound rounds and exact evaluations.
+MAX_ROUNDS = 200
+MAX_EVALUATIONS = 200000
+# The local minimisation around the best item, this many of its lengths either side (s).
+LOCAL_SPAN = 2.0
+
+
+@dataclasses.dataclass(frozen=True)
+class FrontClearance:
+    """What :func:`front_clearance` found.
+
+    Attributes:
+      closest: the smallest distance of the front pairs over the window, its moment and pair (0-based).
+      contact: whether some front pair overlaps somewhere in the window (then ``closest`` is that sample).
+      evaluations: exact pair distances taken (``mj_geomDistance``).
+      moments: moments at which the chain was solved and posed.
+    """
+
+    closest: Event
+    contact: bool
+    evaluations: int
+    moments: int
+
+
+def _pairs(benches: int, fronts: int) -> tuple[np.ndarray, np.ndarray]:
+    """The front pairs: (f, j) for f < fronts, j >= f + 2."""
+    i = np.concatenate([np.full(max(benches - f - 2, 0), f) for f in range(fronts)])
+    j = np.concatenate([np.arange(f + 2, benches) for f in range(fronts)])
+    return i, j
+
+
+def _segment_distance(p0, p1, q0, q1) -> np.ndarray:
+    """Distance between segments p0-p1 and q0-q1 (arrays of 2-D points, last axis), 0 where they cross."""
+    def point_segment(x, a, b):
+        ab = b - a
+        t = np.clip(np.sum((x - a) * ab, axis=-1) / np.maximum(np.sum(ab * ab, axis=-1), 1e-300), 0.0, 1.0)
+        return np.hypot(*np.moveaxis(a + t[..., None] * ab - x, -1, 0))
+
+    def cross(o, a, b):
+        return (a[..., 0] - o[..., 0]) * (b[..., 1] - o[..., 1]) - (a[..., 1] - o[..., 1]) * (b[..., 0] - o[..., 0])
+
+    d = np.minimum(np.minimum(point_segment(p0, q0, q1), point_segment(p1, q0, q1)),
+                   np.minimum(point_segment(q0, p0, p1), point_segment(q1, p0, p1)))
+    crossing = ((cross(p0, p1, q0) * cross(p0, p1, q1) < 0) & (cross(q0, q1, p0) * cross(q0, q1, p1) < 0))
+    return np.where(crossing, 0.0, d)
+
+
+class _Kinematics:
+    """Board axes, centres and twists of the first benches at some moments (from the chain)."""
+
+    def __init__(self, geometry, state):
+        k = state.xy_m.shape[0] - 1
+        front, rear = state.xy_m[:-1], state.xy_m[1:]
+        vf, vr = state.velocity_mps[:-1], state.velocity_mps[1:]
+        axis = front - rear
+        length = np.hypot(axis[..., 0], axis[..., 1])
+        unit = axis / length[..., None]
+        fr = geometry.front_reach_m[:k, None, None]
+        rr = geometry.rear_reach_m[:k, None, None]
+        self.tip = front + fr * unit
+        self.tail = rear - rr * unit
+        self.centre = 0.5 * (self.tip + self.tail)
+        self.front, self.front_velocity = front, vf
+        daxis = vf - vr
+        self.omega = (axis[..., 0] * daxis[..., 1] - axis[..., 1] * daxis[..., 0]) / (length * length)
+        half_length = 0.5 * (length + geometry.front_reach_m[:k, None] + geometry.rear_reach_m[:k, None])
+        self.half_diagonal = np.hypot(half_length, geometry.half_width_m[:k, None])
+        self.half_width = np.broadcast_to(geometry.half_width_m[:k, None], length.shape)
+
+    def velocity_at(self, k, t, x):
+        """Velocity (m/s) of bench k's rigid motion at point x, at moment t."""
+        rel = x - self.front[k, t]
+        w = self.omega[k, t][..., None]
+        return self.front_velocity[k, t] + w * np.stack((-rel[..., 1], rel[..., 0]), axis=-1)
+
+    def capsule_bound(self, i, j, t) -> np.ndarray:
+        """Lower bound (m) of the distance of boards i and j at moment t (their capsules')."""
+        d = _segment_distance(self.tail[i, t], self.tip[i, t], self.tail[j, t], self.tip[j, t])
+        return d - self.half_width[i, t] - self.half_width[j, t]
+
+    def rate(self, i, j, t) -> np.ndarray:
+        """Bound (m/s) on the rate of change of the distance of boards i and j at moment t."""
+        dw = np.abs(self.omega[i, t] - self.omega[j, t])
+        out = []
+        for a, b in ((i, j), (j, i)):
+            o = self.centre[a, t]
+            dv = self.velocity_at(a, t, o) - self.velocity_at(b, t, o)
+            out.append(np.hypot(dv[..., 0], dv[..., 1]) + dw * self.half_diagonal[a, t])
+        return np.minimum(out[0], out[1])
+
+
+def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 2) -> FrontClearance:
+    """The smallest distance, over [start_s, end_s], between each of the first ``fronts`` benches and every
+    non-neighbour bench behind it, proved to ``TOL_M`` then minimised locally.
+
+    Args:
+      scan: a clearance scan of the motion (its driver poses the boards; its local minimisation is used).
+      start_s, end_s: the window (s).
+      fronts: how many front benches.
+
+    Raises:
+      ScanError: when a safeguard count is exceeded.
+    """
+    sim, motion = scan.sim, scan.coil
+    geometry = sim.geometry
+    pi, pj = _pairs(geometry.benches, fronts)
+    grid = np.linspace(start_s, end_s, max(2, int(np.ceil((end_s - start_s) / GRID_STEP_S)) + 1))
+    state = motion.states(grid)
+    kin = _Kinematics(geometry, state)
+    cols = np.arange(grid.size)[None, :]
+    bound = kin.capsule_bound(pi[:, None], pj[:, None], cols)               # (P, T)
+    rate = kin.rate(pi[:, None], pj[:, None], cols)
+    grow = 1.0 + RATE_ALLOWANCE
+    # Items: every pair on every grid interval.
+    p = np.repeat(np.arange(pi.size), grid.size - 1)
+    k = np.tile(np.arange(grid.size - 1), pi.size)
+    items = dict(p=p, lo=grid[k], hi=grid[k + 1], d_lo=bound[p, k], d_hi=bound[p, k + 1],
+                 x_lo=np.zeros(p.size, bool), x_hi=np.zeros(p.size, bool),
+                 rate=grow * np.maximum(rate[p, k], rate[p, k + 1]))
+    best = [np.inf, 0.0, 0]            # value, time, pair
+    counts = [0, 0]                    # evaluations, moments
+
+    def exact(times: np.ndarray, pairs: np.ndarray) -> np.ndarray:
+        """mj_geomDistance of pairs[n] at times[n] (each moment solved and posed once)."""
+        unique, where = np.unique(times, return_inverse=True)
+        need = int(pj[pairs].max()) + 1
+        st = motion.states(unique, benches=need)
+        poses = sim.bench_poses(st.xy_m)
+        out = np.empty(times.size)
+        order = np.argsort(where, kind="stable")
+        posed = -1
+        for n in order:
+            if where[n] != posed:
+                posed = where[n]
+                sim.set_board_pose(poses, int(posed))
+            out[n] = sim.board_distance(int(pi[pairs[n]]), int(pj[pairs[n]]), DISTMAX_M)
+        counts[0] += times.size
+        counts[1] += unique.size
+        below = out < DISTMAX_M
+        if np.any(below):
+            m = int(np.flatnonzero(below)[np.argmin(out[below])])
+            if out[m] < best[0]:
+                best[:] = [float(out[m]), float(times[m]), int(pairs[m])]
+        return out
+
+    # A first upper bound: the exact distances of the pairs whose capsules come near, at the grid's moments.
+    near = np.argwhere(bound < NEAR_M)
+    if near.size:
+        exact(grid[near[:, 1]], near[:, 0])
+    for _ in range(MAX_ROUNDS):
+        h = items["hi"] - items["lo"]
+        lower = 0.5 * (items["d_lo"] + items["d_hi"] - items["rate"] * h)
+        live = (lower < min(best[0] - TOL_M, best[0] * (1 - REL_MARGIN))) & (h > MIN_STEP_S)
+        if best[0] < 0:
+            break
+        if not np.any(live):
+            break
+        items = {key: value[live] for key, value in items.items()}
+        if counts[0] > MAX_EVALUATIONS:
+            raise ScanError("the front benches' clearance needed too many evaluations")
+        # Ends not yet exact are evaluated first; items with exact ends are split.
+        todo_lo, todo_hi = ~items["x_lo"], ~items["x_hi"]
+        if np.any(todo_lo) or np.any(todo_hi):
+            times = np.concatenate((items["lo"][todo_lo], items["hi"][todo_hi]))
+            pairs = np.concatenate((items["p"][todo_lo], items["p"][todo_hi]))
+            values = exact(times, pairs)
+            n_lo = int(np.count_nonzero(todo_lo))
+            items["d_lo"][todo_lo] = np.maximum(items["d_lo"][todo_lo], values[:n_lo])
+            items["d_hi"][todo_hi] = np.maximum(items["d_hi"][todo_hi], values[n_lo:])
+            items["x_lo"][:] = True
+            items["x_hi"][:] = True
+            continue
+        mid = 0.5 * (items["lo"] + items["hi"])
+        values = exact(mid, items["p"])
+        left = {key: value.copy() for key, value in items.items()}
+        left["hi"], left["d_hi"] = mid, values
+        right = items
+        right["lo"], right["d_lo"] = mid, values
+        items = {key: np.concatenate((left[key], right[key])) for key in items}
+    else:
+        raise ScanError("the front benches' clearance did not converge")
+    if not np.isfinite(best[0]):
+        raise ScanError("no front pair came within the distance MuJoCo reports")
+    value, time_s, pair = best
+    closest = Event(time_s, (int(pi[pair]), int(pj[pair])), value)
+    if value < 0:
+        return FrontClearance(closest, True, counts[0], counts[1])
+    span = LOCAL_SPAN * GRID_STEP_S
+    refined = scan.local_min(np.array([closest.benches]), max(start_s, time_s - span), min(end_s, time_s + span),
+                             tol_s=1e-9)
+    if refined.distance_m < closest.distance_m:
+        closest = refined
+    return FrontClearance(closest, False, counts[0], counts[1])
