@@ -121,7 +121,7 @@ def test_every_board_stays_inside_its_swept_spiral_ranges(dragon):
     every board has rho, eta and Theta (its winding followed from the interval's start) inside the ranges
     the certificate sweeps."""
     from dragon_mj.search.spiral import spiral_boxes
-    from dragon_mj.search.strands import _sweep
+    from dragon_mj.search.strands import sweep
 
     motion = unit_speed_motion(dragon.geometry, Scenario())
     g, p = dragon.geometry, Scenario().turn_pitch_m
@@ -129,7 +129,10 @@ def test_every_board_stays_inside_its_swept_spiral_ranges(dragon):
     for a in (-2.0, 8.0, 20.0, 150.0):
         ends = np.array([a, a + 1.0])
         state = motion.states(ends)
-        sw = _sweep(spiral_boxes(g, state.xy_m, state.velocity_mps, p), 0, 1.0, p)
+        swept = sweep(spiral_boxes(g, state.xy_m, state.velocity_mps, p), np.array([[1.0]]), p)
+        sw = dataclasses.replace(swept, **{f.name: getattr(swept, f.name)[:, 0] for f in dataclasses.fields(swept)
+                                          if f.name not in ("theta", "omega")},
+                                 theta=tuple(x[:, 0] for x in swept.theta))
         start_angle = 0.5 * (sw.theta[0] + sw.theta[1])           # each board's Theta at the start
         inner = np.linspace(a, a + 1.0, 41)
         dense = motion.states(inner)

@@ -23,8 +23,9 @@ The proof is a branch and bound over (pair, interval) items, in time:
 * **Branch and bound.** The smallest distance found is an upper bound U of the
   clearance; an item whose lower bound is within ``TOL_M`` of U or above is
   done; the others are evaluated exactly at their ends, then split in two.
-  When none is left, the clearance is U to within ``TOL_M``, and a local
-  minimisation of the pair and moment that hold it gives it to 1e-9 m.
+  When none is left, no front pair comes closer than U - ``TOL_M`` anywhere
+  in the window, and a local minimisation of the pair and moment that hold U
+  gives that closest approach to 1e-9 m.
 
 A negative distance (a contact) stops the search: the caller then runs the
 full scan, which finds the first contact's moment.
@@ -44,14 +45,15 @@ GRID_STEP_S = 0.25
 # Pairs whose capsules come nearer than this (m) at a grid moment are measured there first.
 NEAR_M = 0.5
 # The clearance is proved to within this (m) before the local minimisation.
-TOL_M = 1e-6
-REL_MARGIN = 0.0
+TOL_M = 1e-5
 # Relative allowance for the change of the rate bound within one interval.
 RATE_ALLOWANCE = 0.1
 # Intervals shorter than this (s) are not split further (their bound is within R * MIN_STEP_S / 2).
 MIN_STEP_S = 1e-9
 # mj_geomDistance reports distances above this (m) as this: a lower bound.
 DISTMAX_M = 1.0
+# An item is split into at most this many parts per round.
+MAX_PARTS = 16
 # Safeguards: branch-and-bound rounds and exact evaluations.
 MAX_ROUNDS = 200
 MAX_EVALUATIONS = 200000
@@ -204,7 +206,7 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     for _ in range(MAX_ROUNDS):
         h = items["hi"] - items["lo"]
         lower = 0.5 * (items["d_lo"] + items["d_hi"] - items["rate"] * h)
-        live = (lower < min(best[0] - TOL_M, best[0] * (1 - REL_MARGIN))) & (h > MIN_STEP_S)
+        live = (lower < best[0] - TOL_M) & (h > MIN_STEP_S)
         if best[0] < 0:
             break
         if not np.any(live):
@@ -224,13 +226,30 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
             items["x_lo"][:] = True
             items["x_hi"][:] = True
             continue
-        mid = 0.5 * (items["lo"] + items["hi"])
-        values = exact(mid, items["p"])
-        left = {key: value.copy() for key, value in items.items()}
-        left["hi"], left["d_hi"] = mid, values
-        right = items
-        right["lo"], right["d_lo"] = mid, values
-        items = {key: np.concatenate((left[key], right[key])) for key in items}
+        # Split each item into as many parts as its distance above the target and its rate suggest.
+        target = best[0] - TOL_M
+        room = np.minimum(items["d_lo"], items["d_hi"]) - target
+        h = items["hi"] - items["lo"]
+        want = np.where(room > 0, np.ceil(items["rate"] * h / np.maximum(2.0 * room, 1e-300)), 2.0)
+        parts = np.clip(want, 2, MAX_PARTS).astype(int)
+        inner = parts - 1
+        owner = np.repeat(np.arange(parts.size), inner)
+        rank = np.arange(owner.size) - np.repeat(np.cumsum(inner) - inner, inner) + 1
+        times = items["lo"][owner] + h[owner] * rank / parts[owner]
+        values = exact(times, items["p"][owner])
+        # Each item's points in order: lo, the interior ones, hi.
+        first = np.cumsum(parts + 1) - (parts + 1)
+        total = int(np.sum(parts + 1))
+        t_all, d_all = np.empty(total), np.empty(total)
+        t_all[first], d_all[first] = items["lo"], items["d_lo"]
+        t_all[first + parts], d_all[first + parts] = items["hi"], items["d_hi"]
+        inside = np.repeat(first, inner) + rank
+        t_all[inside], d_all[inside] = times, values
+        item_of = np.repeat(np.arange(parts.size), parts)
+        left = np.repeat(first, parts) + (np.arange(item_of.size) - np.repeat(np.cumsum(parts) - parts, parts))
+        items = dict(p=items["p"][item_of], lo=t_all[left], hi=t_all[left + 1], d_lo=d_all[left],
+                     d_hi=d_all[left + 1], x_lo=np.ones(item_of.size, bool), x_hi=np.ones(item_of.size, bool),
+                     rate=items["rate"][item_of])
     else:
         raise ScanError("the front benches' clearance did not converge")
     if not np.isfinite(best[0]):

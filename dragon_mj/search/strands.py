@@ -66,9 +66,10 @@ def alike_behind_head(geometry) -> bool:
 
 @dataclasses.dataclass(frozen=True)
 class _Swept:
-    """Ranges over one interval: each board's swept ranges and its rates (max of both ends, widened)."""
+    """Ranges over n intervals, shape (K, n): each board's swept ranges and its rates (max of both ends,
+    widened); ``theta`` holds its Theta ranges at both ends, b's in a's winding."""
 
-    theta: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]   # lo_a, hi_a, lo_b, hi_b (b's winding as a's)
+    theta: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]   # lo_a, hi_a, lo_b, hi_b
     theta_lo: np.ndarray
     theta_hi: np.ndarray
     eta_lo: np.ndarray
@@ -76,32 +77,36 @@ class _Swept:
     rho_lo: np.ndarray
     rho_hi: np.ndarray
     rho_floor: np.ndarray
-    omega: np.ndarray          # (K, 2): at both ends
+    omega: tuple[np.ndarray, np.ndarray]   # at both ends
     centre_speed: np.ndarray
     point_speed: np.ndarray
 
 
-def _sweep(boxes: SpiralBoxes, k: int, h: float, pitch_m: float) -> _Swept:
-    """The boards' ranges swept over interval k (between moments k and k+1), h its length (s).
-
-    A coordinate with rate at most R stays within its ends' range widened by (R h - |change|) / 2.
-    """
+def sweep(boxes: SpiralBoxes, h: np.ndarray, pitch_m: float) -> _Swept:
+    """The boards' ranges swept over each interval between consecutive moments of ``boxes``, of lengths
+    ``h`` (s). A coordinate with rate at most R stays within its ends' range widened by
+    (R h - |change|) / 2."""
     b = pitch_m / (2.0 * np.pi)
     grow = 1.0 + RATE_ALLOWANCE
-    omega = grow * np.maximum(np.abs(boxes.omega[:, k]), np.abs(boxes.omega[:, k + 1]))
-    c = grow * np.maximum(boxes.centre_speed[:, k], boxes.centre_speed[:, k + 1])
-    v = grow * np.maximum(boxes.point_speed[:, k], boxes.point_speed[:, k + 1])
+
+    def ends(x):
+        return x[:, :-1], x[:, 1:]
+
+    om_a, om_b = ends(boxes.omega)
+    omega = grow * np.maximum(np.abs(om_a), np.abs(om_b))
+    c = grow * np.maximum(*ends(boxes.centre_speed))
+    v = grow * np.maximum(*ends(boxes.point_speed))
     rho_rate = np.minimum(c, v)
-    rho_floor = np.maximum(np.minimum(boxes.rho_lo[:, k], boxes.rho_lo[:, k + 1]) - 0.5 * rho_rate * h, 1e-9)
+    rho_floor = np.maximum(np.minimum(*ends(boxes.rho_lo)) - 0.5 * rho_rate * h, 1e-9)
     g = np.sqrt(1.0 + (b / rho_floor) ** 2)
     theta_rate = np.minimum(omega + c / rho_floor, v / rho_floor)
     eta_rate = np.minimum(b * omega + g * c, g * v)
-    centre_a = 0.5 * (boxes.theta_lo[:, k] + boxes.theta_hi[:, k])
-    centre_b = 0.5 * (boxes.theta_lo[:, k + 1] + boxes.theta_hi[:, k + 1])
+    centre_a, centre_b = ends(0.5 * (boxes.theta_lo + boxes.theta_hi))
     turns = np.round((centre_a - centre_b) / (2.0 * np.pi))
 
     def swept(lo, hi, rate, shift):
-        lo_a, hi_a, lo_b, hi_b = lo[:, k], hi[:, k], lo[:, k + 1] + shift, hi[:, k + 1] + shift
+        (lo_a, lo_b), (hi_a, hi_b) = ends(lo), ends(hi)
+        lo_b, hi_b = lo_b + shift, hi_b + shift
         reach = rate * h
         return (np.minimum(lo_a, lo_b) - np.maximum(0.0, 0.5 * (reach - np.abs(lo_b - lo_a))),
                 np.maximum(hi_a, hi_b) + np.maximum(0.0, 0.5 * (reach - np.abs(hi_b - hi_a))))
@@ -109,64 +114,64 @@ def _sweep(boxes: SpiralBoxes, k: int, h: float, pitch_m: float) -> _Swept:
     theta = swept(boxes.theta_lo, boxes.theta_hi, theta_rate, 2.0 * np.pi * turns)
     eta = swept(boxes.eta_lo, boxes.eta_hi, eta_rate, -pitch_m * turns)
     rho = swept(boxes.rho_lo, boxes.rho_hi, rho_rate, 0.0)
-    ends = (boxes.theta_lo[:, k], boxes.theta_hi[:, k], boxes.theta_lo[:, k + 1] + 2.0 * np.pi * turns,
-            boxes.theta_hi[:, k + 1] + 2.0 * np.pi * turns)
-    both = np.stack((boxes.omega[:, k], boxes.omega[:, k + 1]), axis=-1)
-    return _Swept(ends, theta[0], theta[1], eta[0], eta[1], rho[0], rho[1], rho_floor, both, c, v)
+    (lo_a, lo_b), (hi_a, hi_b) = ends(boxes.theta_lo), ends(boxes.theta_hi)
+    at_ends = (lo_a, hi_a, lo_b + 2.0 * np.pi * turns, hi_b + 2.0 * np.pi * turns)
+    return _Swept(at_ends, theta[0], theta[1], eta[0], eta[1], rho[0], rho[1], rho_floor, (om_a, om_b), c, v)
 
 
-def _strand_clear(sw: _Swept, members: np.ndarray, outward: bool, h: float, delta_m: float, pitch_m: float) -> str:
-    """Parts 1 and 2: every non-neighbour pair among ``members`` (consecutive benches on one spiral) stays
-    ``delta_m`` apart over the interval; '' or why not.
+def _masked(x: np.ndarray, mask: np.ndarray, fill: float) -> np.ndarray:
+    return np.where(mask, x, fill)
+
+
+def _strand_fails(sw: _Swept, mask: np.ndarray, outward: bool, h: np.ndarray, delta_m: float,
+                  pitch_m: float) -> np.ndarray:
+    """Parts 1 and 2, per interval: whether some non-neighbour pair among the boards of ``mask`` (shape
+    (K, n): consecutive benches on one spiral) may come within ``delta_m``, shape (n,).
 
     Args:
       outward: Theta falls along the chain (the coil-out spiral) instead of rising (the coil-in one).
     """
-    if members.size < 3:
-        return ""
     b = pitch_m / (2.0 * np.pi)
-    floor = sw.rho_floor[members]
-    if np.min(floor) - delta_m < RHO_FLOOR_M:
-        return "a strand board comes near the centre"
-    rho0 = np.min(floor) - delta_m
+    count = mask.sum(axis=0)
+    floor = _masked(sw.rho_floor, mask, np.inf).min(axis=0)
+    rho0 = floor - delta_m
+    fails = (count >= 3) & (rho0 < RHO_FLOOR_M)
+    rho0 = np.maximum(rho0, RHO_FLOOR_M)
     g = np.sqrt(1.0 + (b / rho0) ** 2)
     # Different windings: one eta band narrower than the pitch by g delta.
-    if (np.min(sw.eta_lo[members]) + pitch_m) - np.max(sw.eta_hi[members]) < g * delta_m:
-        return "a strand's eta band is too wide"
-    # Along the strand (Theta rising along the chain; mirrored on the coil-out spiral):
-    # gap(i, j) = Theta_lo(j) - Theta_hi(i) for j > i.
+    band = (_masked(sw.eta_lo, mask, np.inf).min(axis=0) + pitch_m) - _masked(sw.eta_hi, mask, -np.inf).max(axis=0)
+    fails |= (count >= 3) & (band < g * delta_m)
+    # Along the strand, gap(i, j) = Theta_lo(j) - Theta_hi(i) for j > i (Theta negated on the coil-out spiral).
     if outward:
-        lo_a, hi_a, lo_b, hi_b = (-sw.theta[1][members], -sw.theta[0][members],
-                                  -sw.theta[3][members], -sw.theta[2][members])
-        lo_sw, hi_sw = -sw.theta_hi[members], -sw.theta_lo[members]
+        lo_a, hi_a, lo_b, hi_b = -sw.theta[1], -sw.theta[0], -sw.theta[3], -sw.theta[2]
+        lo_sw, hi_sw = -sw.theta_hi, -sw.theta_lo
     else:
-        lo_a, hi_a, lo_b, hi_b = (x[members] for x in sw.theta)
-        lo_sw, hi_sw = sw.theta_lo[members], sw.theta_hi[members]
+        lo_a, hi_a, lo_b, hi_b = sw.theta
+        lo_sw, hi_sw = sw.theta_lo, sw.theta_hi
     need = delta_m / rho0
+    grow = 1.0 + RATE_ALLOWANCE
+    safe_floor = np.maximum(sw.rho_floor, 1e-9)
+    c_over, v_over = sw.centre_speed / safe_floor, sw.point_speed / safe_floor
+    om_a, om_b = sw.omega
+    k = mask.shape[0]
     # Benches i and i+n, n = 2 .. RELATIVE_REACH + 1, by their relative motion: the gap's rate is at most
     # |omega_i - omega_j| + |c_i| / rho_i + |c_j| / rho_j (or their point speeds over rho).
-    om = sw.omega[members]
-    grow = 1.0 + RATE_ALLOWANCE
-    c_over = sw.centre_speed[members] / floor
-    v_over = sw.point_speed[members] / floor
-    for n in range(2, min(RELATIVE_REACH + 2, members.size)):
-        d_omega = grow * np.max(np.abs(om[:-n] - om[n:]), axis=-1)
+    for n in range(2, min(RELATIVE_REACH + 2, k)):
+        both = mask[:-n] & mask[n:]
+        d_omega = grow * np.maximum(np.abs(om_a[:-n] - om_a[n:]), np.abs(om_b[:-n] - om_b[n:]))
         rate = np.minimum(d_omega + c_over[:-n] + c_over[n:], v_over[:-n] + v_over[n:])
-        gap_a = lo_a[n:] - hi_a[:-n]
-        gap_b = lo_b[n:] - hi_b[:-n]
-        if np.any(0.5 * (gap_a + gap_b - rate * h) < need):
-            return "two benches of a strand come near each other"
+        lower = 0.5 * ((lo_a[n:] - hi_a[:-n]) + (lo_b[n:] - hi_b[:-n]) - rate * h)
+        fails |= np.any(both & (lower < need), axis=0)
     # Benches farther apart along the strand, by their swept ranges.
     far = RELATIVE_REACH + 2
-    if members.size > far:
-        later_min = np.minimum.accumulate(lo_sw[::-1])[::-1]
-        if np.any(later_min[far:] - hi_sw[:-far] < need):
-            return "two benches of a strand come near each other"
-    return ""
+    if k > far:
+        later_min = np.minimum.accumulate(_masked(lo_sw, mask, np.inf)[::-1], axis=0)[::-1]
+        fails |= np.any(mask[:-far] & mask[far:] & (later_min[far:] - hi_sw[:-far] < need), axis=0)
+    return fails
 
 
-def _outer_clear(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, delta_m: float, pitch_m: float) -> str:
-    """Part 3: every outer board stays ``delta_m`` from every coil-in board over the interval; '' or why not.
+def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, delta_m: float, pitch_m: float) -> np.ndarray:
+    """Part 3, per interval: whether some outer board may come within ``delta_m`` of a coil-in board, shape (n,).
 
     Only the coil-in boards whose radial range comes within ``delta_m`` of an
     outer board's are candidates (along the strand the radial ranges grow, so
@@ -174,35 +179,45 @@ def _outer_clear(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, delta_m: 
     apart in eta or in Theta for every winding difference m.
     """
     b = pitch_m / (2.0 * np.pi)
-    rho_lo, rho_hi = sw.rho_lo[in_strand], sw.rho_hi[in_strand]
-    reach_out = np.maximum.accumulate(rho_hi)                  # nondecreasing along the strand
-    reach_in = np.minimum.accumulate(rho_lo[::-1])[::-1]       # nondecreasing along the strand
-    first = np.searchsorted(reach_out, sw.rho_lo[outer] - delta_m, side="left")
-    last = np.searchsorted(reach_in, sw.rho_hi[outer] + delta_m, side="right")
+    k, n = outer.shape
+    fails = np.zeros(n, dtype=bool)
+    lowest = float(np.min(sw.rho_lo)) - 1.0
+    reach_out = np.maximum.accumulate(_masked(sw.rho_hi, in_strand, lowest), axis=0)       # rises along k
+    reach_in = np.minimum.accumulate(_masked(sw.rho_lo, in_strand, np.inf)[::-1], axis=0)[::-1]
+    span = float(np.max(sw.rho_hi)) + 10.0 * (1.0 + delta_m) - lowest
+    offset = np.arange(n) * span
+    flat_out = (reach_out + offset).T.ravel()
+    flat_in = (np.minimum(reach_in, float(np.max(sw.rho_hi)) + 5.0 * (1.0 + delta_m)) + offset).T.ravel()
+    i, col = np.nonzero(outer)
+    if i.size == 0:
+        return fails
+    first = np.searchsorted(flat_out, sw.rho_lo[i, col] - delta_m + offset[col], side="left") - col * k
+    last = np.searchsorted(flat_in, sw.rho_hi[i, col] + delta_m + offset[col], side="right") - col * k
+    first, last = np.clip(first, 0, k), np.clip(last, 0, k)
     count = np.maximum(last - first, 0)
     if not count.sum():
-        return ""
-    i = np.repeat(outer, count)
-    j = in_strand[np.concatenate([np.arange(f, f + c) for f, c in zip(first, count)])]
-    apart = np.maximum(sw.rho_lo[j] - sw.rho_hi[i], sw.rho_lo[i] - sw.rho_hi[j]) >= delta_m
-    rho0 = np.minimum(sw.rho_floor[i], sw.rho_floor[j]) - delta_m
-    if np.any(~apart & (rho0 < RHO_FLOOR_M)):
-        return "an outer board comes near the centre"
+        return fails
+    ii, cc = np.repeat(i, count), np.repeat(col, count)
+    starts = np.repeat(first - np.concatenate(([0], np.cumsum(count)[:-1])), count)
+    jj = starts + np.arange(int(count.sum()))
+    keep = in_strand[jj, cc]
+    ii, jj, cc = ii[keep], jj[keep], cc[keep]
+    apart = np.maximum(sw.rho_lo[jj, cc] - sw.rho_hi[ii, cc], sw.rho_lo[ii, cc] - sw.rho_hi[jj, cc]) >= delta_m
+    rho0 = np.minimum(sw.rho_floor[ii, cc], sw.rho_floor[jj, cc]) - delta_m
+    bad = ~apart & (rho0 < RHO_FLOOR_M)
     rho0 = np.maximum(rho0, RHO_FLOOR_M)
     g = np.sqrt(1.0 + (b / rho0) ** 2)
-    centre = 0.5 * ((sw.eta_lo[j] + sw.eta_hi[j]) - (sw.eta_lo[i] + sw.eta_hi[i]))
-    m0 = np.round(centre / pitch_m)
+    e_lo_i, e_hi_i, e_lo_j, e_hi_j = sw.eta_lo[ii, cc], sw.eta_hi[ii, cc], sw.eta_lo[jj, cc], sw.eta_hi[jj, cc]
+    t_lo_i, t_hi_i, t_lo_j, t_hi_j = sw.theta_lo[ii, cc], sw.theta_hi[ii, cc], sw.theta_lo[jj, cc], sw.theta_hi[jj, cc]
+    bad |= ~apart & ((e_hi_i - e_lo_i) + (e_hi_j - e_lo_j) >= pitch_m)
+    m0 = np.round(0.5 * ((e_lo_j + e_hi_j) - (e_lo_i + e_hi_i)) / pitch_m)
     for shift in (-1.0, 0.0, 1.0):
         m = m0 + shift
-        eta_gap = np.maximum(sw.eta_lo[j] - m * pitch_m - sw.eta_hi[i], sw.eta_lo[i] - (sw.eta_hi[j] - m * pitch_m))
-        theta_gap = np.maximum(sw.theta_lo[j] + 2.0 * np.pi * m - sw.theta_hi[i],
-                               sw.theta_lo[i] - (sw.theta_hi[j] + 2.0 * np.pi * m))
-        apart_m = (eta_gap >= g * delta_m) | (theta_gap >= delta_m / rho0)
-        if np.any(~apart & ~apart_m):
-            return "an outer board comes near the coil-in spiral"
-    if np.any(~apart & (sw.eta_hi[i] - sw.eta_lo[i] + sw.eta_hi[j] - sw.eta_lo[j] >= pitch_m)):
-        return "an outer board's eta range is too wide"
-    return ""
+        eta_gap = np.maximum(e_lo_j - m * pitch_m - e_hi_i, e_lo_i - (e_hi_j - m * pitch_m))
+        theta_gap = np.maximum(t_lo_j + 2.0 * np.pi * m - t_hi_i, t_lo_i - (t_hi_j + 2.0 * np.pi * m))
+        bad |= ~apart & (eta_gap < g * delta_m) & (theta_gap < delta_m / rho0)
+    np.logical_or.at(fails, cc[bad], True)
+    return fails
 
 
 def certify_strands(geometry, motion, times_s: np.ndarray, delta_m: float, outer_from_m: float,
@@ -223,35 +238,31 @@ def certify_strands(geometry, motion, times_s: np.ndarray, delta_m: float, outer
     path = motion.path
     state = motion.states(times_s)
     boxes = spiral_boxes(geometry, state.xy_m, state.velocity_mps, pitch)
-    s = path.arclength(state.u)                         # (H, T) handles' path arc lengths
+    h = np.diff(times_s)[None, :]
+    sw = sweep(boxes, h, pitch)
+    arc = path.arclength(state.u)                       # (H, T): handles' path arc lengths
     entry_u, exit_u = float(path.joint_u[0]), float(path.joint_u[-1])
-    b = pitch / (2.0 * np.pi)
-    count = len(times_s) - 1
-    for k in range(count):
-        h = float(times_s[k + 1] - times_s[k])
-        sw = _sweep(boxes, k, h, pitch)
-        front_u, rear_u = state.u[:-1], state.u[1:]
-        out_strand = np.flatnonzero(rear_u[:, k] >= exit_u)        # both handles on the coil-out spiral from a on
-        in_strand = np.flatnonzero(front_u[:, k + 1] <= entry_u)   # both on the coil-in spiral until b
-        late = times_s[k] >= outer_after_s
-        outer = np.flatnonzero(s[:-1, k + 1] >= outer_from_m) if late else np.zeros(0, dtype=int)
-        inner = np.flatnonzero(s[:-1, k] < inner_behind_m)
-        where = f"at {times_s[k]:.3f} .. {times_s[k + 1]:.3f} s"
-        if not (np.isin(outer, out_strand).all() and np.isin(inner, in_strand).all()):
-            return StrandProof(False, f"an outer or inner bench is not on its spiral {where}", k)
-        for members, outward in ((in_strand, False), (out_strand, True))[:2 if late else 1]:
-            why = _strand_clear(sw, members, outward, h, delta_m, pitch)
-            if why:
-                return StrandProof(False, f"{why} {where}", k)
-        if outer.size == 0:
-            continue
-        rho0 = float(np.min(sw.rho_floor[outer])) - delta_m
-        g = np.sqrt(1.0 + (b / max(rho0, 1e-9)) ** 2)
-        if in_strand.size:
-            why = _outer_clear(sw, outer, in_strand, delta_m, pitch)
-            if why:
-                return StrandProof(False, f"{why} {where}", k)
-        on_turn = np.setdiff1d(np.arange(geometry.benches), np.union1d(out_strand, in_strand))
-        if on_turn.size and np.min(sw.rho_lo[outer]) - np.max(sw.rho_hi[on_turn]) < delta_m:
-            return StrandProof(False, f"outer benches come near the benches on the turn {where}", k)
-    return StrandProof(True, "", count)
+    front_u, rear_u = state.u[:-1], state.u[1:]
+    out_strand = rear_u[:, :-1] >= exit_u                # both handles on the coil-out spiral from a on
+    in_strand = front_u[:, 1:] <= entry_u                # both on the coil-in spiral until b
+    late = (times_s[:-1] >= outer_after_s)[None, :]
+    outer = (arc[:-1, 1:] >= outer_from_m) & late
+    inner = arc[:-1, :-1] < inner_behind_m
+    checks = (
+        (np.any(outer & ~out_strand, axis=0) | np.any(inner & ~in_strand, axis=0),
+         "an outer or inner bench is not on its spiral"),
+        (_strand_fails(sw, in_strand, False, h, delta_m, pitch), "two benches of the coil-in strand may meet"),
+        (late[0] & _strand_fails(sw, out_strand, True, h, delta_m, pitch),
+         "two benches of the coil-out strand may meet"),
+        (_outer_fails(sw, outer, in_strand, delta_m, pitch), "an outer bench may meet the coil-in strand"),
+    )
+    on_turn = ~(out_strand | in_strand)
+    radial = (_masked(sw.rho_lo, outer, np.inf).min(axis=0) - _masked(sw.rho_hi, on_turn, -np.inf).max(axis=0))
+    checks += ((np.any(outer, axis=0) & np.any(on_turn, axis=0) & (radial < delta_m),
+                "an outer bench may meet the benches on the turn"),)
+    first = min((int(np.argmax(f)), why) for f, why in checks if np.any(f)) if any(np.any(f) for f, _ in checks) \
+        else None
+    if first is None:
+        return StrandProof(True, "", len(times_s) - 1)
+    k, why = first
+    return StrandProof(False, f"{why} at {times_s[k]:.3f} .. {times_s[k + 1]:.3f} s", k)
