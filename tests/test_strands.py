@@ -130,9 +130,8 @@ def test_every_board_stays_inside_its_swept_spiral_ranges(dragon):
         ends = np.array([a, a + 1.0])
         state = motion.states(ends)
         swept = sweep(spiral_boxes(g, state.xy_m, state.velocity_mps, p), np.array([[1.0]]), p)
-        sw = dataclasses.replace(swept, **{f.name: getattr(swept, f.name)[:, 0] for f in dataclasses.fields(swept)
-                                          if f.name not in ("theta", "omega")},
-                                 theta=tuple(x[:, 0] for x in swept.theta))
+        sw = dataclasses.replace(swept, **{f.name: (tuple(x[:, 0] for x in v) if isinstance(v, tuple) else v[:, 0])
+                                          for f in dataclasses.fields(swept) for v in [getattr(swept, f.name)]})
         start_angle = 0.5 * (sw.theta[0] + sw.theta[1])           # each board's Theta at the start
         inner = np.linspace(a, a + 1.0, 41)
         dense = motion.states(inner)

@@ -176,19 +176,29 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     best = [np.inf, 0.0, 0]            # value, time, pair
     counts = [0, 0]                    # evaluations, moments
 
+    grid_poses = sim.bench_poses(state.xy_m)
+
     def exact(times: np.ndarray, pairs: np.ndarray) -> np.ndarray:
-        """mj_geomDistance of pairs[n] at times[n] (each moment solved and posed once)."""
+        """mj_geomDistance of pairs[n] at times[n] (each moment solved and posed once; the grid's are)."""
         unique, where = np.unique(times, return_inverse=True)
-        need = int(pj[pairs].max()) + 1
-        st = motion.states(unique, benches=need)
-        poses = sim.bench_poses(st.xy_m)
+        on_grid = np.searchsorted(grid, unique).clip(0, grid.size - 1)
+        on_grid = np.where(grid[on_grid] == unique, on_grid, -1)
+        off = np.flatnonzero(on_grid < 0)
+        if off.size:
+            st = motion.states(unique[off], benches=int(pj[pairs].max()) + 1)
+            off_poses = sim.bench_poses(st.xy_m)
+        slot = np.full(unique.size, -1)
+        slot[off] = np.arange(off.size)
         out = np.empty(times.size)
         order = np.argsort(where, kind="stable")
         posed = -1
         for n in order:
             if where[n] != posed:
                 posed = where[n]
-                sim.set_board_pose(poses, int(posed))
+                if on_grid[posed] >= 0:
+                    sim.set_board_pose(grid_poses, int(on_grid[posed]))
+                else:
+                    sim.set_board_pose(off_poses, int(slot[posed]))
             out[n] = sim.board_distance(int(pi[pairs[n]]), int(pj[pairs[n]]), DISTMAX_M)
         counts[0] += times.size
         counts[1] += unique.size

@@ -33,7 +33,11 @@ omega about the centre plus the velocity c the centre would have:
 |rho'| <= |c|, |phi'| <= |omega| + |c| / rho, |eta'| <= b |omega| + g |c|; each
 also at most the board's largest point speed (over rho, or times g). A board
 walking a spiral keeps |c| and the eta rate small, so its swept box barely
-exceeds its two end boxes.
+exceeds its two end boxes. Sharper for eta: at a point P, eta' = -b omega +
+c.w(P) with w = P^ - (b / rho) P^perp, and w varies little over a board:
+|w(P) - w(C)| <= g |phi - phi_C| + b |rho - rho_C| / rho_lo^2 from its centre
+C, so every point's eta' lies within a board's drift (its centre's) plus or
+minus a small spread.
 """
 
 from __future__ import annotations
@@ -66,6 +70,7 @@ class SpiralBoxes:
       omega: the board's angular velocity (rad/s).
       centre_speed: |c|, the speed the spiral centre would have moving with the board (m/s).
       point_speed: the largest speed of any of the board's points (m/s).
+      eta_drift, eta_spread: every point's eta changes at a rate within eta_drift +- eta_spread (m/s).
     """
 
     theta_lo: np.ndarray
@@ -78,6 +83,8 @@ class SpiralBoxes:
     omega: np.ndarray
     centre_speed: np.ndarray
     point_speed: np.ndarray
+    eta_drift: np.ndarray
+    eta_spread: np.ndarray
 
 
 def _outline(geometry, xy_m: np.ndarray):
@@ -142,4 +149,16 @@ def spiral_boxes(geometry, xy_m: np.ndarray, velocity_mps: np.ndarray, pitch_m: 
     reach = np.hypot(geometry.handle_distance_m[:kk] + geometry.rear_reach_m[:kk], geometry.half_width_m[:kk])
     reach = np.maximum(reach, np.hypot(geometry.front_reach_m[:kk], geometry.half_width_m[:kk]))
     vmax = np.hypot(vf[..., 0], vf[..., 1]) + np.abs(omega) * reach[:, None]
-    return SpiralBoxes(theta_lo, theta_hi, eta_lo, eta_hi, rho_lo, rho_hi, tame, omega, c, vmax)
+    # eta's rate at a point P: -b omega + c.w(P), w = P^ - (b / rho) P^perp; from the centre C of the
+    # board, |w(P) - w(C)| <= g |phi - phi_C| + b |rho - rho_C| / rho_lo^2 (rho, phi between C's and P's).
+    xc, yc = x.mean(axis=-1), y.mean(axis=-1)
+    rho_c = np.hypot(xc, yc)
+    phi_c = ref[..., 0] + np.remainder(np.arctan2(yc, xc) - ref[..., 0] + np.pi, 2.0 * np.pi) - np.pi
+    ux, uy = np.cos(phi_c), np.sin(phi_c)
+    k_c = b / np.maximum(rho_c, 1e-9)
+    drift = -b * omega + cx * (ux + k_c * uy) + cy * (uy - k_c * ux)
+    spread_phi = np.maximum(phi.max(axis=-1) - phi_c, phi_c - phi.min(axis=-1))
+    spread_rho = np.maximum(rho_hi - rho_c, rho_c - rho_lo)
+    g = np.sqrt(1.0 + (b / safe_rho) ** 2)
+    spread = c * (g * spread_phi + b * spread_rho / safe_rho ** 2)
+    return SpiralBoxes(theta_lo, theta_hi, eta_lo, eta_hi, rho_lo, rho_hi, tame, omega, c, vmax, drift, spread)

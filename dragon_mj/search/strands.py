@@ -37,7 +37,10 @@ import numpy as np
 from .spiral import RATE_ALLOWANCE, RHO_FLOOR_M, SpiralBoxes, spiral_boxes
 
 # Interval between the certificate's moments (s, with the head at 1 m/s: metres of the head's path).
-STEP_S = 1.0
+STEP_S = 2.0
+# Failing intervals are split in two up to this many times, down to MIN_STEP_S (s).
+MAX_SPLITS = 5
+MIN_STEP_S = 1e-3
 # Along a strand, benches up to this many places apart beyond a neighbour are compared by their relative
 # motion; farther ones by their swept ranges.
 RELATIVE_REACH = 4
@@ -50,7 +53,7 @@ class StrandProof:
     Attributes:
       proved: whether every part held on every interval.
       reason: why not (empty when proved).
-      intervals: how many intervals were checked.
+      intervals: how many intervals were proved (split ones counted by their parts).
     """
 
     proved: bool
@@ -70,6 +73,7 @@ class _Swept:
     widened); ``theta`` holds its Theta ranges at both ends, b's in a's winding."""
 
     theta: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]   # lo_a, hi_a, lo_b, hi_b
+    eta: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]     # the same for eta
     theta_lo: np.ndarray
     theta_hi: np.ndarray
     eta_lo: np.ndarray
@@ -80,6 +84,8 @@ class _Swept:
     omega: tuple[np.ndarray, np.ndarray]   # at both ends
     centre_speed: np.ndarray
     point_speed: np.ndarray
+    eta_drift: tuple[np.ndarray, np.ndarray]    # at both ends
+    eta_spread: np.ndarray
 
 
 def sweep(boxes: SpiralBoxes, h: np.ndarray, pitch_m: float) -> _Swept:
@@ -100,7 +106,9 @@ def sweep(boxes: SpiralBoxes, h: np.ndarray, pitch_m: float) -> _Swept:
     rho_floor = np.maximum(np.minimum(*ends(boxes.rho_lo)) - 0.5 * rho_rate * h, 1e-9)
     g = np.sqrt(1.0 + (b / rho_floor) ** 2)
     theta_rate = np.minimum(omega + c / rho_floor, v / rho_floor)
-    eta_rate = np.minimum(b * omega + g * c, g * v)
+    drift_a, drift_b = ends(boxes.eta_drift)
+    spread = grow * np.maximum(*ends(boxes.eta_spread))
+    eta_rate = np.minimum(grow * np.maximum(np.abs(drift_a), np.abs(drift_b)) + spread, g * v)
     centre_a, centre_b = ends(0.5 * (boxes.theta_lo + boxes.theta_hi))
     turns = np.round((centre_a - centre_b) / (2.0 * np.pi))
 
@@ -116,7 +124,10 @@ def sweep(boxes: SpiralBoxes, h: np.ndarray, pitch_m: float) -> _Swept:
     rho = swept(boxes.rho_lo, boxes.rho_hi, rho_rate, 0.0)
     (lo_a, lo_b), (hi_a, hi_b) = ends(boxes.theta_lo), ends(boxes.theta_hi)
     at_ends = (lo_a, hi_a, lo_b + 2.0 * np.pi * turns, hi_b + 2.0 * np.pi * turns)
-    return _Swept(at_ends, theta[0], theta[1], eta[0], eta[1], rho[0], rho[1], rho_floor, (om_a, om_b), c, v)
+    (e_lo_a, e_lo_b), (e_hi_a, e_hi_b) = ends(boxes.eta_lo), ends(boxes.eta_hi)
+    eta_ends = (e_lo_a, e_hi_a, e_lo_b - pitch_m * turns, e_hi_b - pitch_m * turns)
+    return _Swept(at_ends, eta_ends, theta[0], theta[1], eta[0], eta[1], rho[0], rho[1], rho_floor, (om_a, om_b), c, v,
+                  (drift_a, drift_b), spread)
 
 
 def _masked(x: np.ndarray, mask: np.ndarray, fill: float) -> np.ndarray:
@@ -170,7 +181,8 @@ def _strand_fails(sw: _Swept, mask: np.ndarray, outward: bool, h: np.ndarray, de
     return fails
 
 
-def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, delta_m: float, pitch_m: float) -> np.ndarray:
+def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.ndarray, delta_m: float,
+                 pitch_m: float) -> np.ndarray:
     """Part 3, per interval: whether some outer board may come within ``delta_m`` of a coil-in board, shape (n,).
 
     Only the coil-in boards whose radial range comes within ``delta_m`` of an
@@ -208,13 +220,32 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, delta_m: 
     rho0 = np.maximum(rho0, RHO_FLOOR_M)
     g = np.sqrt(1.0 + (b / rho0) ** 2)
     e_lo_i, e_hi_i, e_lo_j, e_hi_j = sw.eta_lo[ii, cc], sw.eta_hi[ii, cc], sw.eta_lo[jj, cc], sw.eta_hi[jj, cc]
-    t_lo_i, t_hi_i, t_lo_j, t_hi_j = sw.theta_lo[ii, cc], sw.theta_hi[ii, cc], sw.theta_lo[jj, cc], sw.theta_hi[jj, cc]
     bad |= ~apart & ((e_hi_i - e_lo_i) + (e_hi_j - e_lo_j) >= pitch_m)
+    # Gaps at both ends, closed at most at the pair's relative rates (eta: the difference of the drifts, their
+    # allowance and both spreads; Theta: |omega_i - omega_j| + |c_i| / rho_i + |c_j| / rho_j; or the point
+    # speeds' forms).
+    grow = 1.0 + RATE_ALLOWANCE
+    om_a, om_b = sw.omega
+    d_omega = grow * np.maximum(np.abs(om_a[ii, cc] - om_a[jj, cc]), np.abs(om_b[ii, cc] - om_b[jj, cc]))
+    ci, cj = sw.centre_speed[ii, cc], sw.centre_speed[jj, cc]
+    vi, vj = sw.point_speed[ii, cc], sw.point_speed[jj, cc]
+    (da, db) = sw.eta_drift
+    d_drift = np.maximum(np.abs(da[ii, cc] - da[jj, cc]), np.abs(db[ii, cc] - db[jj, cc]))
+    size = np.maximum(np.abs(da[ii, cc]) + np.abs(da[jj, cc]), np.abs(db[ii, cc]) + np.abs(db[jj, cc]))
+    eta_rate = np.minimum(d_drift + RATE_ALLOWANCE * size + sw.eta_spread[ii, cc] + sw.eta_spread[jj, cc],
+                          g * (vi + vj)) * h[0, cc]
+    theta_rate = np.minimum(d_omega + (ci + cj) / rho0, (vi + vj) / rho0) * h[0, cc]
     m0 = np.round(0.5 * ((e_lo_j + e_hi_j) - (e_lo_i + e_hi_i)) / pitch_m)
     for shift in (-1.0, 0.0, 1.0):
         m = m0 + shift
-        eta_gap = np.maximum(e_lo_j - m * pitch_m - e_hi_i, e_lo_i - (e_hi_j - m * pitch_m))
-        theta_gap = np.maximum(t_lo_j + 2.0 * np.pi * m - t_hi_i, t_lo_i - (t_hi_j + 2.0 * np.pi * m))
+        eta_gap = theta_gap = 0.0
+        for lo, hi, scale, sign in ((sw.eta, None, pitch_m, -1.0), (sw.theta, None, 2.0 * np.pi, 1.0)):
+            gaps = [np.maximum(lo[2 * e][jj, cc] + sign * m * scale - lo[2 * e + 1][ii, cc],
+                               lo[2 * e][ii, cc] - (lo[2 * e + 1][jj, cc] + sign * m * scale)) for e in (0, 1)]
+            if sign < 0:
+                eta_gap = 0.5 * (gaps[0] + gaps[1] - eta_rate)
+            else:
+                theta_gap = 0.5 * (gaps[0] + gaps[1] - theta_rate)
         bad |= ~apart & (eta_gap < g * delta_m) & (theta_gap < delta_m / rho0)
     np.logical_or.at(fails, cc[bad], True)
     return fails
@@ -234,6 +265,32 @@ def certify_strands(geometry, motion, times_s: np.ndarray, delta_m: float, outer
       outer_from_m, inner_behind_m: path arc lengths (m) of the outer and inner limits.
       outer_after_s: when the outer pairs start to count (s), one of ``times_s``.
     """
+    times = np.asarray(times_s, dtype=float)
+    wanted = np.ones(times.size - 1, dtype=bool)       # which consecutive pairs of ``times`` are intervals
+    checked = 0
+    for _ in range(MAX_SPLITS + 1):
+        fails, reasons = _interval_fails(geometry, motion, times, delta_m, outer_from_m, inner_behind_m,
+                                         outer_after_s)
+        fails &= wanted
+        checked += int(np.count_nonzero(wanted & ~fails))
+        bad = np.flatnonzero(fails)
+        if bad.size == 0:
+            return StrandProof(True, "", checked)
+        a, b = times[bad], times[bad + 1]
+        if np.min(b - a) <= MIN_STEP_S:
+            break
+        # Split every failing interval in two; the pairs between one failing interval and the next are not.
+        mid = 0.5 * (a + b)
+        times = np.column_stack((a, mid, b)).ravel()
+        wanted = np.tile([True, True, False], bad.size)[:-1]
+    k = int(bad[0])
+    return StrandProof(False, f"{reasons[k]} at {times[k]:.3f} .. {times[k + 1]:.3f} s", checked)
+
+
+def _interval_fails(geometry, motion, times_s: np.ndarray, delta_m: float, outer_from_m: float,
+                    inner_behind_m: float, outer_after_s: float) -> tuple[np.ndarray, list[str]]:
+    """For each interval between consecutive ``times_s``: whether one of the four parts may fail there, and
+    the first part's reason (see :func:`certify_strands`)."""
     pitch = float(motion.turn.pitch_m)
     path = motion.path
     state = motion.states(times_s)
@@ -254,15 +311,16 @@ def certify_strands(geometry, motion, times_s: np.ndarray, delta_m: float, outer
         (_strand_fails(sw, in_strand, False, h, delta_m, pitch), "two benches of the coil-in strand may meet"),
         (late[0] & _strand_fails(sw, out_strand, True, h, delta_m, pitch),
          "two benches of the coil-out strand may meet"),
-        (_outer_fails(sw, outer, in_strand, delta_m, pitch), "an outer bench may meet the coil-in strand"),
+        (_outer_fails(sw, outer, in_strand, h, delta_m, pitch), "an outer bench may meet the coil-in strand"),
     )
     on_turn = ~(out_strand | in_strand)
     radial = (_masked(sw.rho_lo, outer, np.inf).min(axis=0) - _masked(sw.rho_hi, on_turn, -np.inf).max(axis=0))
     checks += ((np.any(outer, axis=0) & np.any(on_turn, axis=0) & (radial < delta_m),
                 "an outer bench may meet the benches on the turn"),)
-    first = min((int(np.argmax(f)), why) for f, why in checks if np.any(f)) if any(np.any(f) for f, _ in checks) \
-        else None
-    if first is None:
-        return StrandProof(True, "", len(times_s) - 1)
-    k, why = first
-    return StrandProof(False, f"{why} at {times_s[k]:.3f} .. {times_s[k + 1]:.3f} s", k)
+    fails = np.zeros(times_s.size - 1, dtype=bool)
+    reasons = [""] * fails.size
+    for failing, why in checks:
+        for k in np.flatnonzero(failing & ~fails):
+            reasons[k] = why
+        fails |= failing
+    return fails, reasons
