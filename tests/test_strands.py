@@ -82,7 +82,7 @@ def test_the_proof_refuses_a_distance_an_exact_test_shows_is_not_kept(dragon, de
     closest = min(rect_reference.signed_distance(rects[i], rects[j]) for i in outer for j in range(i + 2, g.benches))
     assert closest > 0.25
     proof = certify_strands(g, motion, times, closest + 1e-3, outer_from, inner_behind, times[0])
-    assert not proof.proved and proof.intervals == 0 and proof.reason
+    assert not proof.proved and f"at {times[0]:.3f} .." in proof.reason
 
 
 def test_the_early_stop_gives_the_full_scans_answer():
