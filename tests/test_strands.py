@@ -150,3 +150,31 @@ def test_every_board_stays_inside_its_swept_spiral_ranges(dragon):
                 if sw.rho_floor[k] >= 1.0:
                     assert sw.theta_lo[k] - 1e-9 <= theta.min() and theta.max() <= sw.theta_hi[k] + 1e-9
                     assert sw.eta_lo[k] - 1e-9 <= eta.min() and eta.max() <= sw.eta_hi[k] + 1e-9
+
+
+def test_front_bench_bounds_hold_against_the_exact_rectangle_distance(dragon):
+    """The front benches' branch and bound rests on two bounds: capsule distances below the exact distance,
+    and a rate bound above the distance's finite-difference rate (checked on the turn, S-curve included)."""
+    from dragon_mj.search.probe import _Kinematics, _pairs
+
+    g = dragon.geometry
+    motion = unit_speed_motion(g, Scenario())
+    pi, pj = _pairs(g.benches, 2)
+    rng = np.random.default_rng(11)
+    moments = np.sort(rng.uniform(-2.0, 60.0, 8))
+    eps = 1e-5
+    state = motion.states(np.concatenate((moments, moments - eps, moments + eps)))
+    kin = _Kinematics(g, state)
+    n = moments.size
+    checked = 0
+    for t in range(n):
+        rects = [rect_reference.corners(g, state.xy_m[:, t + k * n]) for k in range(3)]
+        bound = kin.capsule_bound(pi, pj, t)
+        rate = kin.rate(pi, pj, t)
+        for q in np.flatnonzero(bound < 1.5):
+            i, j = int(pi[q]), int(pj[q])
+            d = [rect_reference.signed_distance(r[i], r[j]) for r in rects]
+            assert bound[q] <= d[0] + 1e-12
+            assert abs(d[2] - d[1]) / (2 * eps) <= rate[q] * (1 + 1e-6) + 1e-9
+            checked += 1
+    assert checked > 50

@@ -38,6 +38,8 @@ from .spiral import RATE_ALLOWANCE, RHO_FLOOR_M, SpiralBoxes, spiral_boxes
 
 # Interval between the certificate's moments (s, with the head at 1 m/s: metres of the head's path).
 STEP_S = 2.0
+# Moments per block times benches: the certificate works on this many boards at once (memory).
+BLOCK_BOARD_MOMENTS = 40000
 # Failing intervals are split in two up to this many times, down to MIN_STEP_S (s).
 MAX_SPLITS = 5
 MIN_STEP_S = 1e-3
@@ -159,7 +161,9 @@ def _strand_fails(sw: _Swept, mask: np.ndarray, outward: bool, h: np.ndarray, de
     else:
         lo_a, hi_a, lo_b, hi_b = sw.theta
         lo_sw, hi_sw = sw.theta_lo, sw.theta_hi
-    need = delta_m / rho0
+    # A pair closer than delta is joined by a segment shorter than delta, all of it within delta of either
+    # board: at least max(floor_i, floor_j) - delta from the centre, so Theta changes along it by less than
+    # delta over that.
     grow = 1.0 + RATE_ALLOWANCE
     safe_floor = np.maximum(sw.rho_floor, 1e-9)
     c_over, v_over = sw.centre_speed / safe_floor, sw.point_speed / safe_floor
@@ -172,11 +176,13 @@ def _strand_fails(sw: _Swept, mask: np.ndarray, outward: bool, h: np.ndarray, de
         d_omega = grow * np.maximum(np.abs(om_a[:-n] - om_a[n:]), np.abs(om_b[:-n] - om_b[n:]))
         rate = np.minimum(d_omega + c_over[:-n] + c_over[n:], v_over[:-n] + v_over[n:])
         lower = 0.5 * ((lo_a[n:] - hi_a[:-n]) + (lo_b[n:] - hi_b[:-n]) - rate * h)
+        need = delta_m / np.maximum(np.maximum(safe_floor[:-n], safe_floor[n:]) - delta_m, RHO_FLOOR_M)
         fails |= np.any(both & (lower < need), axis=0)
     # Benches farther apart along the strand, by their swept ranges.
     far = RELATIVE_REACH + 2
     if k > far:
         later_min = np.minimum.accumulate(_masked(lo_sw, mask, np.inf)[::-1], axis=0)[::-1]
+        need = delta_m / np.maximum(safe_floor[:-far] - delta_m, RHO_FLOOR_M)
         fails |= np.any(mask[:-far] & mask[far:] & (later_min[far:] - hi_sw[:-far] < need), axis=0)
     return fails
 
@@ -215,8 +221,8 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     keep = in_strand[jj, cc]
     ii, jj, cc = ii[keep], jj[keep], cc[keep]
     apart = np.maximum(sw.rho_lo[jj, cc] - sw.rho_hi[ii, cc], sw.rho_lo[ii, cc] - sw.rho_hi[jj, cc]) >= delta_m
-    rho0 = np.minimum(sw.rho_floor[ii, cc], sw.rho_floor[jj, cc]) - delta_m
-    bad = ~apart & (rho0 < RHO_FLOOR_M)
+    rho0 = np.maximum(sw.rho_floor[ii, cc], sw.rho_floor[jj, cc]) - delta_m
+    bad = ~apart & (np.minimum(sw.rho_floor[ii, cc], sw.rho_floor[jj, cc]) - delta_m < RHO_FLOOR_M)
     rho0 = np.maximum(rho0, RHO_FLOOR_M)
     g = np.sqrt(1.0 + (b / rho0) ** 2)
     e_lo_i, e_hi_i, e_lo_j, e_hi_j = sw.eta_lo[ii, cc], sw.eta_hi[ii, cc], sw.eta_lo[jj, cc], sw.eta_hi[jj, cc]
@@ -232,9 +238,11 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     (da, db) = sw.eta_drift
     d_drift = np.maximum(np.abs(da[ii, cc] - da[jj, cc]), np.abs(db[ii, cc] - db[jj, cc]))
     size = np.maximum(np.abs(da[ii, cc]) + np.abs(da[jj, cc]), np.abs(db[ii, cc]) + np.abs(db[jj, cc]))
+    fi, fj = np.maximum(sw.rho_floor[ii, cc], 1e-9), np.maximum(sw.rho_floor[jj, cc], 1e-9)
+    g_own = np.sqrt(1.0 + (b / np.minimum(fi, fj)) ** 2)          # over the boards' own points
     eta_rate = np.minimum(d_drift + RATE_ALLOWANCE * size + sw.eta_spread[ii, cc] + sw.eta_spread[jj, cc],
-                          g * (vi + vj)) * h[0, cc]
-    theta_rate = np.minimum(d_omega + (ci + cj) / rho0, (vi + vj) / rho0) * h[0, cc]
+                          g_own * (vi + vj)) * h[0, cc]
+    theta_rate = np.minimum(d_omega + ci / fi + cj / fj, vi / fi + vj / fj) * h[0, cc]
     m0 = np.round(0.5 * ((e_lo_j + e_hi_j) - (e_lo_i + e_hi_i)) / pitch_m)
     for shift in (-1.0, 0.0, 1.0):
         m = m0 + shift
@@ -269,8 +277,14 @@ def certify_strands(geometry, motion, times_s: np.ndarray, delta_m: float, outer
     wanted = np.ones(times.size - 1, dtype=bool)       # which consecutive pairs of ``times`` are intervals
     checked = 0
     for _ in range(MAX_SPLITS + 1):
-        fails, reasons = _interval_fails(geometry, motion, times, delta_m, outer_from_m, inner_behind_m,
-                                         outer_after_s)
+        fails, reasons = np.zeros(times.size - 1, dtype=bool), []
+        # In blocks of moments (each sharing its last with the next): the memory stays that of one block.
+        block = max(2, BLOCK_BOARD_MOMENTS // geometry.benches)
+        for first in range(0, times.size - 1, block - 1):
+            part = times[first:first + block]
+            f, why = _interval_fails(geometry, motion, part, delta_m, outer_from_m, inner_behind_m, outer_after_s)
+            fails[first:first + part.size - 1] = f
+            reasons += why
         fails &= wanted
         checked += int(np.count_nonzero(wanted & ~fails))
         bad = np.flatnonzero(fails)
