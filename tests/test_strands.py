@@ -178,3 +178,32 @@ def test_front_bench_bounds_hold_against_the_exact_rectangle_distance(dragon):
             assert abs(d[2] - d[1]) / (2 * eps) <= rate[q] * (1 + 1e-6) + 1e-9
             checked += 1
     assert checked > 50
+
+
+def test_a_wide_turns_clearance_is_the_smallest_of_a_dense_march(dragon):
+    """Turn pitch 2.5 m: the benches never come near (0.69 m), the case where a scan's closest sample was a
+    capsule's lower bound. The check's clearance is a measured distance, and no pair of the head or bench 2
+    with one of the first 40 benches comes closer in a march every 0.1 s of the front benches' part (exact
+    rectangle distances)."""
+    scenario = Scenario(turn_pitch_m=2.5)
+    check = check_turn(dragon, scenario)
+    g = dragon.geometry
+    motion = unit_speed_motion(g, scenario)
+    start, end = scan_window_m(motion)
+    state = motion.states(np.array([check.min_clearance_time_s]))
+    rects = rect_reference.corners(g, state.xy_m[:, 0])
+    i, j = (b - 1 for b in check.min_clearance_benches)
+    assert rect_reference.signed_distance(rects[i], rects[j]) == pytest.approx(check.min_clearance_m, abs=1e-9)
+    times = np.arange(start, scan_horizon_s(motion, start, end), 0.1)
+    xy = motion.states(times, benches=40).xy_m
+    smallest = np.inf
+    for t in range(times.size):
+        rects = [rect_reference.bench_corners(xy[k, t], np.arctan2(*(xy[k, t] - xy[k + 1, t])[::-1]),
+                                              g.front_reach_m[k], g.rear_reach_m[k], g.handle_distance_m[k],
+                                              g.half_width_m[k]) for k in range(40)]
+        for f in (0, 1):
+            for k in range(f + 2, 40):
+                if np.linalg.norm(rects[f].mean(axis=0) - rects[k].mean(axis=0)) < 4.0:
+                    smallest = min(smallest, rect_reference.signed_distance(rects[f], rects[k]))
+    assert check.min_clearance_m <= smallest + 1e-9
+    assert check.min_clearance_m > smallest - 0.01

@@ -209,10 +209,12 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
                 best[:] = [float(out[m]), float(times[m]), int(pairs[m])]
         return out
 
-    # A first upper bound: the exact distances of the pairs whose capsules come near, at the grid's moments.
-    near = np.argwhere(bound < NEAR_M)
-    if near.size:
-        exact(grid[near[:, 1]], near[:, 0])
+    # A first upper bound: the exact distances of the pairs whose capsules come near (and of the nearest),
+    # at the grid's moments.
+    near = bound < NEAR_M
+    near[np.argmin(bound, axis=0), np.arange(grid.size)] = True     # and each moment's nearest pair
+    near = np.argwhere(near)
+    exact(grid[near[:, 1]], near[:, 0])
     for _ in range(MAX_ROUNDS):
         h = items["hi"] - items["lo"]
         lower = 0.5 * (items["d_lo"] + items["d_hi"] - items["rate"] * h)

@@ -26,6 +26,7 @@ from ..tables import bench_name
 from ..turn import TurnGeometry
 from ..scenario import Scenario
 from ..sim import DragonSim
+from .certify import ScanError
 from .clearance import CoilScan
 from .probe import front_clearance
 from .continuity import Continuity, check_continuity
@@ -139,8 +140,11 @@ def _clearance(scan: CoilScan, start: float, end: float):
     motion = scan.coil
     horizon = scan_horizon_s(motion, start, end)
     if horizon is not None:
-        front = front_clearance(scan, start, horizon)
-        if not front.contact and front.closest.distance_m > 0:
+        try:
+            front = front_clearance(scan, start, horizon)
+        except ScanError:
+            front = None        # its safeguards tripped: the whole-dragon scan decides
+        if front is not None and not front.contact and front.closest.distance_m > 0:
             before = np.linspace(start, horizon, max(2, int(np.ceil((horizon - start) / STRAND_STEP_S)) + 1))
             after = np.linspace(horizon, end, max(2, int(np.ceil((end - horizon) / STRAND_STEP_S)) + 1))
             times = np.concatenate((before, after[1:])) if end > horizon else before
@@ -165,8 +169,9 @@ def _closest(scan: CoilScan, found, start: float, end: float):
     closest = found.closest
     lo = max(start, closest.time_s - CLOSEST_HALF_WINDOW_M)
     hi = min(end, closest.time_s + CLOSEST_HALF_WINDOW_M)
-    best = scan.local_min(np.array([closest.benches]), lo, hi, tol_s=CLOSEST_TOL_M)
-    return closest if best.distance_m > closest.distance_m else best
+    # The minimisation measures every distance it returns; the scan's own closest may be a capsule's
+    # (a lower bound) when the benches never come near.
+    return scan.local_min(np.array([closest.benches]), lo, hi, tol_s=CLOSEST_TOL_M)
 
 
 def check_geometry(sim: DragonSim, scenario: Scenario, turn: TurnGeometry) -> None:
