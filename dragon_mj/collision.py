@@ -1,11 +1,11 @@
 """The collision oracle: signed distances between non-neighbour benches, from MuJoCo.
 
 The oracle compiles two small models of its own from the dragon's boards, one
-body per bench in the dragon's order:
+body per bench in the dragon's order (:mod:`dragon_mj.oracle_models`):
 
 * the **probe**: each board as the capsule that encloses it (radius: half the
-  width, around the board's axis segment), on a free joint, neighbours
-  excluded; its contact buffer lists the candidate pairs;
+  width, around the board's axis segment), neighbours excluded; its contact
+  buffer lists the candidate pairs;
 * the **boards**: each board itself (a box, as in the dragon) on a mocap body,
   measured by ``mj_geomDistance`` only (no degrees of freedom: nothing to
   compile but the geoms, and MuJoCo's kinematics only copies the poses).
@@ -36,11 +36,10 @@ MuJoCo workarounds, all in this module (measured on MuJoCo 4.0.1):
   ``body_margin`` (the midphase's bound), so a gap changed at run time
   changes ``body_margin`` too (:meth:`CollisionOracle.set_board_gaps`).
 * **Mocap and welded bodies never collide with each other**, so the probe's
-  bodies are jointed. Free joints: a free body's kinematics copies its pose,
-  measured faster per pose than three planar joints (and the scans pose the
-  probe thousands of times), at a compile time that grows as the square of
-  the degrees of freedom. ``mj_geomDistance`` does not filter bodies, so the
-  boards are mocap bodies.
+  bodies are jointed; their joints are slides held at 0 and the poses are
+  written into ``body_pos`` and ``body_quat``, which keeps the compile linear
+  (see :mod:`dragon_mj.oracle_models`). ``mj_geomDistance`` does not filter
+  bodies, so the boards are mocap bodies.
 * **The arena.** MuJoCo's default arena grows as the square of the degrees of
   freedom (gigabytes at a few thousand bodies); the oracle's is sized from the
   number of benches (:data:`ARENA_KIB_PER_BENCH`), and when a pose fills its
@@ -54,16 +53,14 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import math
 
 import mujoco
 import numpy as np
 
+from .oracle_models import boards_spec, pose_probe, probe_spec
+
 # Tolerance of MuJoCo's convex collision (GJK) used by mj_geomDistance (dimensionless, as MuJoCo's).
 CCD_TOLERANCE = 1e-12
-# The oracle's arena per bench (KiB): room for its contact buffer.
-ARENA_KIB_PER_BENCH = 64
-ARENA_MIN_MIB = 8
 # Doublings of the arena tried when a pose overflows it.
 MAX_ARENA_GROWTH = 12
 
@@ -164,7 +161,7 @@ def by_distance(pairs: np.ndarray, dist: np.ndarray, detection_m: float) -> Cont
 def _check_buffer(data: mujoco.MjData, what: str) -> None:
     if data.warning[mujoco.mjtWarning.mjWARN_CONTACTFULL].number:
         raise RuntimeError(f"{what}: MuJoCo's contact buffer is full (its arena is too small); "
-                           "raise ARENA_KIB_PER_BENCH in dragon_mj/collision.py")
+                           "raise ARENA_KIB_PER_BENCH in dragon_mj/model.py")
 
 
 class CollisionOracle:
@@ -183,41 +180,16 @@ class CollisionOracle:
         self._detection_m: float | None = None
         self._contacts: Contacts | None = None
         self._distance_buf = np.zeros(6)
-        probe = mujoco.MjSpec()
-        probe.modelname = "bench_dragon_probe"
-        probe.option.gravity = [0.0, 0.0, 0.0]
-        probe.memory = max(ARENA_MIN_MIB, math.ceil(ARENA_KIB_PER_BENCH * self.benches / 1024)) * 2**20
-        boards = mujoco.MjSpec()
-        boards.modelname = "bench_dragon_boards"
-        boards.option.ccd_tolerance = min(float(model.opt.ccd_tolerance), CCD_TOLERANCE)
-        boards.memory = ARENA_MIN_MIB * 2**20
-        for k, name in enumerate(names):
-            g = int(board_geoms[k])
-            half_length, half_width = float(model.geom_size[g, 0]), float(model.geom_size[g, 1])
-            rot = np.zeros(9)
-            mujoco.mju_quat2Mat(rot, model.geom_quat[g])
-            axis = rot.reshape(3, 3)[:, 0] * half_length
-            body = probe.worldbody.add_body(name=name)
-            body.add_freejoint()
-            capsule = body.add_geom(name=f"{name}_probe", type=mujoco.mjtGeom.mjGEOM_CAPSULE,
-                                    size=[half_width, 0.0, 0.0], margin=float(model.geom_margin[g]))
-            capsule.fromto = np.concatenate((model.geom_pos[g] - axis, model.geom_pos[g] + axis))
-            board = boards.worldbody.add_body(name=name, mocap=True)
-            board.add_geom(name=f"{name}_board", type=mujoco.mjtGeom.mjGEOM_BOX, size=model.geom_size[g].copy(),
-                           pos=model.geom_pos[g].copy(), quat=model.geom_quat[g].copy(), contype=0, conaffinity=0)
-        for front, rear in zip(names[:-1], names[1:]):
-            probe.add_exclude(bodyname1=front, bodyname2=rear)
-        self._spec = probe
-        self.model = probe.compile()
+        self._spec = probe_spec(model, board_geoms, names)
+        self.model = self._spec.compile()
         self.data = mujoco.MjData(self.model)
+        boards = boards_spec(model, board_geoms, names)
+        boards.option.ccd_tolerance = min(float(model.opt.ccd_tolerance), CCD_TOLERANCE)
         self.boards = boards.compile()
         self.boards_data = mujoco.MjData(self.boards)
-        self._probes = np.array([self.model.geom(f"{n}_probe").id for n in names])
-        self._boards = np.array([self.boards.geom(f"{n}_board").id for n in names])
-        self._mocap = self.boards.body_mocapid[self.boards.geom_bodyid[self._boards]]
-        self._bodies = self.model.geom_bodyid[self._probes].copy()
-        self._bench_of_geom = np.full(self.model.ngeom, -1, dtype=int)
-        self._bench_of_geom[self._probes] = np.arange(self.benches)
+        # Bench k is geom k and body k + 1 of both models (dragon_mj.oracle_models).
+        self._probes = self._boards = self._bench_of_geom = np.arange(self.benches)
+        self._bodies = self._probes + 1
 
     # -- detection distance ----------------------------------------------------------
 
@@ -288,7 +260,7 @@ class CollisionOracle:
         """
         with _contact_full_handled():
             for _ in range(MAX_ARENA_GROWTH):
-                self.data.qpos[:] = free_qpos.reshape(-1)
+                pose_probe(self.model, free_qpos)
                 mujoco.mj_kinematics(self.model, self.data)
                 try:
                     mujoco.mj_collision(self.model, self.data)
