@@ -126,6 +126,52 @@ def read_geometry(model: mujoco.MjModel) -> DragonGeometry:
     """
     check_finite(model)
     names = bench_order(model)
+    fast = _aligned_geometry(model, names)
+    return _checked_geometry(model, names) if fast is None else fast
+
+
+def _aligned_geometry(model: mujoco.MjModel, names: list[str]) -> DragonGeometry | None:
+    """The geometry, computed for all benches at once, when every bench is valid with its board unrotated
+    and its handles exactly along x or y (as generated); else None (:func:`_checked_geometry` then
+    finds the problem, or measures rotated boards).
+
+    The numbers are those of :func:`_checked_geometry` to the bit: with an identity rotation and an
+    axis-aligned unit vector every product is exact.
+    """
+    site, geom = mujoco.mjtObj.mjOBJ_SITE, mujoco.mjtObj.mjOBJ_GEOM
+    body = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in names])
+    front = np.array([mujoco.mj_name2id(model, site, f"{n}_front") for n in names])
+    rear = np.array([mujoco.mj_name2id(model, site, f"{n}_rear") for n in names])
+    board = np.array([mujoco.mj_name2id(model, geom, f"{n}_board") for n in names])
+    if min(front.min(), rear.min(), board.min()) < 0:
+        return None
+    size = model.geom_size[board]
+    if not (np.all(model.site_bodyid[front] == body) and np.all(model.site_bodyid[rear] == body)
+            and np.all(model.geom_bodyid[board] == body) and np.all(model.geom_type[board] == mujoco.mjtGeom.mjGEOM_BOX)
+            and np.all(size > 0) and np.all(model.geom_quat[board] == [1.0, 0.0, 0.0, 0.0])):
+        return None
+    f_local = (model.site_pos[front] - model.geom_pos[board])[:, :2]
+    r_local = (model.site_pos[rear] - model.geom_pos[board])[:, :2]
+    axis = f_local - r_local
+    d = np.hypot(axis[:, 0], axis[:, 1])
+    if not np.all(d > 0):
+        return None
+    u = axis / d[:, None]
+    if not np.all(((np.abs(u[:, 0]) == 1) & (u[:, 1] == 0)) | ((u[:, 0] == 0) & (np.abs(u[:, 1]) == 1))):
+        return None
+    # Along u the board spans +-size[0] or +-size[1]; across it, the other half size.
+    along_half = np.where(u[:, 1] == 0, size[:, 0], size[:, 1])
+    across_half = np.where(u[:, 1] == 0, size[:, 1], size[:, 0])
+    front_reach = along_half - (f_local[:, 0] * u[:, 0] + f_local[:, 1] * u[:, 1])
+    rear_reach = (r_local[:, 0] * u[:, 0] + r_local[:, 1] * u[:, 1]) + along_half
+    offset = f_local[:, 0] * -u[:, 1] + f_local[:, 1] * u[:, 0]
+    if not (np.all(np.abs(offset) < 1e-9) and np.all(front_reach > 0) and np.all(rear_reach > 0)):
+        return None
+    return DragonGeometry(tuple(names), body, d, front_reach, rear_reach, across_half.copy())
+
+
+def _checked_geometry(model: mujoco.MjModel, names: list[str]) -> DragonGeometry:
+    """The geometry bench by bench, raising ModelError at the first bench that is not valid."""
     ids, dist, front_reach, rear_reach, half_width = [], [], [], [], []
     for name in names:
         body_id = model.body(name).id
@@ -175,6 +221,7 @@ def read_geometry(model: mujoco.MjModel) -> DragonGeometry:
         half_width.append(float(across.max()))
     return DragonGeometry(tuple(names), np.array(ids), np.array(dist), np.array(front_reach),
                           np.array(rear_reach), np.array(half_width))
+
 
 
 def _to_frame(vec: np.ndarray, quat: np.ndarray) -> np.ndarray:

@@ -23,6 +23,7 @@ import mujoco
 import numpy as np
 
 from .collision import CCD_TOLERANCE, Clearance, CollisionOracle, Contacts, box_contacts
+from .bench_joints import bench_joints
 from .geometry import DragonGeometry, ModelError, read_geometry
 from .loading import load_model
 from .poses import BenchFrames, BenchPoses, bench_poses
@@ -64,33 +65,22 @@ class EqualityResiduals:
         return float(max(np.max(np.abs(self.connect_m), initial=0.0), np.max(np.abs(self.weld), initial=0.0)))
 
 
-_PLANAR_AXES = ((mujoco.mjtJoint.mjJNT_SLIDE, (1, 0, 0)), (mujoco.mjtJoint.mjJNT_SLIDE, (0, 1, 0)),
-                (mujoco.mjtJoint.mjJNT_HINGE, (0, 0, 1)))
+def _ids(model: mujoco.MjModel, obj: mujoco.mjtObj, names, suffix: str) -> np.ndarray:
+    """The ids of the elements named ``name + suffix``, one per name (read_geometry checked they exist)."""
+    return np.array([mujoco.mj_name2id(model, obj, name + suffix) for name in names])
 
 
-def _bench_joints(model: mujoco.MjModel, name: str) -> tuple[str, int, int]:
-    """How bench ``name`` moves: ("planar" or "free", first qpos address, first dof address).
-
-    Raises:
-      ModelError: unless its joints are one free joint, or slide x, slide y, hinge z in this order,
-        at the body origin, of a body in the world with no rotation of its own.
-    """
-    body = model.body(name)
-    first, count = int(body.jntadr[0]), int(body.jntnum[0])
-    if count == 1 and model.jnt_type[first] == mujoco.mjtJoint.mjJNT_FREE:
-        return "free", int(model.jnt_qposadr[first]), int(model.jnt_dofadr[first])
-    planar = count == 3 and model.body_parentid[body.id] == 0 and np.array_equal(model.body_quat[body.id],
-                                                                                 [1, 0, 0, 0])
-    if planar:
-        for k, (jtype, axis) in enumerate(_PLANAR_AXES):
-            j = first + k
-            planar = planar and (model.jnt_type[j] == jtype and np.array_equal(model.jnt_axis[j], axis)
-                                 and not np.any(model.jnt_pos[j]) and model.qpos0[model.jnt_qposadr[j]] == 0
-                                 and model.jnt_qposadr[j] == model.jnt_qposadr[first] + k)
-    if not planar:
-        raise ModelError(f"bench {name}: needs a free joint, or three planar joints (slide along x, slide along y, "
-                         "hinge about z, in this order, at the body origin, no ref) in a body of the world")
-    return "planar", int(model.jnt_qposadr[first]), int(model.jnt_dofadr[first])
+def _other_collision_margin(model: mujoco.MjModel, bodies: np.ndarray, boards: np.ndarray) -> np.ndarray:
+    """Largest margin + gap (m) of each bench body's collision geoms other than its board, 0 without any
+    (none in the generated model)."""
+    bench_of_body = np.full(model.nbody, -1)
+    bench_of_body[bodies] = np.arange(len(bodies))
+    bench = bench_of_body[model.geom_bodyid]
+    other = (bench >= 0) & ((model.geom_contype != 0) | (model.geom_conaffinity != 0))
+    other[boards] = False
+    out = np.zeros(len(bodies))
+    np.maximum.at(out, bench[other], (model.geom_margin + model.geom_gap)[other])
+    return out
 
 
 class DragonSim:
@@ -111,19 +101,13 @@ class DragonSim:
         self.data = mujoco.MjData(model)
         self.geometry: DragonGeometry = read_geometry(model)
         names = self.geometry.names
-        joints = [_bench_joints(model, name) for name in names]
-        kinds = {kind for kind, _, _ in joints}
-        if len(kinds) != 1:
-            raise ModelError("every bench needs the same joints: all planar (slide x, slide y, hinge z) or all free")
-        self._free = kinds == {"free"}
-        self._qpos = np.array([q for _, q, _ in joints])
+        self._free, self._qpos, dofs = bench_joints(model, names, self.geometry.body_ids)
         width = (7, 6) if self._free else (3, 3)
         # Every bench's coordinates and velocities, front to back (a slice when contiguous).
         self._qpos_index = _as_slice_if_contiguous((self._qpos[:, None] + np.arange(width[0])).ravel())
-        self._qvel_index = _as_slice_if_contiguous(
-            (np.array([v for _, _, v in joints])[:, None] + np.arange(width[1])).ravel())
-        self._front_site = np.array([model.site(f"{n}_front").id for n in names])
-        self._rear_site = np.array([model.site(f"{n}_rear").id for n in names])
+        self._qvel_index = _as_slice_if_contiguous((dofs[:, None] + np.arange(width[1])).ravel())
+        self._front_site = _ids(model, mujoco.mjtObj.mjOBJ_SITE, names, "_front")
+        self._rear_site = _ids(model, mujoco.mjtObj.mjOBJ_SITE, names, "_rear")
         self._handle_sites = np.concatenate((self._front_site[:1], self._rear_site))
         self.frames = BenchFrames.from_model(model, self._front_site, self._rear_site)
         # A planar bench's slide coordinates are its displacement from the body's position in the file.
@@ -132,16 +116,11 @@ class DragonSim:
             self._offset[:, :2] = model.body_pos[self.geometry.body_ids, :2]
         mocap_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "head_mocap")
         self._mocap = int(model.body_mocapid[mocap_body]) if mocap_body >= 0 else -1
-        self.board_geoms = np.array([model.geom(f"{n}_board").id for n in names])
+        self.board_geoms = _ids(model, mujoco.mjtObj.mjOBJ_GEOM, names, "_board")
         self._bench_of_geom = np.full(model.ngeom, -1, dtype=int)
         self._bench_of_geom[self.board_geoms] = np.arange(len(names))
         self._bench_bodies = model.geom_bodyid[self.board_geoms].copy()
-        # Largest margin + gap of each bench body's other collision geoms (none in the generated model).
-        self._other_margin = np.zeros(len(names))
-        for k, body in enumerate(self._bench_bodies):
-            for g in range(model.body_geomadr[body], model.body_geomadr[body] + model.body_geomnum[body]):
-                if g != self.board_geoms[k] and (model.geom_contype[g] or model.geom_conaffinity[g]):
-                    self._other_margin[k] = max(self._other_margin[k], model.geom_margin[g] + model.geom_gap[g])
+        self._other_margin = _other_collision_margin(model, self._bench_bodies, self.board_geoms)
         self._distance_buf = np.zeros(6)
         self._velocity_buf = np.zeros(6)
         # See dragon_mj.collision: mj_geomDistance needs a tight GJK tolerance (pair_distance uses this model).

@@ -48,3 +48,40 @@ def test_a_hand_edit_of_one_bench_is_read():
     assert g.handle_distance_m[100] == pytest.approx(1.55, abs=1e-12)
     assert g.rear_reach_m[100] == pytest.approx(0.375, abs=1e-12)
     assert g.handle_distance_m[99] == pytest.approx(1.65, abs=1e-12)
+
+
+def _same_geometry(a, b):
+    for field in ("body_ids", "handle_distance_m", "front_reach_m", "rear_reach_m", "half_width_m"):
+        x, y = getattr(a, field), getattr(b, field)
+        assert x.dtype == y.dtype and x.tobytes() == y.tobytes(), field
+
+
+@pytest.mark.parametrize("edit", [
+    None,
+    # body_005's handles along y, its board turned to match: still read all at once.
+    ("body_005", '<site name="body_005_front" class="segment_front" pos="0 0.825 0" />'
+                 '<site name="body_005_rear" class="segment_rear" pos="0 -0.825 0" />',
+     'size="0.15 1.1 1"'),
+    # body_006's board rotated a quarter turn: read bench by bench.
+    ("body_006", '<site name="body_006_front" class="segment_front" pos="0 0.825 0" />'
+                 '<site name="body_006_rear" class="segment_rear" pos="0 -0.825 0" />',
+     'euler="0 0 1.5707963267948966"'),
+])
+def test_all_benches_at_once_read_the_bench_by_bench_numbers(edit):
+    # read_geometry reads unrotated, axis-aligned benches all at once; the numbers are the loop's to the bit.
+    from dragon_mj.geometry import _aligned_geometry, _checked_geometry, bench_order
+    text = DEFAULT_MODEL.read_text()
+    if edit is not None:
+        bench, sites, board = edit
+        text = text.replace(f'<site name="{bench}_front" class="segment_front" />', "")
+        text = text.replace(f'<site name="{bench}_rear" class="segment_rear" />', sites)
+        text = text.replace(f'<geom name="{bench}_board" class="segment_board" />',
+                            f'<geom name="{bench}_board" class="segment_board" {board} />')
+    m = mujoco.MjModel.from_xml_string(text)
+    names = bench_order(m)
+    fast, checked = _aligned_geometry(m, names), _checked_geometry(m, names)
+    assert (fast is None) == (edit is not None and "euler" in edit[2])
+    _same_geometry(read_geometry(m), checked)
+    if fast is not None:
+        _same_geometry(fast, checked)
+    np.testing.assert_allclose(checked.handle_distance_m[5:7], 1.65, atol=1e-12)
