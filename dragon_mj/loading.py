@@ -64,8 +64,23 @@ def _read(path: Path) -> bytes:
     return data
 
 
+# Digits read as 0 and letters in lower case, for :func:`_may_not_be_finite`.
+_FOLD = bytes.maketrans(b"0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ", b"0000000000abcdefghijklmnopqrstuvwxyz")
+
+
+def _may_not_be_finite(data: bytes) -> bool:
+    """False when no number in ``data`` can read as NaN or infinite (ASCII, and no "nan", "inf", exponent of
+    three digits or run of 309 digits anywhere); True when one might (:func:`_check_numbers` then looks)."""
+    if not data.isascii():
+        return True  # float() reads other scripts' digits too
+    folded = data.translate(_FOLD)
+    return any(word in folded for word in (b"nan", b"inf", b"e000", b"e+000", b"0" * 309))
+
+
 def _check_numbers(path: Path, data: bytes) -> None:
     """Raise ModelError at the first attribute that is all numbers with one of them NaN or infinite."""
+    if not _may_not_be_finite(data):
+        return  # 2 ms for the 2,000-bench dragon; reading every attribute takes 0.1 s
     try:
         root = ET.fromstring(data)
     except ET.ParseError:

@@ -189,6 +189,20 @@ def test_a_non_finite_number_in_the_model_is_one_line_naming_element_and_attribu
     assert sorted(os.listdir(tmp_path)) == ["edited.xml"]  # no MUJOCO_LOG.TXT, no results
 
 
+
+@pytest.mark.parametrize("text, suspect", [
+    ('pos="1 2 3" size="1e-400"', False), ('pos="nan 0 0"', True), ('margin="NaN"', True), ('size="Infinity"', True),
+    ('margin="1e999"', True), ('margin="1E+400"', True), ('margin="1e0309"', True), ('x="' + "9" * 309 + '"', True),
+    ('pos="\u0661 0 0"', True)])
+def test_the_quick_look_for_non_finite_numbers_misses_none(text, suspect):
+    # loading._check_numbers reads every attribute only when the text might hold a number that is not finite.
+    import math
+    from dragon_mj.loading import _may_not_be_finite, _numbers
+    data = text.encode()
+    assert _may_not_be_finite(data) == suspect
+    if not suspect:
+        assert all(math.isfinite(v) for part in text.split('"')[1::2] for v in _numbers(part))
+
 def test_an_extra_collision_geom_is_one_warning_line(tmp_path):
     model = _edited_model(tmp_path, '<geom name="body_100_board" class="segment_board" />',
                           '<geom name="body_100_board" class="segment_board" />'
