@@ -8,7 +8,8 @@ walks the tree once (and rebuilds the maps of names: the elements are named
 after). :func:`add_bodies` adds the bodies to small specs, a block at a time,
 and attaches each block by reference (its elements move, so the handles to
 them stay valid): O(E sqrt(E)) with blocks of sqrt(count) bodies, about
-linear in practice (0.05 s for 2,000 bodies of 3 elements, 0.15 s for 5,000).
+linear in practice (0.05 s for 2,000 bodies of 3 elements, 0.15 s for 5,000;
+the 2,000-bench dragon 0.27 s instead of 4.6 s).
 """
 
 from __future__ import annotations
@@ -18,7 +19,9 @@ from typing import Callable
 
 import mujoco
 
-# Fewest bodies in a block: below this the attachments cost more than the adds they save.
+# Most bodies added straight to the spec, and fewest in a block: below these the attachments cost
+# more than the adds they save (measured: the dragon's crossover is near 200 benches, the probe's 300).
+MAX_DIRECT = 128
 MIN_BLOCK = 16
 
 
@@ -37,6 +40,8 @@ def add_bodies(spec: mujoco.MjSpec, count: int, add: Callable[[mujoco.MjSpec, in
     Returns:
       the bodies, as ``spec``'s elements, with the classes ``add`` gave them: name them now.
     """
+    if count <= MAX_DIRECT:
+        return [add(spec, k) for k in range(count)]
     block = max(MIN_BLOCK, math.isqrt(count))
     out = []
     for first in range(0, count, block):

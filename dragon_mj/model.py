@@ -21,6 +21,7 @@ import mujoco
 import numpy as np
 
 from .cli import OneLineParser
+from .copies import add_bodies
 from .files import write_text_atomic
 
 REPO_MODEL_PATH = Path(__file__).resolve().parents[1] / "models" / "bench_dragon.xml"
@@ -212,22 +213,33 @@ def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
 
     lengths = design.lengths()
     names = bench_names(design.benches)
-    x_front = 0.0
-    for index, name in enumerate(names):
-        kind = bench_kind(index, design.benches)
-        cls = KIND_CLASS[kind]
-        half_span = lengths[kind] / 2 - design.hole_offset_m
-        body = spec.worldbody.add_body(name=name, pos=[x_front - half_span, 0.0, 0.0])
-        for suffix, jtype, axis in PLANAR_JOINTS:
-            body.add_joint(name=f"{name}_{suffix}", type=jtype, axis=list(axis))
-        body.add_geom(name=f"{name}_board", default=spec.find_default(f"{cls}_board"))
-        body.add_geom(name=f"{name}_look", default=spec.find_default(f"{cls}_look"),
-                      pos=[0.0, 0.0, VISUAL_BOARD_Z_M[index % 2]])
+    kinds = [bench_kind(k, design.benches) for k in range(design.benches)]
+    half_span = [lengths[kind] / 2 - design.hole_offset_m for kind in kinds]
+    x_front = [0.0]  # each bench's front handle (m): the rear handle of the bench ahead
+    for h in half_span[:-1]:
+        x_front.append(x_front[-1] - 2 * h)
+
+    def add(block: mujoco.MjSpec, index: int) -> mujoco.MjsBody:
+        cls = KIND_CLASS[kinds[index]]
+        body = block.worldbody.add_body(pos=[x_front[index] - half_span[index], 0.0, 0.0])
+        for _, jtype, axis in PLANAR_JOINTS:
+            body.add_joint(type=jtype, axis=list(axis))
+        body.add_geom(default=block.find_default(f"{cls}_board"))
+        body.add_geom(default=block.find_default(f"{cls}_look"), pos=[0.0, 0.0, VISUAL_BOARD_Z_M[index % 2]])
         for end in ("front", "rear"):
-            default = spec.find_default(f"{cls}_{end}")
-            body.add_site(name=f"{name}_{end}", default=default)
-            body.add_geom(name=f"{name}_{end}_handle", default=default)
-        x_front -= 2 * half_span
+            default = block.find_default(f"{cls}_{end}")
+            body.add_site(default=default)
+            body.add_geom(default=default)
+        return body
+
+    for name, body in zip(names, add_bodies(spec, design.benches, add, classes=spec.copy())):
+        body.name = name
+        for joint, (suffix, _, _) in zip(body.joints, PLANAR_JOINTS):
+            joint.name = f"{name}_{suffix}"
+        for geom, part in zip(body.geoms, ("board", "look", "front_handle", "rear_handle")):
+            geom.name = f"{name}_{part}"
+        for site, end in zip(body.sites, ("front", "rear")):
+            site.name = f"{name}_{end}"
 
     mocap = spec.worldbody.add_body(name="head_mocap", mocap=True, pos=[0.0, 0.0, 0.0])
     mocap.add_site(name="head_mocap_site", size=[design.hole_diameter_m, 0, 0], rgba=[1, 0, 0, 1])
@@ -303,10 +315,12 @@ def model_text(design: DragonDesign) -> str:
     As dm_control generates only the repetition: MjSpec builds a dragon of
     ``SMALL_BENCHES`` benches (every kind of bench, both visual heights), its
     text is checked to compile to the spec's model, and the body benches are
-    then repeated in the XML. MuJoCo 4.0.1 builds a spec in a time that grows
-    as elements times bodies (4.6 s for 2,000 benches), the repetition in
-    linear time; the text is what MjSpec writes for the whole dragon
-    (tests/test_model.py compares them).
+    then repeated in the XML, in linear time (0.12 s for 2,000 benches, against
+    0.9 s for :func:`build_spec` and its XML). The text is what MjSpec writes
+    for the whole dragon (tests/test_model.py compares them), except that
+    MuJoCo's writer gives 6 significant digits, so from 1,000 m along the
+    dragon (bench 605 on) it would round the bodies' positions; the
+    repetition writes 12.
     """
     small = dataclasses.replace(design, benches=min(design.benches, SMALL_BENCHES))
     spec = build_spec(small)
