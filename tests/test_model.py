@@ -142,3 +142,18 @@ def test_generator_rejects_impossible_designs():
 def test_the_repeated_benches_are_what_mjspec_writes(design):
     # model_text builds 4 benches with MjSpec and repeats the body benches in the XML (linear time).
     assert gen.model_text(design) == gen.to_xml(gen.build_spec(design), design)
+
+
+def test_benches_added_in_blocks_make_the_same_dragon(monkeypatch):
+    # build_spec adds the benches in blocks attached to the spec (dragon_mj.copies, linear time) beyond
+    # MAX_DIRECT; the spec and its model are those of adding every bench to the spec itself.
+    from dragon_mj import copies
+    design = gen.DragonDesign(benches=300)
+    blocks = gen.build_spec(design)
+    monkeypatch.setattr(copies, "MAX_DIRECT", 10**6)
+    direct = gen.build_spec(design)
+    assert gen.to_xml(blocks, design) == gen.to_xml(direct, design) == gen.model_text(design)
+    a, b = blocks.compile(), direct.compile()
+    arrays = [k for k in dir(a) if isinstance(getattr(a, k, None), np.ndarray)]
+    assert len(arrays) > 100
+    assert [k for k in arrays if getattr(a, k).tobytes() != getattr(b, k).tobytes()] == []

@@ -174,3 +174,28 @@ def test_boards_model_distances_equal_the_full_model(dragon):
         dragon.set_board_pose(poses, k)
         for i, j in ((0, 8), (0, 11), (5, 20), (30, 60), (1, 222)):
             assert dragon.board_distance(i, j) == pytest.approx(dragon.pair_distance(i, j), abs=1e-12)
+
+
+def test_the_probe_is_posed_as_free_joints_would_pose_it(dragon):
+    # The oracle's probe bodies sit on a slide joint held at 0 and are posed through body_pos/body_quat
+    # (dragon_mj.oracle_models): bench k is body k + 1 and geom k, and each capsule lands where a free
+    # joint with the same coordinates puts it, to the bit.
+    import mujoco
+    oracle = dragon.oracle
+    names = dragon.geometry.names
+    assert [oracle.model.body(k + 1).name for k in range(len(names))] == list(names)
+    assert [oracle.model.geom(k).name for k in range(len(names))] == [f"{n}_probe" for n in names]
+    assert [oracle.boards.geom(k).name for k in range(len(names))] == [f"{n}_board" for n in names]
+    coil = CoilIn(dragon.geometry, Scenario())
+    dragon.set_pose(dragon.bench_poses(coil.states(np.array([412.4])).xy_m))
+    dragon.collide()
+    free = oracle._spec.copy()
+    for body in free.worldbody.bodies:
+        free.delete(body.joints[0])
+        body.add_freejoint()
+    model = free.compile()
+    data = mujoco.MjData(model)
+    data.qpos[:] = dragon._free_qpos.reshape(-1)
+    mujoco.mj_kinematics(model, data)
+    assert data.geom_xpos.tobytes() == oracle.data.geom_xpos.tobytes()
+    assert data.geom_xmat.tobytes() == oracle.data.geom_xmat.tobytes()
