@@ -14,8 +14,10 @@ the 2,000-bench dragon 0.27 s instead of 4.6 s).
 
 from __future__ import annotations
 
+import functools
 import math
-from typing import Callable
+import threading
+from typing import Callable, Hashable
 
 import mujoco
 
@@ -67,3 +69,24 @@ def _unprefix(spec: mujoco.MjSpec, bodies: list[mujoco.MjsBody], prefix: str) ->
                 found[cls] = spec.find_default(cls.removeprefix(prefix))
             element.classname = found[cls]
     spec.delete(spec.find_default(prefix + "main"))
+
+
+def remembered(build: Callable[[Hashable], mujoco.MjSpec], bodies: Callable[[Hashable], int], kept: int = 4,
+               largest: int = 1_000) -> Callable[[Hashable], mujoco.MjSpec]:
+    """``build``, remembering the last ``kept`` specs it made and handing out copies of them.
+
+    Copying a spec and resizing its elements costs a fraction of building it (the 223-bench dragon:
+    4 ms against 18 ms). A spec takes memory (about 25 KiB a bench for the dragon), so keys of more
+    than ``largest`` bodies (``bodies(key)``) are built every time. Safe across threads.
+    """
+    kept_specs = functools.lru_cache(maxsize=kept)(build)
+    lock = threading.Lock()
+
+    def copy_of(key: Hashable) -> mujoco.MjSpec:
+        if bodies(key) > largest:
+            return build(key)
+        with lock:
+            return kept_specs(key).copy()
+
+    copy_of.__doc__ = build.__doc__
+    return copy_of

@@ -21,7 +21,7 @@ import mujoco
 import numpy as np
 
 from .cli import OneLineParser
-from .copies import add_bodies
+from .copies import add_bodies, remembered
 from .files import write_text_atomic
 
 REPO_MODEL_PATH = Path(__file__).resolve().parents[1] / "models" / "bench_dragon.xml"
@@ -153,12 +153,12 @@ def arena_mib(benches: int) -> int:
     return max(ARENA_MIN_MIB, math.ceil(ARENA_KIB_PER_BENCH * benches / 1024))
 
 
-def _add_defaults(spec: mujoco.MjSpec, design: DragonDesign) -> None:
+def _add_defaults(spec: mujoco.MjSpec) -> None:
     """The shared ``visual`` and ``collision`` classes, and under them one class per kind and part.
 
     ``collision``: ``<kind>_board`` (the box contacts use); ``visual``: ``<kind>_look`` (the board as
     seen) and ``<kind>_front`` / ``<kind>_rear`` (handle site and cylinder), where kind is
-    ``head``, ``segment`` (body benches) or ``tail``.
+    ``head``, ``segment`` (body benches) or ``tail``. Their sizes and positions are :func:`_size_classes`'s.
     """
     visual = spec.add_default("visual", spec.default)
     visual.geom.group = VISUAL_GROUP
@@ -171,27 +171,35 @@ def _add_defaults(spec: mujoco.MjSpec, design: DragonDesign) -> None:
     collision.geom.conaffinity = 1
     collision.geom.gap = COLLISION_GAP_M
     collision.geom.rgba = COLORS["collision"]
-    for kind, length in design.lengths().items():
-        cls = KIND_CLASS[kind]
-        board = spec.add_default(f"{cls}_board", collision)
-        board.geom.size = [length / 2, design.width_m / 2, COLLISION_HALF_HEIGHT_M]
-    for kind, length in design.lengths().items():
-        cls = KIND_CLASS[kind]
+    for kind, cls in KIND_CLASS.items():
+        spec.add_default(f"{cls}_board", collision)
+    for kind, cls in KIND_CLASS.items():
         look = spec.add_default(f"{cls}_look", visual)
         look.geom.type = mujoco.mjtGeom.mjGEOM_BOX
-        look.geom.size = [length / 2, design.width_m / 2, VISUAL_THICKNESS_M / 2]
         look.geom.rgba = COLORS[kind]
     handle = spec.add_default("handle", visual)
-    handle.site.size = [design.hole_diameter_m / 2, 0, 0]
     handle.geom.type = mujoco.mjtGeom.mjGEOM_CYLINDER
-    handle.geom.size = [design.hole_diameter_m / 2, HANDLE_HEIGHT_M, 0]
     handle.geom.rgba = COLORS["handle"]
+    for cls in KIND_CLASS.values():
+        for end in ("front", "rear"):
+            spec.add_default(f"{cls}_{end}", handle)
+
+
+def _size_classes(spec: mujoco.MjSpec, design: DragonDesign) -> None:
+    """Give the classes of :func:`_add_defaults` the sizes (m) and handle positions of ``design``."""
+    handle = spec.find_default("handle")
+    handle.site.size = [design.hole_diameter_m / 2, 0, 0]
+    handle.geom.size = [design.hole_diameter_m / 2, HANDLE_HEIGHT_M, 0]
     for kind, length in design.lengths().items():
+        cls = KIND_CLASS[kind]
+        spec.find_default(f"{cls}_board").geom.size = [length / 2, design.width_m / 2, COLLISION_HALF_HEIGHT_M]
+        spec.find_default(f"{cls}_look").geom.size = [length / 2, design.width_m / 2, VISUAL_THICKNESS_M / 2]
         half_span = length / 2 - design.hole_offset_m  # board centre to handle centre
         for end, sign in (("front", 1.0), ("rear", -1.0)):
-            cls = spec.add_default(f"{KIND_CLASS[kind]}_{end}", handle)
-            cls.site.pos = [sign * half_span, 0.0, 0.0]
-            cls.geom.pos = [sign * half_span, 0.0, HANDLE_HEIGHT_M]
+            part = spec.find_default(f"{cls}_{end}")
+            part.site.size, part.geom.size = handle.site.size, handle.geom.size
+            part.site.pos = [sign * half_span, 0.0, 0.0]
+            part.geom.pos = [sign * half_span, 0.0, HANDLE_HEIGHT_M]
 
 
 def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
@@ -200,28 +208,30 @@ def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
     The head's front handle sits at the origin; each bench's body frame has
     its origin at the board centre and its x axis from rear to front handle.
     Each bench moves in the plane: slide joints along x and y and a hinge about z.
+    The elements of the last few numbers of benches are remembered and copied
+    (:func:`dragon_mj.copies.remembered`), then sized (:func:`_size`).
     """
     design.validate()
+    spec = _layout_copy(design.benches)
+    _size(spec, design)
+    return spec
+
+
+def _layout(benches: int) -> mujoco.MjSpec:
+    """A dragon of ``benches`` benches with every element, named and classed, and no sizes yet."""
     spec = mujoco.MjSpec()
     spec.modelname = "bench_dragon"
     spec.compiler.degree = False
     spec.compiler.autolimits = True
     spec.option.timestep = 0.01
     spec.option.gravity = [0.0, 0.0, 0.0]
-    spec.memory = arena_mib(design.benches) * 2**20
-    _add_defaults(spec, design)
-
-    lengths = design.lengths()
-    names = bench_names(design.benches)
-    kinds = [bench_kind(k, design.benches) for k in range(design.benches)]
-    half_span = [lengths[kind] / 2 - design.hole_offset_m for kind in kinds]
-    x_front = [0.0]  # each bench's front handle (m): the rear handle of the bench ahead
-    for h in half_span[:-1]:
-        x_front.append(x_front[-1] - 2 * h)
+    spec.memory = arena_mib(benches) * 2**20
+    _add_defaults(spec)
+    names = bench_names(benches)
 
     def add(block: mujoco.MjSpec, index: int) -> mujoco.MjsBody:
-        cls = KIND_CLASS[kinds[index]]
-        body = block.worldbody.add_body(pos=[x_front[index] - half_span[index], 0.0, 0.0])
+        cls = KIND_CLASS[bench_kind(index, benches)]
+        body = block.worldbody.add_body()
         for _, jtype, axis in PLANAR_JOINTS:
             body.add_joint(type=jtype, axis=list(axis))
         body.add_geom(default=block.find_default(f"{cls}_board"))
@@ -232,7 +242,7 @@ def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
             body.add_geom(default=default)
         return body
 
-    for name, body in zip(names, add_bodies(spec, design.benches, add, classes=spec.copy())):
+    for name, body in zip(names, add_bodies(spec, benches, add, classes=spec.copy())):
         body.name = name
         for joint, (suffix, _, _) in zip(body.joints, PLANAR_JOINTS):
             joint.name = f"{name}_{suffix}"
@@ -242,7 +252,7 @@ def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
             site.name = f"{name}_{end}"
 
     mocap = spec.worldbody.add_body(name="head_mocap", mocap=True, pos=[0.0, 0.0, 0.0])
-    mocap.add_site(name="head_mocap_site", size=[design.hole_diameter_m, 0, 0], rgba=[1, 0, 0, 1])
+    mocap.add_site(name="head_mocap_site", rgba=[1, 0, 0, 1])
     weld = spec.add_equality(name="head_mocap_weld", type=mujoco.mjtEq.mjEQ_WELD,
                              objtype=mujoco.mjtObj.mjOBJ_SITE)
     weld.name1, weld.name2 = "head_mocap_site", "head_front"
@@ -253,6 +263,37 @@ def build_spec(design: DragonDesign = DragonDesign()) -> mujoco.MjSpec:
         link.name1, link.name2 = f"{front}_rear", f"{rear}_front"
         spec.add_exclude(name=f"{front}_{rear}_stacked", bodyname1=front, bodyname2=rear)
     return spec
+
+
+_layout_copy = remembered(_layout, bodies=lambda benches: benches)
+
+
+def _size(spec: mujoco.MjSpec, design: DragonDesign) -> None:
+    """Give a :func:`_layout` of ``design.benches`` benches the sizes and positions of ``design``.
+
+    Every number that depends on the design is set here: the classes', then each element's as its class
+    has it (an element copies its class when it is made), and each bench's position.
+    """
+    _size_classes(spec, design)
+    parts = {}
+    for cls in KIND_CLASS.values():
+        board, look = spec.find_default(f"{cls}_board").geom, spec.find_default(f"{cls}_look").geom
+        front, rear = spec.find_default(f"{cls}_front"), spec.find_default(f"{cls}_rear")
+        parts[cls] = (board.size, look.size, front.site.pos, front.site.size, front.geom.pos, front.geom.size,
+                      rear.site.pos, rear.site.size, rear.geom.pos, rear.geom.size)
+    lengths = design.lengths()
+    *benches, mocap = spec.worldbody.bodies
+    x_front = 0.0  # this bench's front handle (m): the rear handle of the bench ahead
+    for index, body in enumerate(benches):
+        kind = bench_kind(index, design.benches)
+        half_span = lengths[kind] / 2 - design.hole_offset_m
+        body.pos = [x_front - half_span, 0.0, 0.0]
+        x_front -= 2 * half_span
+        board, look, front_handle, rear_handle = body.geoms
+        front, rear = body.sites
+        (board.size, look.size, front.pos, front.size, front_handle.pos, front_handle.size,
+         rear.pos, rear.size, rear_handle.pos, rear_handle.size) = parts[KIND_CLASS[kind]]
+    mocap.sites[0].size = [design.hole_diameter_m, 0, 0]
 
 
 def _class_positions(design: DragonDesign) -> dict[str, dict[str, str]]:

@@ -16,7 +16,9 @@ its geom is geom k), named as the bench:
   ``mj_geomDistance`` only (it collides with nothing).
 
 Each bench's elements are added by :func:`dragon_mj.copies.add_bodies`
-(linear time).
+(linear time), and those of the last few dragons remembered
+(:func:`dragon_mj.copies.remembered`): each new dragon's specs are copies,
+sized from its boards.
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ import math
 import mujoco
 import numpy as np
 
-from .copies import add_bodies
+from .copies import add_bodies, remembered
 
 # The probe's arena per bench (KiB): room for its contact buffer.
 ARENA_KIB_PER_BENCH = 64
@@ -35,25 +37,29 @@ ARENA_MIN_MIB = 8
 
 def probe_spec(model: mujoco.MjModel, board_geoms: np.ndarray, names: tuple[str, ...]) -> mujoco.MjSpec:
     """The probe's spec: one capsule per bench, around the board of ``model`` given by ``board_geoms``."""
+    spec = _probe_layout(tuple(names))
+    rot = np.zeros(9)
+    for body, g in zip(spec.worldbody.bodies, board_geoms):
+        mujoco.mju_quat2Mat(rot, model.geom_quat[g])
+        axis = rot.reshape(3, 3)[:, 0] * model.geom_size[g, 0]
+        capsule = body.geoms[0]
+        capsule.size = [float(model.geom_size[g, 1]), 0.0, 0.0]
+        capsule.fromto = np.concatenate((model.geom_pos[g] - axis, model.geom_pos[g] + axis))
+        capsule.margin = float(model.geom_margin[g])
+    return spec
+
+
+def _probe(names: tuple[str, ...]) -> mujoco.MjSpec:
+    """The probe's bodies, joints, unsized capsules and exclusions."""
     spec = mujoco.MjSpec()
     spec.modelname = "bench_dragon_probe"
     spec.option.gravity = [0.0, 0.0, 0.0]
     spec.memory = max(ARENA_MIN_MIB, math.ceil(ARENA_KIB_PER_BENCH * len(names) / 1024)) * 2**20
-    half_width = model.geom_size[board_geoms, 1]
-    margin = model.geom_margin[board_geoms]
-    centre = model.geom_pos[board_geoms]
-    rot = np.zeros(9)
-    axis = np.empty((len(names), 3))
-    for k, g in enumerate(board_geoms):
-        mujoco.mju_quat2Mat(rot, model.geom_quat[g])
-        axis[k] = rot.reshape(3, 3)[:, 0] * model.geom_size[g, 0]
-    fromto = np.hstack((centre - axis, centre + axis))
 
     def add(block: mujoco.MjSpec, k: int) -> mujoco.MjsBody:
         body = block.worldbody.add_body(mass=1.0, inertia=[1.0, 1.0, 1.0], explicitinertial=True)
         body.add_joint(type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, 1.0])
-        body.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[float(half_width[k]), 0.0, 0.0],
-                      fromto=fromto[k], margin=float(margin[k]))
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE)
         return body
 
     for body, name in zip(add_bodies(spec, len(names), add), names):
@@ -69,21 +75,33 @@ def boards_spec(model: mujoco.MjModel, board_geoms: np.ndarray, names: tuple[str
 
     Its ``ccd_tolerance`` is the dragon's, at most ``collision.CCD_TOLERANCE`` (set by the caller).
     """
+    spec = _boards_layout(tuple(names))
+    for body, g in zip(spec.worldbody.bodies, board_geoms):
+        box = body.geoms[0]
+        box.size, box.pos, box.quat = model.geom_size[g], model.geom_pos[g], model.geom_quat[g]
+    return spec
+
+
+def _boards(names: tuple[str, ...]) -> mujoco.MjSpec:
+    """The boards' mocap bodies and unsized boxes."""
     spec = mujoco.MjSpec()
     spec.modelname = "bench_dragon_boards"
     spec.memory = ARENA_MIN_MIB * 2**20
 
     def add(block: mujoco.MjSpec, k: int) -> mujoco.MjsBody:
-        g = int(board_geoms[k])
         body = block.worldbody.add_body(mocap=True)
-        body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=model.geom_size[g].copy(), pos=model.geom_pos[g].copy(),
-                      quat=model.geom_quat[g].copy(), contype=0, conaffinity=0)
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, contype=0, conaffinity=0)
         return body
 
     for body, name in zip(add_bodies(spec, len(names), add), names):
         body.name = name
         body.geoms[0].name = f"{name}_board"
     return spec
+
+
+# The layouts of the last few dragons, copied for the next ones (a sweep builds one per configuration).
+_probe_layout = remembered(_probe, bodies=len)
+_boards_layout = remembered(_boards, bodies=len)
 
 
 def pose_probe(probe: mujoco.MjModel, free_qpos: np.ndarray) -> None:

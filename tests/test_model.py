@@ -157,3 +157,21 @@ def test_benches_added_in_blocks_make_the_same_dragon(monkeypatch):
     arrays = [k for k in dir(a) if isinstance(getattr(a, k, None), np.ndarray)]
     assert len(arrays) > 100
     assert [k for k in arrays if getattr(a, k).tobytes() != getattr(b, k).tobytes()] == []
+
+
+def test_every_size_of_another_design_reaches_every_bench():
+    # build_spec copies remembered elements and sizes them (model._size): each number comes from the design.
+    d = gen.DragonDesign(benches=7, head_length_m=3.0, body_length_m=2.4, tail_length_m=1.9, width_m=0.33,
+                         hole_offset_m=0.3, hole_diameter_m=0.07)
+    gen.build_spec(gen.DragonDesign(benches=7))  # the remembered layout holds another design's elements
+    m = mujoco.MjModel.from_xml_string(gen.model_text(d))
+    for k, name in enumerate(gen.bench_names(7)):
+        length = {0: 3.0, 6: 1.9}.get(k, 2.4)
+        np.testing.assert_allclose(m.geom(f"{name}_board").size, [length / 2, 0.165, gen.COLLISION_HALF_HEIGHT_M])
+        np.testing.assert_allclose(m.geom(f"{name}_look").size, [length / 2, 0.165, gen.VISUAL_THICKNESS_M / 2])
+        for end, sign in (("front", 1), ("rear", -1)):
+            np.testing.assert_allclose(m.site(f"{name}_{end}").pos, [sign * (length / 2 - 0.3), 0, 0], atol=1e-12)
+            np.testing.assert_allclose(m.site(f"{name}_{end}").size[0], 0.035)
+            np.testing.assert_allclose(m.geom(f"{name}_{end}_handle").size[:2], [0.035, gen.HANDLE_HEIGHT_M])
+    np.testing.assert_allclose(m.site("head_mocap_site").size[0], 0.07)
+    assert read_geometry(m).handle_distance_m.tolist() == pytest.approx([2.4, 1.8, 1.8, 1.8, 1.8, 1.8, 1.3])
