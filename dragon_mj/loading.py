@@ -4,7 +4,9 @@ The file is checked before MuJoCo sees it: it must be a readable, non-empty
 regular file, and every number in it finite (a NaN or infinite number is
 reported with its element and attribute; MuJoCo would accept some and write
 ``MUJOCO_LOG.TXT`` into the working folder later). The compiled model's
-numbers are checked again by :func:`dragon_mj.geometry.read_geometry`.
+numbers are checked again by :func:`dragon_mj.geometry.read_geometry`. A long
+file of a plain shape (a festival dragon) is parsed in chunks
+(:mod:`dragon_mj.chunked_xml`), to the same model.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from pathlib import Path
 
 import mujoco
 
+from .chunked_xml import spec_from_xml
 from .geometry import ModelError
 
 # Attributes that hold names, file paths or keywords, never numbers.
@@ -32,6 +35,9 @@ def load_model(path: str | Path) -> mujoco.MjModel:
     path = Path(path)
     text = _read(path)
     _check_numbers(path, text)
+    model = _compile_in_chunks(text)
+    if model is not None:
+        return model
     try:
         return mujoco.MjModel.from_xml_path(str(path))
     except ValueError as err:
@@ -39,6 +45,25 @@ def load_model(path: str | Path) -> mujoco.MjModel:
         detail = " ".join(line.strip() for line in str(err).strip().splitlines() if line.strip())
         raise ModelError(f"model {path} cannot be loaded: {detail or 'MuJoCo gave no reason'}; "
                          "check the file is a complete MJCF model") from None
+
+
+def model_from_text(text: str) -> mujoco.MjModel:
+    """Compile MJCF text held in memory (a generated dragon), in chunks when it is long (as :func:`load_model`)."""
+    model = _compile_in_chunks(text.encode("utf-8"))
+    return mujoco.MjModel.from_xml_string(text) if model is None else model
+
+
+def _compile_in_chunks(data: bytes) -> mujoco.MjModel | None:
+    """The model of a long plain MJCF text, parsed in chunks (:mod:`dragon_mj.chunked_xml`: MuJoCo's parser
+    grows as the square of the elements); None when it is not such a text, or MuJoCo rejects it (parsed
+    whole then, for MuJoCo's own message)."""
+    spec = spec_from_xml(data)
+    if spec is None:
+        return None
+    try:
+        return spec.compile()
+    except ValueError:
+        return None
 
 
 def _read(path: Path) -> bytes:

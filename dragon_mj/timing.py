@@ -17,11 +17,10 @@ import tempfile
 import time
 from pathlib import Path
 
-import mujoco
-
 from . import api
 from .cli import EXIT_BAD_INPUT, OneLineParser
 from .errors import DragonError
+from .loading import model_from_text
 from .model import FLAGS, MAX_BENCHES, DragonDesign, default_model_path, model_text
 from .scenario import Scenario
 from .sim import DragonSim, load_model
@@ -80,7 +79,7 @@ def main(argv: list[str] | None = None) -> int:
             text = model_text(design)
             figures["generate"] = time.perf_counter() - start
             start = time.perf_counter()
-            dragon = DragonSim(mujoco.MjModel.from_xml_string(text))
+            dragon = DragonSim(model_from_text(text))
         else:
             path = default_model_path() if args.model is None else args.model
             start = time.perf_counter()

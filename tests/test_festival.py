@@ -3,11 +3,11 @@ default dragon's, and the tables' first 224 handles are the same numbers."""
 
 from __future__ import annotations
 
-import mujoco
 import numpy as np
 import pytest
 
 from dragon_mj import api, tables
+from dragon_mj.loading import model_from_text
 from dragon_mj.model import DragonDesign, model_text
 from dragon_mj.scenario import Scenario
 from dragon_mj.sim import DragonSim
@@ -17,7 +17,8 @@ BENCHES = 1000
 
 @pytest.fixture(scope="module")
 def long_dragon():
-    return DragonSim(mujoco.MjModel.from_xml_string(model_text(DragonDesign(benches=BENCHES))))
+    # Parsed in chunks, as load_model parses a long file (dragon_mj.chunked_xml).
+    return DragonSim(model_from_text(model_text(DragonDesign(benches=BENCHES))))
 
 
 def test_the_long_dragon_is_the_default_one_extended(long_dragon, dragon):
