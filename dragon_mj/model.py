@@ -43,8 +43,10 @@ VISUAL_BOARD_Z_M = (0.50, 0.55)
 COLLISION_GROUP = 3
 VISUAL_GROUP = 1
 
-# The most benches the generator makes (head and tail included): generating and
-# loading stay under a few seconds up to here (see README's scaling table).
+# The most benches the generator makes (head and tail included): loading takes
+# about 4 s at 5,000, most of it MuJoCo's compile, which grows as the square of
+# the benches (its constants, mj_setConst, over every hinge): 20,000 would take
+# over a minute (see README's scaling table).
 MAX_BENCHES = 5_000
 # MuJoCo's arena per bench (bytes): MuJoCo's default sizing grows as the square
 # of the degrees of freedom (1.8 GB at 1,000 free bodies); this holds the
@@ -118,8 +120,10 @@ class DragonDesign:
         names = names or {}
         label = lambda field: names.get(field, field)  # noqa: E731
         if not isinstance(self.benches, int) or not 2 <= self.benches <= MAX_BENCHES:
+            why = (" (MuJoCo's compile grows as the square of the benches: about 4 s at 5,000, a minute at 20,000)"
+                   if isinstance(self.benches, int) and self.benches > MAX_BENCHES else "")
             raise ValueError(f"{label('benches')} must be a whole number from 2 (head and tail) to {MAX_BENCHES}, "
-                             f"got {self.benches}")
+                             f"got {self.benches}{why}")
         for field in ("head_length_m", "body_length_m", "tail_length_m", "width_m", "hole_offset_m",
                       "hole_diameter_m"):
             value = getattr(self, field)
