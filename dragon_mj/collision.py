@@ -41,10 +41,10 @@ MuJoCo workarounds, all in this module (measured on MuJoCo 4.0.1):
   (see :mod:`dragon_mj.oracle_models`). ``mj_geomDistance`` does not filter
   bodies, so the boards are mocap bodies.
 * **The arena.** MuJoCo's default arena grows as the square of the degrees of
-  freedom (gigabytes at a few thousand bodies); the oracle's is sized from the
-  number of benches (:data:`ARENA_KIB_PER_BENCH`), and when a pose fills its
-  contact buffer the oracle is compiled again with twice the arena and the
-  pose collided again: never a silent truncation.
+  freedom (gigabytes at a few thousand bodies); the oracle's is sized from
+  the number of benches (``oracle_models.ARENA_KIB_PER_BENCH``), and when a
+  pose fills its contact buffer the oracle is compiled again with twice the
+  arena and the pose collided again: never a silent truncation.
 
 Benches are numbered 0 (head) .. N-1 (tail) here.
 """

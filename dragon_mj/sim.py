@@ -22,8 +22,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from .collision import CCD_TOLERANCE, Clearance, CollisionOracle, Contacts, box_contacts
 from .bench_joints import bench_joints
+from .collision import CCD_TOLERANCE, Clearance, CollisionOracle, Contacts, box_contacts
 from .geometry import DragonGeometry, ModelError, read_geometry
 from .loading import load_model
 from .poses import BenchFrames, BenchPoses, bench_poses
