@@ -1,31 +1,34 @@
-"""The turn-around's strands, certified clear without MuJoCo: the proof that lets the clearance scan stop early.
+"""The turn-around's strands, certified clear without MuJoCo: the pairs the front benches' proof leaves.
 
-Why the scan may stop. When benches 1 .. N-1 are alike (same handle distance,
-reaches and width: the body and the tail of the problem), the handle behind
-each of them is the same function of the handle ahead, so the configuration
-of benches i .. j (i >= 1) is fixed by where handle i is. Bench pair (i, j)
-at time t is then bench pair (1, j - i + 1) at the moment tau when handle 1
-was where handle i is now. Scanning the whole dragon over [start, t*]
-therefore covers, at every later time, every pair whose front bench i >= 1
-has its front handle between where handle 1 was at ``start`` and at t*.
-What is left after t* are the pairs with a front bench *outer* (its front
-handle past handle 1's position at t*, on the coil-out spiral a winding
-beyond the turn: the head is always outer) or *inner* (its front handle
-behind handle 1's position at ``start``, on the coil-in spiral, as are all
-benches behind it). This module proves those stay at least ``delta`` apart,
-with the spiral coordinates of :mod:`dragon_mj.search.spiral`, interval by
-interval over [t*, end], in four parts:
+Why so few pairs need MuJoCo. When benches 1 .. N-1 are alike (same handle
+distance, reaches and width: the body and the tail of the problem), the
+handle behind each of them is the same function of the handle ahead, so the
+configuration of benches i .. j (i >= 1) is fixed by where handle i is. Bench
+pair (i, j) at time t is then bench pair (1, j - i + 1) at the moment tau when
+handle 1 was where handle i is now. So the pairs of the head and of bench 1
+over [start, t*] (:mod:`dragon_mj.search.probe`) cover every pair whose front
+bench i >= 1 has its front handle between where handle 1 was at ``start`` and
+at t*, at any moment. What is left are the pairs with a front bench *inner*
+(its front handle behind handle 1's position at ``start``: on the coil-in
+spiral, as are all benches behind it), at any moment, and after t* those with
+a front bench *outer* (its front handle past handle 1's position at t*, two
+windings out on the coil-out spiral: the head is outer then). This module
+proves those stay at least ``delta`` apart, with the spiral coordinates of
+:mod:`dragon_mj.search.spiral`, on intervals of the window, in four parts:
 
 1. pairs of benches both on the coil-in spiral: every board's eta range lies
    in one band narrower than the pitch (so different windings are apart),
-   and along the strand the boards follow each other in Theta (bench i and
-   i + 2 by their relative motion, farther ones by their swept ranges);
-2. the same for pairs on the coil-out spiral;
-3. outer boards against coil-in boards: their eta bands are apart modulo the
-   pitch (the two spirals interleave half a pitch apart);
-4. outer boards against the boards on the turn: their radial ranges are apart.
+   and along the strand the boards follow each other in Theta (benches up to
+   ``RELATIVE_REACH`` + 1 places apart by their relative motion, farther ones
+   by their swept ranges);
+2. after t*, the same for pairs on the coil-out spiral;
+3. after t*, outer boards against coil-in boards: apart in eta modulo the
+   pitch (the two spirals interleave half a pitch apart) or in Theta;
+4. after t*, outer boards against the boards on the turn: apart radially.
 
-Any part that fails returns the reason, and the caller scans on with MuJoCo.
+An interval where a part fails is split in two, a few times; a part that
+still fails returns the reason, and the caller scans the whole dragon with
+MuJoCo instead.
 """
 
 from __future__ import annotations
