@@ -170,12 +170,15 @@ def test_front_bench_bounds_hold_against_the_exact_rectangle_distance(dragon):
     for t in range(n):
         rects = [rect_reference.corners(g, state.xy_m[:, t + k * n]) for k in range(3)]
         bound = kin.capsule_bound(pi, pj, t)
+        circle = kin.circle_bound(pi, pj, t)
         rate = kin.rate(pi, pj, t)
+        speeds = kin.point_speed[pi, t] + kin.point_speed[pj, t]
         for q in np.flatnonzero(bound < 1.5):
             i, j = int(pi[q]), int(pj[q])
             d = [rect_reference.signed_distance(r[i], r[j]) for r in rects]
-            assert bound[q] <= d[0] + 1e-12
-            assert abs(d[2] - d[1]) / (2 * eps) <= rate[q] * (1 + 1e-6) + 1e-9
+            assert circle[q] <= d[0] + 1e-12 and bound[q] <= d[0] + 1e-12
+            fd = abs(d[2] - d[1]) / (2 * eps)
+            assert fd <= rate[q] * (1 + 1e-6) + 1e-9 and fd <= speeds[q] * (1 + 1e-6) + 1e-9
             checked += 1
     assert checked > 50
 

@@ -42,6 +42,9 @@ from .clearance import CoilScan
 
 # Grid of the first lower bounds (s, with the head at 1 m/s: metres of the head's path).
 GRID_STEP_S = 0.25
+# Pairs whose enclosing circles are farther apart than this (m) keep the circles' bound and the boards'
+# point speeds; nearer ones get their capsules' and their relative twist's.
+FAR_M = 1.5
 # Pairs whose capsules come nearer than this (m) at a grid moment are measured there first.
 NEAR_M = 0.5
 # The clearance is proved to within this (m) before the local minimisation.
@@ -122,12 +125,21 @@ class _Kinematics:
         half_length = 0.5 * (length + geometry.front_reach_m[:k, None] + geometry.rear_reach_m[:k, None])
         self.half_diagonal = np.hypot(half_length, geometry.half_width_m[:k, None])
         self.half_width = np.broadcast_to(geometry.half_width_m[:k, None], length.shape)
+        # The largest speed (m/s) of a board point: the front handle's plus the rotation's at the farthest.
+        reach = np.hypot(geometry.handle_distance_m[:k] + geometry.rear_reach_m[:k], geometry.half_width_m[:k])
+        reach = np.maximum(reach, np.hypot(geometry.front_reach_m[:k], geometry.half_width_m[:k]))
+        self.point_speed = np.hypot(vf[..., 0], vf[..., 1]) + np.abs(self.omega) * reach[:, None]
 
     def velocity_at(self, k, t, x):
         """Velocity (m/s) of bench k's rigid motion at point x, at moment t."""
         rel = x - self.front[k, t]
         w = self.omega[k, t][..., None]
         return self.front_velocity[k, t] + w * np.stack((-rel[..., 1], rel[..., 0]), axis=-1)
+
+    def circle_bound(self, i, j, t) -> np.ndarray:
+        """Lower bound (m) of the distance of boards i and j at moment t (their enclosing circles')."""
+        gap = self.centre[i, t] - self.centre[j, t]
+        return np.hypot(gap[..., 0], gap[..., 1]) - self.half_diagonal[i, t] - self.half_diagonal[j, t]
 
     def capsule_bound(self, i, j, t) -> np.ndarray:
         """Lower bound (m) of the distance of boards i and j at moment t (their capsules')."""
@@ -164,8 +176,13 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     state = motion.states(grid)
     kin = _Kinematics(geometry, state)
     cols = np.arange(grid.size)[None, :]
-    bound = kin.capsule_bound(pi[:, None], pj[:, None], cols)               # (P, T)
-    rate = kin.rate(pi[:, None], pj[:, None], cols)
+    # Bounding circles and point speeds for every pair; capsules and relative twists where the circles
+    # come near (the rest are far apart and barely need a bound).
+    bound = kin.circle_bound(pi[:, None], pj[:, None], cols)                # (P, T)
+    rate = kin.point_speed[pi[:, None], cols] + kin.point_speed[pj[:, None], cols]
+    near_p, near_t = np.nonzero(bound < FAR_M)
+    bound[near_p, near_t] = kin.capsule_bound(pi[near_p], pj[near_p], near_t)
+    rate[near_p, near_t] = np.minimum(rate[near_p, near_t], kin.rate(pi[near_p], pj[near_p], near_t))
     grow = 1.0 + RATE_ALLOWANCE
     # Items: every pair on every grid interval.
     p = np.repeat(np.arange(pi.size), grid.size - 1)

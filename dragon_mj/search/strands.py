@@ -246,17 +246,20 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     eta_rate = np.minimum(d_drift + RATE_ALLOWANCE * size + sw.eta_spread[ii, cc] + sw.eta_spread[jj, cc],
                           g_own * (vi + vj)) * h[0, cc]
     theta_rate = np.minimum(d_omega + ci / fi + cj / fj, vi / fi + vj / fj) * h[0, cc]
+    # Both ends' ranges of i and of j (lo_a, hi_a, lo_b, hi_b), gathered once.
+    eta_i, eta_j = [x[ii, cc] for x in sw.eta], [x[jj, cc] for x in sw.eta]
+    theta_i, theta_j = [x[ii, cc] for x in sw.theta], [x[jj, cc] for x in sw.theta]
+
+    def closing(i_ends, j_ends, shift, rate):
+        # The smallest the gap between i's range and j's (shifted) can close to over the interval.
+        a, b = (np.maximum(j_ends[2 * e] + shift - i_ends[2 * e + 1], i_ends[2 * e] - (j_ends[2 * e + 1] + shift))
+                for e in (0, 1))
+        return 0.5 * (a + b - rate)
+
     m0 = np.round(0.5 * ((e_lo_j + e_hi_j) - (e_lo_i + e_hi_i)) / pitch_m)
-    for shift in (-1.0, 0.0, 1.0):
-        m = m0 + shift
-        eta_gap = theta_gap = 0.0
-        for lo, hi, scale, sign in ((sw.eta, None, pitch_m, -1.0), (sw.theta, None, 2.0 * np.pi, 1.0)):
-            gaps = [np.maximum(lo[2 * e][jj, cc] + sign * m * scale - lo[2 * e + 1][ii, cc],
-                               lo[2 * e][ii, cc] - (lo[2 * e + 1][jj, cc] + sign * m * scale)) for e in (0, 1)]
-            if sign < 0:
-                eta_gap = 0.5 * (gaps[0] + gaps[1] - eta_rate)
-            else:
-                theta_gap = 0.5 * (gaps[0] + gaps[1] - theta_rate)
+    for m in (m0 - 1.0, m0, m0 + 1.0):
+        eta_gap = closing(eta_i, eta_j, -m * pitch_m, eta_rate)
+        theta_gap = closing(theta_i, theta_j, 2.0 * np.pi * m, theta_rate)
         bad |= ~apart & (eta_gap < g * delta_m) & (theta_gap < delta_m / rho0)
     np.logical_or.at(fails, cc[bad], True)
     return fails
