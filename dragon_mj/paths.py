@@ -16,6 +16,9 @@ import abc
 import numpy as np
 
 _NEWTON_MAX_ITER = 60
+# x (x^2 + 4) / (x^2 + 1)^3 is largest at x = sqrt((sqrt(337) - 17) / 6) = 0.47567 (a root of
+# 3 x^4 + 17 x^2 - 4); the maximum is flat, so rounding it moves the value by about 1e-32.
+_RATE_PEAK = float(np.sqrt((np.sqrt(337.0) - 17.0) / 6.0))
 
 
 class Path(abc.ABC):
@@ -353,6 +356,57 @@ class CompositePath(Path):
                 best = max(best, (rho * rho + 2 * slope * slope) / (rho * rho + slope * slope) ** 1.5)
             self._max_curvature = float(best)
         return self._max_curvature
+
+    def curvature_bounds(self, u_lo: np.ndarray, u_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Smallest and largest signed curvature (1/m) and largest |d kappa / ds| (1/m^2) over each
+        stretch [u_lo, u_hi] of the path (positive: turning counter-clockwise).
+
+        In polar form with a = d rho / d phi constant, the curvature is
+        sign(phi1) (rho^2 + 2 a^2) / (rho^2 + a^2)^1.5, monotone in rho, and rho is
+        monotone in u on a piece: so its extremes over a stretch are at the
+        stretch's ends and at both sides of every joint inside. Its rate along
+        the path is |a| rho (rho^2 + 4 a^2) / (rho^2 + a^2)^3 (0 on an arc), which
+        rises up to rho = ``_RATE_PEAK`` |a| and falls beyond: on a piece's part
+        of the stretch it is at most its value at the larger of that rho and
+        the part's smaller end.
+        """
+        if self._polar is None:
+            raise NotImplementedError("curvature_bounds needs every piece in polar form")
+        u_lo, u_hi = np.broadcast_arrays(np.asarray(u_lo, dtype=float), np.asarray(u_hi, dtype=float))
+        points = [(u_lo, self.joint_u.searchsorted(u_lo, side="right")),
+                  (u_hi, self.joint_u.searchsorted(u_hi, side="left"))]
+        for k, u in enumerate(self.joint_u):
+            inside = (u_lo < u) & (u < u_hi)
+            if np.any(inside):
+                at = np.where(inside, u, u_lo)
+                points += [(at, np.where(inside, k, points[0][1])), (at, np.where(inside, k + 1, points[0][1]))]
+        kappa = [self._curvature(u, piece) for u, piece in points]
+        rate = [self._curvature_rate_bound(u, piece) for u, piece in points]
+        return np.min(kappa, axis=0), np.max(kappa, axis=0), np.max(rate, axis=0)
+
+    def curvature(self, u: np.ndarray) -> np.ndarray:
+        """Signed curvature (1/m) at ``u`` (positive: turning counter-clockwise); at a joint, the next piece's."""
+        u = np.asarray(u, dtype=float)
+        return self._curvature(u, self.joint_u.searchsorted(u, side="right"))
+
+    def _curvature(self, u: np.ndarray, piece: np.ndarray) -> np.ndarray:
+        """Signed curvature (1/m) at ``u`` on ``piece``."""
+        _, _, r0, r1, _, p1 = self._polar.take(piece, axis=1)
+        rho = r0 + r1 * u
+        a2 = (r1 / p1) ** 2
+        q = rho * rho + a2
+        return np.sign(p1) * (rho * rho + 2.0 * a2) / (q * np.sqrt(q))
+
+    def _curvature_rate_bound(self, u: np.ndarray, piece: np.ndarray) -> np.ndarray:
+        """The bound of |d kappa / ds| (1/m^2) of :meth:`curvature_bounds` for a part of ``piece`` whose
+        smaller rho is the one at ``u``."""
+        _, _, r0, r1, _, p1 = self._polar.take(piece, axis=1)
+        a = np.abs(r1 / p1)
+        top = np.maximum(r0 + r1 * u, _RATE_PEAK * a)
+        q = top * top + a * a
+        with np.errstate(invalid="ignore", divide="ignore"):
+            rate = a * top * (top * top + 4.0 * a * a) / (q * q * q)
+        return np.where(a > 0, rate, 0.0)
 
     def tangent_spread(self, u_lo: np.ndarray, u_hi: np.ndarray) -> np.ndarray:
         """Width (rad) of the range of tangent directions over each interval [u_lo, u_hi] of the path.

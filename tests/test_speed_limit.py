@@ -9,7 +9,7 @@ import pytest
 
 from dragon_mj import chain
 from dragon_mj.scenario import Scenario
-from dragon_mj.search.speed import find_speed_limit, scan_window_m
+from dragon_mj.search.speed import SpeedLimitError, find_speed_limit, scan_window_m
 from dragon_mj.turn import TurnMotion
 
 SCENARIO = Scenario()
@@ -76,5 +76,13 @@ def test_scan_window_covers_entry_to_tail_out(q5, geometry):
 def test_the_limit_scales_and_the_geometry_matters(q5, geometry):
     doubled = find_speed_limit(geometry, dataclasses.replace(SCENARIO, speed_limit_mps=4.0))
     assert doubled.max_head_speed_mps == pytest.approx(2 * q5.max_head_speed_mps, rel=1e-12)
-    other = find_speed_limit(geometry, dataclasses.replace(SCENARIO, radius_ratio=3.0))
+    # A gentler S-curve (radius ratio 3 makes the head bench jump, which question 5 no longer answers).
+    other = find_speed_limit(geometry, dataclasses.replace(SCENARIO, radius_ratio=1.5))
     assert abs(other.max_head_speed_mps - q5.max_head_speed_mps) > 1e-3
+
+
+def test_a_turn_whose_head_bench_walks_backward_is_refused(geometry):
+    # Radius ratio 3: the head's rear handle walks backward on the S-curve (before it jumps, see
+    # test_turnaround); the peak proof needs every handle to walk forward and says so.
+    with pytest.raises(SpeedLimitError, match="backward"):
+        find_speed_limit(geometry, dataclasses.replace(SCENARIO, radius_ratio=3.0))

@@ -16,9 +16,15 @@ a vectorized scan of every handle over the whole window, a quarter of the
 shortest bench apart; a finer scan (``_FINE_SAMPLES`` points) of every
 bracket around a sampled local maximum that could hold the peak; then a
 bounded golden-section maximisation of each remaining candidate on the
-chain at a small vector of head positions, to a bracket of ``_S_TOL_M`` m
-(the ratio is Lipschitz in s, so the peak value is then resolved far below
-1e-9 relative).
+chain at a small vector of head positions, to a bracket of ``_S_TOL_M`` m.
+That finds the peak; :mod:`dragon_mj.search.peak_proof` then proves, from
+the path's curvature and the benches' chord geometry, that no handle's
+ratio exceeds it by more than ``TOL_REL`` (1e-9) anywhere between the
+scan's samples, splitting intervals where its bound does not yet close and
+raising the peak where a split finds a higher one. The proof assumes what
+the turn-around check proves first: every handle follows the path
+continuously (:mod:`dragon_mj.search.continuity`); it refuses a turn on
+which a handle walks backward.
 """
 
 from __future__ import annotations
@@ -34,6 +40,7 @@ from ..geometry import DragonGeometry
 from ..scenario import Scenario
 from ..turn import PIECE_NAMES, TurnMotion
 from .numerics import golden_max
+from .peak_proof import PeakProofError, Samples, prove_peak
 
 # Coarse scan step in the head's arc length (m): this fraction of the shortest bench.
 _SCAN_STEP_FRACTION = 1.0 / 4.0
@@ -212,15 +219,17 @@ def find_speed_limit(geometry: DragonGeometry, scenario: Scenario) -> SpeedLimit
       The :class:`SpeedLimit`.
 
     Raises:
-      SpeedLimitError: when the scan window cannot be bounded.
+      SpeedLimitError: when the scan window cannot be bounded, or the peak cannot be proved.
     """
     motion = unit_speed_motion(geometry, scenario)
     start, end = scan_window_m(motion)
-    handle, lo, hi = _scan(motion, start, end)
+    samples = _coarse(motion, start, end)
+    handle, lo, hi = _scan(motion, samples.s, samples.ratio)
     best_s, best_ratio = _maximise(motion, handle, lo, hi)
     pick = int(np.argmax(best_ratio))
-    peak, peak_s = float(best_ratio[pick]), float(best_s[pick])
-    tied, piece = _at_peak(motion, peak_s, peak, int(handle.max()) + 1)
+    proof = _prove(motion, samples, float(best_ratio[pick]), float(best_s[pick]), int(handle[pick]))
+    peak, peak_s = proof.peak_ratio, proof.peak_head_s_m
+    tied, piece = _at_peak(motion, peak_s, peak, max(int(handle.max()), proof.peak_handle) + 1)
     v_max = scenario.speed_limit_mps / peak
     return SpeedLimit(
         speed_limit_mps=scenario.speed_limit_mps, max_head_speed_mps=v_max, peak_speed_ratio=peak,
@@ -229,17 +238,32 @@ def find_speed_limit(geometry: DragonGeometry, scenario: Scenario) -> SpeedLimit
         tied_handles=tied, where=PIECE_NAMES[piece], scan_window_m=(start, end))
 
 
-def _scan(motion: TurnMotion, start: float, end: float):
-    """The coarse scan of every handle over [start, end] (m), then the fine scan of each candidate bracket.
+def _coarse(motion: TurnMotion, start: float, end: float):
+    """The chain at the coarse samples over [start, end] (m), a quarter of the shortest bench apart."""
+    step = float(np.min(motion.geometry.handle_distance_m)) * _SCAN_STEP_FRACTION
+    s = np.linspace(start, end, int(math.ceil((end - start) / step)) + 1)
+    state = motion.states(s)
+    return Samples(s, state.u, state.speed_mps)
+
+
+def _scan(motion: TurnMotion, s: np.ndarray, ratio: np.ndarray):
+    """The candidates of the coarse samples, then the fine scan of each candidate bracket.
 
     Returns (candidate handles, their brackets' lower and upper ends (m)).
     """
-    step = float(np.min(motion.geometry.handle_distance_m)) * _SCAN_STEP_FRACTION
-    count = int(math.ceil((end - start) / step)) + 1
-    handle, lo, hi = _refine(motion, np.array([start]), np.array([end]), motion.geometry.handles, count)
+    handle, index = _candidates(ratio[:, None, :], float(ratio.max()))
+    lo, hi = s[np.maximum(index - 1, 0)], s[np.minimum(index + 1, s.size - 1)]
     blocks = np.unique(np.stack((lo, hi), axis=-1), axis=0)
-    handle, lo, hi = _refine(motion, blocks[:, 0], blocks[:, 1], int(handle.max()) + 1, _FINE_SAMPLES)
-    return handle, lo, hi
+    return _refine(motion, blocks[:, 0], blocks[:, 1], int(handle.max()) + 1, _FINE_SAMPLES)
+
+
+def _prove(motion: TurnMotion, samples: Samples, peak: float, peak_s: float, handle: int):
+    """:func:`dragon_mj.search.peak_proof.prove_peak` on the coarse samples, refining with golden sections."""
+    try:
+        return prove_peak(motion.path, motion.geometry.handle_distance_m, samples, peak, peak_s, handle,
+                          lambda h, lo, hi: _maximise(motion, h, lo, hi))
+    except PeakProofError as err:
+        raise SpeedLimitError(f"the peak speed ratio could not be proved: {err}") from err
 
 
 def _maximise(motion: TurnMotion, handle: np.ndarray, lo: np.ndarray, hi: np.ndarray):
