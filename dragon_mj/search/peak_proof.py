@@ -168,11 +168,13 @@ def _joint_inside(path: CompositePath, lo: np.ndarray, hi: np.ndarray) -> np.nda
 
 @dataclasses.dataclass
 class _Cut:
-    """Per sample interval: the prefix end K, the suffix start J, ln of the prefix's bound."""
+    """Per sample interval: the prefix end K, the suffix start J, ln of the prefix's bound, and (H, intervals)
+    ln of the product of (1 + eps) in front of every handle up to K."""
 
     K: np.ndarray
     J: np.ndarray
     log_prefix: np.ndarray
+    log_cum: np.ndarray
 
 
 def _cut(path: CompositePath, u: np.ndarray, arc: np.ndarray) -> _Cut:
@@ -208,7 +210,7 @@ def _cut(path: CompositePath, u: np.ndarray, arc: np.ndarray) -> _Cut:
     eps = np.zeros(lo.shape)
     eps[spiral] = spread[spiral] * jump * length / (6.0 * np.cos(spread[spiral]))
     cum = np.concatenate((np.zeros((1, lo.shape[1])), np.cumsum(np.log1p(eps), axis=0)))
-    return _Cut(K, J, np.take_along_axis(cum, K[None, :], axis=0)[0])
+    return _Cut(K, J, np.take_along_axis(cum, K[None, :], axis=0)[0], cum)
 
 
 # ----------------------------------------------------------------------------- middle chains
@@ -323,11 +325,10 @@ def _parabola_max(ya: np.ndarray, yb: np.ndarray, m: np.ndarray, h: np.ndarray) 
     return np.where(m * h > 0, value, np.maximum(ya, yb))
 
 
-def _bound(path: CompositePath, batch: _Batch) -> tuple[np.ndarray, np.ndarray]:
-    """(ln of an upper bound of every ratio over each interval, whether the bound holds there: the boxes' factors
-    are positive). Per column of ``batch``."""
-    L, R, d, on = batch.left, batch.right, batch.distance, batch.on
-    h = R.sigma - L.sigma
+def _bench_bounds(path: CompositePath, L: _Nodes, R: _Nodes, d: np.ndarray, on: np.ndarray):
+    """Per bench of middle chains between nodes ``L`` and ``R``: (Gamma, Gdot, F_hi, box), Gamma >= |G|,
+    Gdot >= |G'| (per metre of the bench's front), F_hi >= F, box: the box's factor is proved positive (the
+    bounds hold only there). ``d`` the handle distances (m), ``on`` the real benches."""
     w = R.arc - L.arc
     wx, wy = w[:-1], w[1:]
     kmin, kmax, rate = path.curvature_bounds(L.u, R.u)
@@ -345,24 +346,103 @@ def _bound(path: CompositePath, batch: _Batch) -> tuple[np.ndarray, np.ndarray]:
     sb = np.minimum(1.0, 0.5 * (np.abs(sbL + sbR) + pb))
     flat = ~on | one_arc                           # F = 1 on one arc (and on the padding)
     box = flat | ((ca_lo > 0) & (cb_lo > 0))
-    valid = np.all(box, axis=0)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         gamma, gdot, f_hi = _factor_bounds(np.where(box, ca_lo, 1.0), ca_hi, sa, np.where(box, cb_lo, 1.0), sb,
                                            d, kx, ky, rx, ry)
-    gamma, gdot, f_hi = np.where(flat, 0.0, gamma), np.where(flat, 0.0, gdot), np.where(flat, 1.0, f_hi)
+    return np.where(flat, 0.0, gamma), np.where(flat, 0.0, gdot), np.where(flat, 1.0, f_hi), box
+
+
+def _handle_bounds(path: CompositePath, batch: _Batch) -> tuple[np.ndarray, np.ndarray]:
+    """(ln of an upper bound of each middle handle's ratio to handle K over each interval, rows as the chain's
+    handles; whether the bound holds there: every box's factor proved positive). Per column of ``batch``."""
+    L, R, d, on = batch.left, batch.right, batch.distance, batch.on
+    h = R.sigma - L.sigma
+    gamma, gdot, f_hi, box = _bench_bounds(path, L, R, d, on)
     smooth = np.logical_and.accumulate(~_joint_inside(path, L.u, R.u), axis=0)
     lam, rho, m = np.zeros(h.shape), np.ones(h.shape), np.zeros(h.shape)
-    top = np.zeros(h.shape)                        # handle K: ln r = 0
+    out = np.zeros(L.u.shape)                       # handle K: ln r = 0
     for j in range(d.shape[0]):
         m = m + gdot[j] * rho * rho + gamma[j] * rho * lam
         lam = lam + gamma[j] * rho
         ya, yb = L.log_r[j + 1], R.log_r[j + 1]
         high = 0.5 * (ya + yb) + 0.5 * lam * h
         high = np.where(smooth[j + 1], np.minimum(high, _parabola_max(ya, yb, m, h)), high)
-        with np.errstate(over="ignore"):
-            rho = np.minimum(np.exp(high), rho * f_hi[j])
-        top = np.where(on[j], np.maximum(top, high), top)
+        with np.errstate(over="ignore", divide="ignore"):
+            high = np.minimum(high, np.log(rho * f_hi[j]))
+            rho = np.exp(high)
+        out[j + 1] = high
+    return out, np.all(box, axis=0)
+
+
+def _bound(path: CompositePath, batch: _Batch) -> tuple[np.ndarray, np.ndarray]:
+    """(ln of an upper bound of every ratio over each interval (inf where not proved), whether it holds)."""
+    out, valid = _handle_bounds(path, batch)
+    rows = np.arange(out.shape[0])[:, None] <= batch.benches[None, :]
+    top = np.where(rows, out, -np.inf).max(axis=0)
     return np.where(valid, batch.log_prefix + top, np.inf), valid
+
+
+def interval_bounds(path: CompositePath, distances_m: np.ndarray, samples: Samples,
+                    head_cut: bool = False) -> np.ndarray:
+    """ln of an upper bound of every handle's ratio over each interval between samples, shape (H, samples - 1),
+    without splitting: the prefix's, the middle chain's (cut at the head with ``head_cut``), the suffix's
+    (its first handle's); inf where a box's factor is not proved positive."""
+    d = np.asarray(distances_m, dtype=float)
+    cut = _cut(path, samples.u, path.arclength(samples.u))
+    out = np.take_along_axis(cut.log_cum, np.minimum(np.arange(d.size + 1)[:, None], cut.K[None, :]), axis=0)
+    middle = np.flatnonzero(cut.J > (0 if head_cut else cut.K))
+    if middle.size:
+        batch = _batch(path, samples.u, d, cut, middle, head_cut)
+        chain_out, valid = _handle_bounds(path, batch)
+        chain_out = np.where(valid, batch.log_prefix + chain_out, np.inf)
+        for row in range(chain_out.shape[0]):
+            handle = batch.K + row
+            inside = row <= batch.benches
+            out[handle[inside], middle[inside]] = chain_out[row, inside]
+        last = batch.K + batch.benches
+        behind = np.arange(d.size + 1)[:, None] > last[None, :]
+        out[:, middle] = np.where(behind, out[last, middle][None, :], out[:, middle])
+    return out
+
+
+@dataclasses.dataclass(frozen=True)
+class FactorBounds:
+    """Bounds of one bench's factor over intervals of its front's motion (see :func:`factor_bounds`).
+
+    Attributes:
+      gamma: bound of |d ln F / dx| (1/m), x the front's arc length.
+      gdot: bound of |d^2 ln F / dx^2| (1/m^2).
+      f_hi: bound of F.
+      proved: whether the box's factor is proved positive (the bounds hold only there).
+    """
+
+    gamma: np.ndarray
+    gdot: np.ndarray
+    f_hi: np.ndarray
+    proved: np.ndarray
+
+
+def factor_at(path: CompositePath, distance_m: float, front_s: np.ndarray) -> np.ndarray:
+    """The factor F = cos(alpha) / cos(beta) of a bench of handle distance ``distance_m`` (m) whose front
+    handle is at arc lengths ``front_s`` (m), its rear the nearest root behind."""
+    front = path.param(np.asarray(front_s, dtype=float))
+    u = np.stack((front, chain.next_handle(path, front, float(distance_m))))
+    ca, _, cb, _ = bench_cosines(path, u)
+    return (ca / cb)[0]
+
+
+def factor_bounds(path: CompositePath, distance_m: float, front_lo_s: np.ndarray,
+                  front_hi_s: np.ndarray) -> FactorBounds:
+    """The middle chain's bounds of one bench's factor while its front walks each [front_lo_s, front_hi_s]
+    (arc lengths, m), its rear the nearest root behind."""
+    ends = []
+    for s in (front_lo_s, front_hi_s):
+        front = path.param(np.asarray(s, dtype=float))
+        u = np.stack((front, chain.next_handle(path, front, float(distance_m))))
+        ends.append(_nodes(path, u, np.ones((1, front.size), dtype=bool)))
+    on = np.ones((1, ends[0].sigma.size), dtype=bool)
+    gamma, gdot, f_hi, box = _bench_bounds(path, ends[0], ends[1], np.full(on.shape, float(distance_m)), on)
+    return FactorBounds(gamma[0], gdot[0], f_hi[0], box[0])
 
 
 # ----------------------------------------------------------------------------- splitting

@@ -5,12 +5,11 @@ from __future__ import annotations
 import numpy as np
 
 
-def march_chain(path, head_s: float, distances) -> np.ndarray:
-    """Independent of dragon_mj.chain: each handle found by stepping back along the arc length (1 cm steps)
-    to the first point farther than the handle distance, then bisecting in arc length."""
-    points, s = [path.point(np.array(head_s))], head_s
+def march_arclengths(path, head_s: float, distances) -> np.ndarray:
+    """Independent of dragon_mj.chain: each handle's arc length (m), found by stepping back along the arc
+    length (1 cm steps) to the first point farther than the handle distance, then bisecting in arc length."""
+    ahead, s, out = path.point(np.array(head_s)), head_s, [head_s]
     for d in distances:
-        ahead = points[-1]
         steps = s - np.arange(1, int(3 * d / 0.01) + 2) * 0.01
         far = np.linalg.norm(path.point(steps) - ahead, axis=-1) > d
         k = int(np.argmax(far))
@@ -22,5 +21,21 @@ def march_chain(path, head_s: float, distances) -> np.ndarray:
             else:
                 hi = mid
         s = 0.5 * (lo + hi)
-        points.append(path.point(np.array(s)))
-    return np.array(points)
+        ahead = path.point(np.array(s))
+        out.append(s)
+    return np.array(out)
+
+
+def march_chain(path, head_s: float, distances) -> np.ndarray:
+    """The handles' points (m) of :func:`march_arclengths`."""
+    return path.point(march_arclengths(path, head_s, distances))
+
+
+def march_speed_ratios(path, head_s: float, distances) -> np.ndarray:
+    """Every handle's speed over the head's, by the rigid-bench relation on the marched handles:
+    v_rear = v_front (t_front . e) / (t_rear . e), e the bench's chord, t the path's unit tangents."""
+    s = march_arclengths(path, head_s, distances)
+    p, t = path.point(s), path.tangent(s)
+    e = p[:-1] - p[1:]
+    factor = np.abs(np.sum(t[:-1] * e, axis=1) / np.sum(t[1:] * e, axis=1))
+    return np.concatenate(([1.0], np.cumprod(factor)))
