@@ -41,6 +41,10 @@ _EXTRAPOLATE = {2: (3.0, -3.0, 1.0), 3: (4.0, -6.0, 4.0, -1.0), 4: (5.0, -10.0, 
 _EXTRAPOLATE_OLDEST_FIRST = {k: np.array(c[::-1]) for k, c in _EXTRAPOLATE.items()}
 # Largest accepted error of a chord (m) before falling back to the safe solver.
 _CHORD_TOL = 1e-10
+# Certified advancement toward the nearest root (see _advance_to_nearest): steps at most, and the step
+# (relative to the arc length covered) below which it has arrived.
+_ADVANCE_ITER = 400
+_ADVANCE_TOL = 1e-13
 
 
 class ChainError(DragonError, RuntimeError):
@@ -87,9 +91,15 @@ def next_handle(path: Path, ahead_u: np.ndarray, distance_m: float) -> np.ndarra
     """Parameter of the handle one chord ``distance_m`` behind each ``ahead_u``.
 
     The plain, safe solver: a bracket [lo, hi] is grown backward from the
-    handle ahead (where the chord is 0), a quarter bench at a time, until the
-    chord exceeds the distance, so the root found is the nearest one behind;
-    Newton steps that leave the bracket are replaced by bisection.
+    handle ahead (where the chord is 0), a quarter bench at a time and then
+    wider, until the chord exceeds the distance; Newton steps that leave the
+    bracket are replaced by bisection. The probes can step over a stretch of
+    the path that comes back within the distance (a pair of roots, as before
+    a fold): on a composite path every root is then proved the nearest
+    (:func:`dragon_mj.nearest.stretch_certified`, else
+    :func:`dragon_mj.nearest.nearest_root_proved`), and where it is not,
+    the nearest root is found by certified advancement from the handle ahead
+    (:func:`_advance_to_nearest`).
 
     Args:
       path: the path.
@@ -126,9 +136,61 @@ def next_handle(path: Path, ahead_u: np.ndarray, distance_m: float) -> np.ndarra
         inside = (newton >= lo) & (newton <= hi)
         new = np.where(inside, newton, 0.5 * (lo + hi))
         if _converged(new - x, _scale(x)):
-            return new
+            return _nearest_checked(path, ahead_u, new, distance_m)
         x = new
     raise ChainError(f"the handle {distance_m:.6g} m behind did not converge on this path")
+
+
+def _nearest_checked(path: Path, ahead_u: np.ndarray, rear_u: np.ndarray, distance_m: float) -> np.ndarray:
+    """``rear_u``, except where a composite path's root is not proved the nearest: there the nearest root."""
+    if not hasattr(path, "max_curvature_per_m"):
+        return rear_u
+    from .nearest import nearest_root_proved, stretch_certified
+
+    kappa = path.max_curvature_per_m()
+    bad = ~stretch_certified(path, rear_u, ahead_u)
+    if np.any(bad):
+        bad[bad] = ~nearest_root_proved(path, ahead_u[bad], rear_u[bad], distance_m, kappa)
+    if np.any(bad):
+        rear_u = rear_u.copy()
+        rear_u[bad] = _advance_to_nearest(path, ahead_u[bad], distance_m, kappa)
+    return rear_u
+
+
+def _advance_to_nearest(path, ahead_u: np.ndarray, distance_m: float, kappa_per_m: float) -> np.ndarray:
+    """The nearest point behind each ``ahead_u`` at chord ``distance_m`` (m), walking back from it in certified
+    steps.
+
+    With tau the arc length behind the handle ahead and G(tau) the squared
+    distance to it, G'' = 2 (1 + kappa (P - ahead) . n) <= 2 A, A = 1 + kappa (D + 2 d),
+    for every step shorter than 2 d from a point at distance D. So from a
+    point with G < d^2 and slope G', G stays below d^2 over the step
+    (-G' + sqrt(G'^2 + 4 A (d^2 - G))) / (2 A): the walk never passes a root
+    and ends at the nearest one. Near a simple root the steps shrink like
+    Newton's; a stretch that only comes near the distance (a fold's root
+    pair that has vanished) is crossed in steps of about sqrt((d^2 - G) / A).
+    """
+    d, d2 = float(distance_m), float(distance_m) ** 2
+    ax, ay, _, _ = path.frame_at(ahead_u)
+    start = path.arclength(ahead_u)
+    tau = np.zeros(ahead_u.shape)
+    u = ahead_u.copy()
+    todo = np.arange(u.size)
+    for _ in range(_ADVANCE_ITER):
+        x, y, dx, dy = path.frame_at(u[todo])
+        cx, cy = x - ax[todo], y - ay[todo]
+        g = cx * cx + cy * cy
+        slope = -2.0 * (cx * dx + cy * dy) / np.hypot(dx, dy)      # dG / dtau
+        a = 1.0 + kappa_per_m * (np.sqrt(g) + 2.0 * d)
+        gap = np.maximum(d2 - g, 0.0)
+        step = np.minimum(2.0 * gap / (slope + np.sqrt(slope * slope + 4.0 * a * gap)), 2.0 * d)
+        step = np.where(gap > 0, step, 0.0)
+        tau[todo] += step
+        u[todo] = path.param(start[todo] - tau[todo])
+        todo = todo[step > _ADVANCE_TOL * np.maximum(1.0, tau[todo])]
+        if todo.size == 0:
+            return u
+    raise ChainError(f"the nearest handle position {distance_m:.6g} m behind was not reached on this path")
 
 
 def _polish(path: Path, ahead_u: np.ndarray, ax: np.ndarray, ay: np.ndarray, d2: float,

@@ -90,6 +90,19 @@ def nearest_reach_gap(path, front_u: float, rear_u: float, distance: float) -> f
     return distance - best
 
 
+def follow_root(path, front_u: float, guess_u: float, distance: float) -> float:
+    """Scalar Newton iteration on |P(front) - P(u)|^2 = distance^2 from ``guess_u``: the root on its branch."""
+    fx, fy = path.point_at(np.array(front_u))
+    u = guess_u
+    for _ in range(50):
+        (px, py), (dx, dy) = path.point_at(np.array(u)), path.velocity_at(np.array(u))
+        step = ((px - fx) ** 2 + (py - fy) ** 2 - distance ** 2) / (2 * ((px - fx) * dx + (py - fy) * dy))
+        u -= step
+        if abs(step) < 1e-14 * max(1.0, abs(u)):
+            break
+    return u
+
+
 def test_a_jump_on_the_tight_turn_is_found_at_the_moment_a_scalar_march_sees_it(tight_dragon):
     motion = unit_speed_motion(tight_dragon.geometry, TIGHT_TURN)
     start, end = scan_window_m(motion)
@@ -98,11 +111,15 @@ def test_a_jump_on_the_tight_turn_is_found_at_the_moment_a_scalar_march_sees_it(
     assert found is not None and found.bench == 0 and found.kind == "jump"
     assert 2.0 < found.jump_m < 2.6        # a couple of metres forward along the path
 
-    # Reference: march the head in 0.01 m steps with the safe (bracketing) solver until another point of
-    # the path between the head's handles reaches the handle distance, then bisect that moment.
+    # Reference: march the head in 0.01 m steps, following the head's rear handle continuously (Newton from
+    # its last position: after the jump the nearest root is the new one), until another point of the path
+    # between the head's handles reaches the handle distance, then bisect that moment.
+    rear = [float(chain.place_handles_reference(motion.path, motion.path.param(np.array([12.0])), d[:1])[1, 0])]
+
     def gap(s: float) -> float:
-        u = chain.place_handles_reference(motion.path, motion.path.param(np.array([s])), d[:1])
-        return nearest_reach_gap(motion.path, float(u[0, 0]), float(u[1, 0]), float(d[0]))
+        front = float(motion.path.param(np.array(s)))
+        rear[0] = follow_root(motion.path, front, rear[0], float(d[0]))
+        return nearest_reach_gap(motion.path, front, rear[0], float(d[0]))
 
     s, step = 12.0, 0.01
     while gap(s + step) > 0:

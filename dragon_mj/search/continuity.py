@@ -293,7 +293,7 @@ def _describe(samples: _Samples, k: int, bench: int, d: np.ndarray) -> Discontin
         # A nearer root is born where the path between the handles reaches the handle distance:
         # the highest local maximum of the distance from the front handle.
         fx, fy, _, _ = path.frame_at(np.array(front_after))
-        grid = np.linspace(u[bench + 1, k + 1], front_after, JUMP_POINTS)
+        grid = np.linspace(rear_before, front_after, JUMP_POINTS)
         gx, gy, _, _ = path.frame_at(grid)
         reach = np.hypot(gx - fx, gy - fy)
         peak = (reach[1:-1] >= reach[:-2]) & (reach[1:-1] >= reach[2:])
