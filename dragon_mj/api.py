@@ -173,13 +173,19 @@ def turn_check(dragon: DragonSim, scenario: Scenario = Scenario()):
     Raises:
       TurnInfeasibleError: naming the first bench, the moment and why.
     """
-    from .search.turnaround import check_turn
+    from .search.turnaround import TurnInfeasibleError, check_turn
 
     key = tuple(getattr(scenario, f) for f in _TURN_FIELDS)
     cache = dragon.__dict__.setdefault("_turn_checks", {})
     if key not in cache:
         # The check is independent of the head speed; it is stored at 1 m/s and rescaled.
-        cache[key] = check_turn(dragon, dataclasses.replace(scenario, head_speed_mps=1.0))
+        try:
+            cache[key] = check_turn(dragon, dataclasses.replace(scenario, head_speed_mps=1.0))
+        except TurnInfeasibleError:
+            if scenario.head_speed_mps == 1.0:
+                raise
+            check_turn(dragon, scenario)   # the refusal again, its moment at the scenario's head speed
+            raise
     found = cache[key]
     v = scenario.head_speed_mps
     return dataclasses.replace(found, min_clearance_time_s=found.min_clearance_time_s / v,

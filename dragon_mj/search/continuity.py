@@ -65,6 +65,9 @@ RESOLUTION_M = 1e-10
 TRAPEZOID_SHARE = 0.25
 # A discontinuity whose fold margin just before it is below this is reported as a fold.
 FOLD_MARGIN = 1e-3
+# Where a fold's rear handle lands: the nearest root with the front handle this much (path parameter, about
+# metres) past the moment, far beyond RESOLUTION_M, where the fold's pair of roots has vanished.
+FOLD_LANDING_STEP = 1e-6
 # Newton iterations of the continuation test, and its agreement (parameter units, relative).
 CONTINUATION_ITER = 30
 CONTINUATION_TOL = 1e-9
@@ -287,8 +290,9 @@ def _describe(samples: _Samples, k: int, bench: int, d: np.ndarray) -> Discontin
     margin = float(fold_margins(path, u[bench:bench + 2, k:k + 1])[0, 0])
     kind = "fold" if margin < FOLD_MARGIN else "jump"
     if kind == "fold":
-        # The branch ends: the nearest root is then further behind.
-        landing = chain.next_handle(path, np.array([front_after]), float(d[bench]))[0]
+        # The branch ends: the nearest root is then further behind. The sample after the moment is within
+        # RESOLUTION_M of it and can still hold the vanishing pair of roots: look a little later.
+        landing = chain.next_handle(path, np.array([front_after + FOLD_LANDING_STEP]), float(d[bench]))[0]
     else:
         # A nearer root is born where the path between the handles reaches the handle distance:
         # the highest local maximum of the distance from the front handle.

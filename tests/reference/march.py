@@ -5,13 +5,16 @@ from __future__ import annotations
 import numpy as np
 
 
-def march_arclengths(path, head_s: float, distances) -> np.ndarray:
+def march_arclengths(path, head_s: float, distances, reach: float = 3.0) -> np.ndarray:
     """Independent of dragon_mj.chain: each handle's arc length (m), found by stepping back along the arc
-    length (1 cm steps) to the first point farther than the handle distance, then bisecting in arc length."""
+    length (1 cm steps, at most ``reach`` handle distances) to the first point farther than the handle
+    distance, then bisecting in arc length."""
     ahead, s, out = path.point(np.array(head_s)), head_s, [head_s]
     for d in distances:
-        steps = s - np.arange(1, int(3 * d / 0.01) + 2) * 0.01
+        steps = s - np.arange(1, int(reach * d / 0.01) + 2) * 0.01
         far = np.linalg.norm(path.point(steps) - ahead, axis=-1) > d
+        if not np.any(far):
+            raise ValueError(f"no point farther than {d} m within {reach} handle distances behind")
         k = int(np.argmax(far))
         lo, hi = steps[k], steps[k] + 0.01  # chord(lo) > d >= chord(hi)
         for _ in range(60):
@@ -39,3 +42,23 @@ def march_speed_ratios(path, head_s: float, distances) -> np.ndarray:
     e = p[:-1] - p[1:]
     factor = np.abs(np.sum(t[:-1] * e, axis=1) / np.sum(t[1:] * e, axis=1))
     return np.concatenate(([1.0], np.cumprod(factor)))
+
+
+def first_reach_max(path, front_s: float, span: float, step: float = 5e-3) -> tuple[float, float]:
+    """The first local maximum of the distance from the point at arc length ``front_s`` (m), walking back along
+    the path in ``step`` steps over ``span`` metres, refined by golden sections to 1e-12 m: (arc length behind
+    the front (m), the distance (m)). The distance rises from 0 up to it, so a root at the handle distance d
+    behind the front exists on that rise, the nearest one, exactly while this maximum reaches d."""
+    front = path.point(np.array(front_s))
+    back = np.arange(step, span, step)
+    reach = np.linalg.norm(path.point(front_s - back) - front, axis=-1)
+    k = int(np.flatnonzero(reach[1:] < reach[:-1])[0])      # the first step down
+
+    def at(b: float) -> float:
+        return float(np.linalg.norm(path.point(np.array(front_s - b)) - front))
+
+    a, b, ratio = back[max(k - 1, 0)], back[k + 1], (np.sqrt(5.0) - 1.0) / 2.0
+    while b - a > 1e-12:
+        c, e = b - ratio * (b - a), a + ratio * (b - a)
+        a, b = (a, e) if at(c) >= at(e) else (c, b)
+    return 0.5 * (a + b), at(0.5 * (a + b))
