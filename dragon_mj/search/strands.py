@@ -194,8 +194,9 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
                  pitch_m: float) -> np.ndarray:
     """Part 3, per interval: whether some outer board may come within ``delta_m`` of a coil-in board, shape (n,).
 
-    Only the coil-in boards whose radial range comes within ``delta_m`` of an
-    outer board's are candidates (along the strand the radial ranges grow, so
+    Where the outer boards' eta band and the coil-in boards' are apart (modulo
+    the pitch) no pair needs checking. Elsewhere only the coil-in boards whose
+    radial range comes within ``delta_m`` of an outer board's are candidates (along the strand the radial ranges grow, so
     prefix maxima and suffix minima bound them); each candidate pair must be
     apart in eta or in Theta for every winding difference m.
     """
@@ -209,7 +210,21 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     offset = np.arange(n) * span
     flat_out = (reach_out + offset).T.ravel()
     flat_in = (np.minimum(reach_in, float(np.max(sw.rho_hi)) + 5.0 * (1.0 + delta_m)) + offset).T.ravel()
-    i, col = np.nonzero(outer)
+    # Intervals where the outer boards' eta band and the coil-in boards' are apart modulo the pitch (by
+    # g delta, g at the smallest radius) need no pair at all.
+    floor = np.minimum(_masked(sw.rho_floor, outer, np.inf).min(axis=0),
+                       _masked(sw.rho_floor, in_strand, np.inf).min(axis=0)) - delta_m
+    g_band = np.sqrt(1.0 + (b / np.maximum(floor, RHO_FLOOR_M)) ** 2)
+    lo_o, hi_o = _masked(sw.eta_lo, outer, np.inf).min(axis=0), _masked(sw.eta_hi, outer, -np.inf).max(axis=0)
+    lo_i, hi_i = _masked(sw.eta_lo, in_strand, np.inf).min(axis=0), _masked(sw.eta_hi, in_strand, -np.inf).max(axis=0)
+    present = np.isfinite(lo_o) & np.isfinite(lo_i)        # intervals with outer and coil-in boards
+    lo_o, hi_o, lo_i, hi_i = (np.where(present, x, 0.0) for x in (lo_o, hi_o, lo_i, hi_i))
+    narrow = (hi_o - lo_o) + (hi_i - lo_i) + 2.0 * g_band * delta_m < pitch_m
+    m0 = np.round(0.5 * ((lo_i + hi_i) - (lo_o + hi_o)) / pitch_m)
+    banded = present & narrow & (floor >= RHO_FLOOR_M)
+    for m in (m0 - 1.0, m0, m0 + 1.0):
+        banded &= np.maximum(lo_o + m * pitch_m - hi_i, lo_i - hi_o - m * pitch_m) >= g_band * delta_m
+    i, col = np.nonzero(outer & ~banded[None, :])
     if i.size == 0:
         return fails
     first = np.searchsorted(flat_out, sw.rho_lo[i, col] - delta_m + offset[col], side="left") - col * k
