@@ -46,7 +46,7 @@ GRID_STEP_S = 0.25
 # point speeds; nearer ones get their capsules' and their relative twist's.
 FAR_M = 1.5
 # Pairs whose capsules come nearer than this (m) at a grid moment are measured there first.
-NEAR_M = 0.5
+NEAR_M = 0.35
 # The clearance is proved to within this (m) before the local minimisation.
 TOL_M = 1e-5
 # Relative allowance for the change of the rate bound within one interval.
