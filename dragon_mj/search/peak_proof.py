@@ -1,73 +1,78 @@
 """Proof that no handle's speed ratio exceeds the peak found, anywhere in question 5's window.
 
-The chain as a cascade. Each bench maps its front handle's arc length x to
-its rear handle's, and the rigid-bench relation gives the map's derivative,
-the bench's *factor* F = cos(alpha) / cos(beta) (alpha, beta the angles of
-the chord with the path's tangent at the front and at the rear handle). A
-handle's speed ratio R_i (its speed over the head's, at any head speed) is
-the product of the factors of the benches in front of it. The head's arc
-length s (m) is the variable; [a, b] an interval between two samples.
+The chain as a cascade. Each bench maps its front handle's arc length x (m)
+to its rear handle's, and the rigid-bench relation gives the map's
+derivative, the bench's *factor* F = cos(alpha) / cos(beta) (alpha, beta the
+angles of the chord with the path's tangent at the front and at the rear
+handle). A handle's speed ratio R_i (its speed over the head's, at any head
+speed) is the product of the factors of the benches in front of it. The
+variable is the head's arc length s (m); [a, b] an interval between samples.
 
 Monotone handles. If every factor is positive, every handle moves forward,
 so over [a, b] each handle stays between its positions at a and at b, and
-each bench's configurations lie in the *box* X_j x X_j+1 of those two ranges.
-Positivity is checked on the box, which makes the argument sound: the bench
-map is continuous (the continuity proof of :mod:`.continuity`, which
-question 5 runs first), and if its derivative is positive wherever front and
-rear lie in the box, it cannot leave the box and come back.
+each bench's configurations lie in the *box* X_j x X_j+1 of those ranges.
+Positivity is checked on the box, which makes this sound: the bench map is
+continuous (what the continuity proof of :mod:`.continuity` establishes,
+which question 5 runs first), and a continuous map whose derivative is
+positive wherever front and rear lie in the box cannot leave the box and
+come back. A stretch whose tangent directions span less than pi/2 (one arc:
+less than pi) holds every chord within pi/2 of its tangents: F > 0 there.
 
 Three kinds of bench, for each interval:
 
 * **Prefix** (the leading benches, each on one piece of the path over the
-  whole interval, tangent cone below pi/2; on one arc below pi): with
-  signed curvature in [k_lo, k_hi] over the stretch, psi = tangent angle -
-  chord angle is, along the stretch (arc length tau from 0 to l), its linear
-  interpolation L plus E with |E(tau)| <= (k_hi - k_lo) tau (l - tau) / l;
-  the chord's normal component vanishes, 0 = int sin(psi) = int sin(L) +
-  int (sin(L + E) - sin(L)), and int sin(L) = l (cos(beta) - cos(alpha)) / Theta
-  (Theta = alpha - beta, the tangent's turning), so
-  |F - 1| <= |Theta| (k_hi - k_lo) l / (6 cos(beta)): 0 on an arc, about 1e-3
-  on the question-4 spirals. The prefix's product is bounded by
-  prod (1 + eps) with no sample needed.
+  whole interval, tangent spread below pi/2, or on one arc): with signed
+  curvature in [k_lo, k_hi] over the stretch, psi = tangent angle - chord
+  angle is, along the stretch (arc length tau from 0 to l, m), its linear
+  interpolation L plus E with |E(tau)| <= (k_hi - k_lo) tau (l - tau) / l,
+  so int |E| <= (k_hi - k_lo) l^2 / 6; the chord's normal component
+  vanishes, 0 = int sin(psi) = int sin(L) + int (sin(L + E) - sin(L)), and
+  int sin(L) = l (cos(beta) - cos(alpha)) / Theta (Theta = alpha - beta, the
+  tangent's turning, at most the spread), so
+  |F - 1| <= |Theta| (k_hi - k_lo) l / (6 cos(beta)), cos(beta) >= cos(spread):
+  0 on an arc, about 1e-5 to 1e-3 per bench on the question-4 spirals. The
+  prefix's ratios are at most prod (1 + eps), with no sample needed.
 * **Suffix** (the trailing benches on the coil-in, or on one arc, tangent
-  cone below pi/2): |curvature| grows toward the front, so psi is convex
-  (concave, turning clockwise) and lies below (above) L; sin is increasing
-  on the cone, so 0 <= l (cos(beta) - cos(alpha)) / Theta: F <= 1. Every
-  handle behind the suffix's first one is no faster than it.
+  spread below pi/2): |curvature| grows toward the front, so psi is convex
+  (concave, turning clockwise) and lies below (above) L; sin increases on
+  the cone, so 0 <= l (cos(beta) - cos(alpha)) / Theta: F <= 1. Every handle
+  behind the suffix's first one is no faster than it.
 * **Middle** (the benches in the turn): ln F as a function of the bench's
-  front position x (per metre of it, front at unit speed, rear at F) has
-  derivative G = -tan(alpha) alpha' + tan(beta) beta', with alpha' = k_f -
-  phi', beta' = k_r F - phi', phi' = sin(alpha - beta) / (d cos(beta)) the
-  chord's rotation, and
-  G' = -alpha'^2 / cos^2(alpha) - tan(alpha) alpha'' + beta'^2 / cos^2(beta) + tan(beta) beta'',
+  front position x (front at unit speed, rear at F) has derivative
+  G = -tan(alpha) alpha' + tan(beta) beta' (1/m), with alpha' = k_f - phi',
+  beta' = k_r F - phi', phi' = sin(alpha - beta) / (d cos(beta)) the chord's
+  rotation (d the handle distance, k_f, k_r the curvatures at the handles), and
+  G' = -alpha'^2 / cos^2(alpha) - tan(alpha) alpha'' + beta'^2 / cos^2(beta) + tan(beta) beta'' (1/m^2),
   alpha'' = k_f' - phi'', beta'' = k_r' F^2 + k_r F G - phi'',
   phi'' = (cos(alpha - beta) (alpha' - beta') cos(beta) + sin(alpha - beta) sin(beta) beta') / (d cos^2(beta)).
   Over the box, cos and sin of alpha and beta are within half their
-  Lipschitz width of the mean of their values at the two ends (in x they
-  move at most (1 + k D) / d per metre, in the rear position at most
-  1 / d, D = d + both widths the largest chord in the box), which with the
+  Lipschitz width of the mean of their values at the two ends (they move at
+  most (1 + k D) / d per metre of the front and 1 / d per metre of the rear,
+  D = d + both widths the longest chord in the box), which with the
   curvature bounds of :meth:`dragon_mj.paths.CompositePath.curvature_bounds`
   bounds |G| <= Gamma and |G'| <= Gdot term by term (0 for a bench on one
-  arc: F = 1).
+  arc, where F = 1).
 
 The middle chain is cut at its first handle K (the prefix's last): with r_j
-its handles' ratios to handle K and sigma handle K's arc length,
+its handles' ratios to handle K and sigma handle K's arc length (m),
 y_i = ln r_i = sum_j ln F_j(x_j(sigma)) has y_i' = sum_j G_j r_j and
 y_i'' = sum_j (G_j' r_j^2 + G_j r_j y_j'), so |y_i'| <= lambda_i =
-sum_j Gamma_j rho_j and |y_i''| <= M_i = sum_j (Gdot_j rho_j^2 + Gamma_j rho_j
-lambda_j), rho_j a bound of r_j. Over a sigma interval of width h, y_i is
-at most its linear interpolation plus M_i x (h - x) / 2 where no handle of
-the chain crosses a joint of the path (there the curvatures jump and y_i has
-a kink), and at most (y_i(a) + y_i(b)) / 2 + lambda_i h / 2 anywhere. A
-sigma interval whose bound (plus the prefix's) exceeds the peak is split and
-the chain solved at the new points (the one root in the box, by a bracketed
-Newton iteration); where the prefix's own bound is what fails, the interval
-is redone with the chain cut at the head (sigma = s, the samples real, and a
-higher sample refined into a new peak).
+sum_j Gamma_j rho_j (1/m) and |y_i''| <= M_i = sum_j (Gdot_j rho_j^2 +
+Gamma_j rho_j lambda_j) (1/m^2), rho_j >= r_j. Over a sigma interval of
+width h, y_i is at most its linear interpolation plus M_i x (h - x) / 2
+where no handle of the chain crosses a joint of the path (there the
+curvatures jump and y_i has a kink), and at most (y_i(a) + y_i(b)) / 2 +
+lambda_i h / 2 anywhere. A sigma interval whose bound (plus the prefix's)
+exceeds the peak is split and the chain solved at the new points (the one
+root in the box, by a bracketed Newton iteration); where the prefix's own
+bound is what fails, the interval is redone with the chain cut at the head
+(sigma = s, the samples real, and a higher sample refined into a new peak).
 
-All lengths are metres along the path, curvatures 1/m; the bound is on the
-natural log of the ratio, certified to within ``TOL_REL`` of the peak (the
-samples' rounding is about 1e-15).
+The bound is on the natural log of the ratio and certifies every ratio to
+at most the peak times (1 + ``TOL_REL``). It is evaluated in floating
+point without directed rounding: the samples' ratios carry about 1e-15 of
+rounding and the handles' positions at most 1e-12 (relative), far below
+``TOL_REL``.
 """
 
 from __future__ import annotations
