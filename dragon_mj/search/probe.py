@@ -208,15 +208,20 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
         slot[off] = np.arange(off.size)
         out = np.empty(times.size)
         order = np.argsort(where, kind="stable")
+        # Plain Python lists for the loop (numpy scalars cost more to index and convert).
+        moment, first, second = where[order].tolist(), pi[pairs[order]].tolist(), pj[pairs[order]].tolist()
+        grid_column, off_column = on_grid.tolist(), slot.tolist()
+        values = []
         posed = -1
-        for n in order:
-            if where[n] != posed:
-                posed = where[n]
-                if on_grid[posed] >= 0:
-                    sim.set_board_pose(grid_poses, int(on_grid[posed]))
+        for w, i, j in zip(moment, first, second):
+            if w != posed:
+                posed = w
+                if grid_column[w] >= 0:
+                    sim.set_board_pose(grid_poses, grid_column[w])
                 else:
-                    sim.set_board_pose(off_poses, int(slot[posed]))
-            out[n] = sim.board_distance(int(pi[pairs[n]]), int(pj[pairs[n]]), DISTMAX_M)
+                    sim.set_board_pose(off_poses, off_column[w])
+            values.append(sim.board_distance(i, j, DISTMAX_M))
+        out[order] = values
         counts[0] += times.size
         counts[1] += unique.size
         below = out < DISTMAX_M
