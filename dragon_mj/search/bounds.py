@@ -49,6 +49,30 @@ def bench_extents(geometry, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.hypot(out_along, out_across), rho_max
 
 
+def board_twists(geometry, xy_m: np.ndarray, velocity_mps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each board's angular velocity (rad/s) and the largest speed of any of its points (m/s), from its
+    handles' positions and velocities.
+
+    The speed is the front handle's plus the rotation's at the board point farthest from it.
+
+    Args:
+      geometry: the dragon's geometry.
+      xy_m, velocity_mps: handle centres (m) and velocities (m/s), each shape (K+1, T, 2).
+
+    Returns:
+      (omega, point_speed), each shape (K, T).
+    """
+    k = xy_m.shape[0] - 1
+    axis = xy_m[:-1] - xy_m[1:]
+    daxis = velocity_mps[:-1] - velocity_mps[1:]
+    omega = (axis[..., 0] * daxis[..., 1] - axis[..., 1] * daxis[..., 0]) / np.sum(axis * axis, axis=-1)
+    d, fr, rr, hw = (geometry.handle_distance_m[:k], geometry.front_reach_m[:k], geometry.rear_reach_m[:k],
+                     geometry.half_width_m[:k])
+    reach = np.maximum(np.hypot(d + rr, hw), np.hypot(fr, hw))
+    vf = velocity_mps[:-1]
+    return omega, np.hypot(vf[..., 0], vf[..., 1]) + np.abs(omega) * reach[:, None]
+
+
 def rate_bound(geometry, xy_m: np.ndarray, poses: BenchPoses, horizon_s) -> np.ndarray:
     """Bound on |d/dt| of every non-neighbour pair distance that can reach contact (m/s), shape (T,).
 

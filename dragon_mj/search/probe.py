@@ -37,6 +37,7 @@ import dataclasses
 
 import numpy as np
 
+from .bounds import board_twists
 from .certify import Event, ScanError
 from .clearance import CoilScan
 
@@ -110,7 +111,7 @@ class _Kinematics:
     def __init__(self, geometry, state):
         k = state.xy_m.shape[0] - 1
         front, rear = state.xy_m[:-1], state.xy_m[1:]
-        vf, vr = state.velocity_mps[:-1], state.velocity_mps[1:]
+        vf = state.velocity_mps[:-1]
         axis = front - rear
         length = np.hypot(axis[..., 0], axis[..., 1])
         unit = axis / length[..., None]
@@ -120,15 +121,10 @@ class _Kinematics:
         self.tail = rear - rr * unit
         self.centre = 0.5 * (self.tip + self.tail)
         self.front, self.front_velocity = front, vf
-        daxis = vf - vr
-        self.omega = (axis[..., 0] * daxis[..., 1] - axis[..., 1] * daxis[..., 0]) / (length * length)
+        self.omega, self.point_speed = board_twists(geometry, state.xy_m, state.velocity_mps)
         half_length = 0.5 * (length + geometry.front_reach_m[:k, None] + geometry.rear_reach_m[:k, None])
         self.half_diagonal = np.hypot(half_length, geometry.half_width_m[:k, None])
         self.half_width = np.broadcast_to(geometry.half_width_m[:k, None], length.shape)
-        # The largest speed (m/s) of a board point: the front handle's plus the rotation's at the farthest.
-        reach = np.hypot(geometry.handle_distance_m[:k] + geometry.rear_reach_m[:k], geometry.half_width_m[:k])
-        reach = np.maximum(reach, np.hypot(geometry.front_reach_m[:k], geometry.half_width_m[:k]))
-        self.point_speed = np.hypot(vf[..., 0], vf[..., 1]) + np.abs(self.omega) * reach[:, None]
 
     def velocity_at(self, k, t, x):
         """Velocity (m/s) of bench k's rigid motion at point x, at moment t."""

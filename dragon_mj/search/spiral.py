@@ -46,7 +46,7 @@ import dataclasses
 
 import numpy as np
 
-from .bounds import bench_extents
+from .bounds import bench_extents, board_twists
 
 # Boards whose outline comes nearer the centre than this (m), or whose eta range spans half a pitch
 # or more, get no spiral coordinates: only their radial range separates them.
@@ -138,17 +138,11 @@ def spiral_boxes(geometry, xy_m: np.ndarray, velocity_mps: np.ndarray, pitch_m: 
     eta_hi = eta.max(axis=-1) - winding * pitch_m + bulge
     tame = (rho_lo >= RHO_FLOOR_M) & (eta_hi - eta_lo < 0.5 * pitch_m)
     # Rates from the front handle's velocity and the bench's angular velocity.
-    front, rear = xy_m[:-1], xy_m[1:]
-    vf, vr = velocity_mps[:-1], velocity_mps[1:]
-    axis, daxis = front - rear, vf - vr
-    omega = (axis[..., 0] * daxis[..., 1] - axis[..., 1] * daxis[..., 0]) / np.sum(axis * axis, axis=-1)
+    omega, vmax = board_twists(geometry, xy_m, velocity_mps)
+    front, vf = xy_m[:-1], velocity_mps[:-1]
     cx = vf[..., 0] + omega * front[..., 1]
     cy = vf[..., 1] - omega * front[..., 0]
     c = np.hypot(cx, cy)
-    kk = xy_m.shape[0] - 1
-    reach = np.hypot(geometry.handle_distance_m[:kk] + geometry.rear_reach_m[:kk], geometry.half_width_m[:kk])
-    reach = np.maximum(reach, np.hypot(geometry.front_reach_m[:kk], geometry.half_width_m[:kk]))
-    vmax = np.hypot(vf[..., 0], vf[..., 1]) + np.abs(omega) * reach[:, None]
     # eta's rate at a point P: -b omega + c.w(P), w = P^ - (b / rho) P^perp; from the centre C of the
     # board, |w(P) - w(C)| <= g |phi - phi_C| + b |rho - rho_C| / rho_lo^2 (rho, phi between C's and P's).
     xc, yc = x.mean(axis=-1), y.mean(axis=-1)
