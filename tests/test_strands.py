@@ -43,7 +43,7 @@ def test_the_default_scan_stops_two_windings_out_and_the_strands_are_proved(drag
     proof = certify_strands(dragon.geometry, motion, times, delta, outer_from, inner_behind, times[0])
     assert proof.proved, proof.reason
     assert proof.intervals == len(times) - 1
-    assert check_turn(dragon, Scenario()).clearance_method == "front benches and strands"
+    assert check_turn(dragon, Scenario()).clearance_method == "front benches and bench 1's walk"
 
 
 def test_the_proved_pairs_keep_their_distance_by_the_exact_rectangle_test(dragon, default_proof):
@@ -86,7 +86,7 @@ def test_the_proof_refuses_a_distance_an_exact_test_shows_is_not_kept(dragon, de
 
 
 def test_the_early_stop_gives_the_full_scans_answer():
-    """A 100-bench dragon: the check (front benches and strands) and a full MuJoCo scan of the window agree."""
+    """A 100-bench dragon: the check (front benches and the walk) and a full MuJoCo scan of the window agree."""
     dragon = api.from_design(DragonDesign(benches=100))
     scenario = Scenario()
     motion = unit_speed_motion(dragon.geometry, scenario)
@@ -102,7 +102,7 @@ def test_the_early_stop_gives_the_full_scans_answer():
     assert check.min_clearance_m == pytest.approx(best.distance_m, abs=1e-9)
     assert check.min_clearance_benches == tuple(b + 1 for b in best.benches)
     assert check.min_clearance_time_s == pytest.approx(best.time_s, abs=1e-6)
-    assert check.clearance_method == "front benches and strands"
+    assert check.clearance_method == "front benches and bench 1's walk"
 
 
 def test_benches_behind_the_head_not_alike_scan_the_whole_window(dragon):

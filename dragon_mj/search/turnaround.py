@@ -32,6 +32,7 @@ from .probe import front_clearance
 from .continuity import Continuity, check_continuity
 from .strands import STEP_S as STRAND_STEP_S
 from .strands import alike_behind_head, certify_strands
+from .walk import certify_walk
 from .speed import scan_window_m, unit_speed_motion
 
 # The closest approach is minimised over this many metres of head arc length either side of its sample.
@@ -68,7 +69,8 @@ class TurnCheck:
       min_clearance_benches: that pair, 1-based (head = 1), front bench first.
       window_s: the window checked (s, scenario head speed).
       continuity_samples: moments the continuity proof evaluated.
-      clearance_method: ``"front benches and strands"`` (:mod:`dragon_mj.search.probe` and
+      clearance_method: ``"front benches and bench 1's walk"`` (:mod:`dragon_mj.search.probe` and
+        :mod:`dragon_mj.search.walk`), ``"front benches and strands"`` (the same with
         :mod:`dragon_mj.search.strands`) or ``"whole-dragon scan"`` (:mod:`dragon_mj.search.clearance`).
     """
 
@@ -132,10 +134,12 @@ def _clearance(scan: CoilScan, start: float, end: float):
     """The first contact (or None), the closest approach, and the method that proved them.
 
     With benches behind the head alike: the front benches' proved clearance up
-    to the horizon, and the strands' certificate for the pairs it leaves (see
-    :mod:`dragon_mj.search.strands`); otherwise, or when either finds a contact
-    or cannot prove its part, the whole-dragon MuJoCo scan of the window, which
-    also finds the first contact's moment.
+    to the horizon, and a certificate for the pairs it leaves: first on bench
+    1's walk (:mod:`dragon_mj.search.walk`, linear in the dragon's length),
+    else moment by moment on the whole chain (:mod:`dragon_mj.search.strands`);
+    otherwise, or when the front benches find a contact or neither certificate
+    holds, the whole-dragon MuJoCo scan of the window, which also finds the
+    first contact's moment.
     """
     motion = scan.coil
     horizon = scan_horizon_s(motion, start, end)
@@ -148,9 +152,13 @@ def _clearance(scan: CoilScan, start: float, end: float):
             before = np.linspace(start, horizon, max(2, int(np.ceil((horizon - start) / STRAND_STEP_S)) + 1))
             after = np.linspace(horizon, end, max(2, int(np.ceil((end - horizon) / STRAND_STEP_S)) + 1))
             times = np.concatenate((before, after[1:])) if end > horizon else before
-            proof = certify_strands(motion.geometry, motion, times, front.closest.distance_m,
-                                    _handle_s(motion, horizon, 1), _handle_s(motion, start, 1), horizon)
-            if proof.proved:
+            delta = front.closest.distance_m
+            inner_behind, outer_from = _handle_s(motion, start, 1), _handle_s(motion, horizon, 1)
+            tail_from = _handle_s(motion, start, motion.geometry.benches - 1)
+            if certify_walk(motion.geometry, motion, start, horizon, end, delta, inner_behind, outer_from,
+                            tail_from).proved:
+                return None, front.closest, "front benches and bench 1's walk"
+            if certify_strands(motion.geometry, motion, times, delta, outer_from, inner_behind, horizon).proved:
                 return None, front.closest, "front benches and strands"
     found = scan.scan(start, end)
     if found.contact is not None:
