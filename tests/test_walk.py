@@ -112,3 +112,26 @@ def test_too_short_a_dragon_is_left_to_the_strands():
     limits = _limits(motion)
     proof = certify_walk(short.geometry, motion, delta_m=0.1, **limits)
     assert not proof.proved and "too few benches" in proof.reason
+
+
+def test_the_front_benches_pair_only_benches_that_can_come_near(dragon, default_walk):
+    """The benches the front benches' proof leaves out are farther than DISTMAX_M from benches 0 and 1, at
+    moments through its window (exact rectangle distances); at 2,000 benches it pairs the same number."""
+    from dragon_mj.search.probe import DISTMAX_M, benches_near_fronts
+
+    motion, limits, _ = default_walk
+    g = dragon.geometry
+    near = benches_near_fronts(motion, limits["start_s"], limits["horizon_s"])
+    assert 20 < near < g.benches
+    moments = np.linspace(limits["start_s"], limits["horizon_s"], 40)
+    state = motion.states(moments)
+    closest = np.inf
+    for t in range(moments.size):
+        rects = rect_reference.corners(g, state.xy_m[:, t])
+        for i in (0, 1):
+            for j in range(near, g.benches):
+                closest = min(closest, rect_reference.signed_distance(rects[i], rects[j]))
+    assert closest >= DISTMAX_M
+    festival = api.from_design(DragonDesign(benches=2000))
+    festival_motion = unit_speed_motion(festival.geometry, Scenario())
+    assert benches_near_fronts(festival_motion, limits["start_s"], limits["horizon_s"]) == near

@@ -56,6 +56,8 @@ RATE_ALLOWANCE = 0.1
 MIN_STEP_S = 1e-9
 # mj_geomDistance reports distances above this (m) as this: a lower bound.
 DISTMAX_M = 1.0
+# The path's radius is sampled this often (m of arc) for the front benches' reach.
+RADIUS_STEP_M = 0.01
 # An item is split into at most this many parts per round.
 MAX_PARTS = 16
 # Safeguards: branch-and-bound rounds and exact evaluations.
@@ -153,9 +155,41 @@ class _Kinematics:
         return np.minimum(out[0], out[1])
 
 
+def benches_near_fronts(motion, start_s: float, end_s: float, fronts: int = 2) -> int:
+    """How many benches, from the head, can come within ``DISTMAX_M`` of the first ``fronts`` over [start_s,
+    end_s] (s, head at 1 m/s); all of them where that is not shown.
+
+    The front benches' handles walk the path between where handle ``fronts`` is at the start and where the head
+    is at the end, so they stay within the path's largest radius there (sampled every ``RADIUS_STEP_M``,
+    plus half of it: the radius changes at most as fast as the arc length), and their boards within that plus
+    their reach. A board whose handles are both on the coil-in spiral at radius rho or more at the end was
+    farther out before (the radius grows backward along that spiral); its points are at least
+    min(sqrt(rho^2 - (d/2)^2), rho - reach) - half width from the centre (a chord between two points at rho or
+    more comes no nearer than that). From the first board such that it and every one behind it are that far
+    beyond the front benches' radius plus ``DISTMAX_M``, none need be paired.
+    """
+    g, path = motion.geometry, motion.path
+    fr, rr, hw, d = g.front_reach_m, g.rear_reach_m, g.half_width_m, g.handle_distance_m
+    first = motion.states(np.array([start_s]), benches=fronts)
+    arcs = np.arange(float(path.arclength(first.u[fronts])[0]), end_s + RADIUS_STEP_M, RADIUS_STEP_M)
+    handle_rho = float(np.max(np.hypot(*path.point(arcs).T))) + 0.5 * RADIUS_STEP_M
+    k = slice(0, fronts)
+    front_rho = handle_rho + max(fr[k].max(), rr[k].max(), 0.5 * d[k].max()) + hw[k].max()
+    last = motion.states(np.array([end_s]))
+    rho = np.hypot(last.xy_m[:-1, 0, 0], last.xy_m[:-1, 0, 1])          # each board's front handle
+    floor = np.minimum(np.sqrt(np.maximum(rho ** 2 - (0.5 * d) ** 2, 0.0)), rho - np.maximum(fr, rr)) - hw
+    far = (last.u[:-1, 0] <= float(path.joint_u[0])) & (floor >= front_rho + DISTMAX_M)
+    far[:fronts + 1] = False
+    behind = np.logical_and.accumulate(far[::-1])[::-1]
+    return int(np.argmax(behind)) if behind.any() else g.benches
+
+
 def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 2) -> FrontClearance:
     """The smallest distance, over [start_s, end_s], between each of the first ``fronts`` benches and every
     non-neighbour bench behind it, proved to ``TOL_M`` then minimised locally.
+
+    Only the benches :func:`benches_near_fronts` leaves are solved and paired:
+    those behind stay farther than ``DISTMAX_M`` from the front benches.
 
     Args:
       scan: a clearance scan of the motion (its driver poses the boards; its local minimisation is used).
@@ -167,9 +201,10 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     """
     sim, motion = scan.sim, scan.coil
     geometry = sim.geometry
-    pi, pj = _pairs(geometry.benches, fronts)
+    benches = benches_near_fronts(motion, start_s, end_s, fronts)
+    pi, pj = _pairs(benches, fronts)
     grid = np.linspace(start_s, end_s, max(2, int(np.ceil((end_s - start_s) / GRID_STEP_S)) + 1))
-    state = motion.states(grid)
+    state = motion.states(grid, benches=benches)
     kin = _Kinematics(geometry, state)
     cols = np.arange(grid.size)[None, :]
     # Bounding circles and point speeds for every pair; capsules and relative twists where the circles
