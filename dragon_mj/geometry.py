@@ -52,6 +52,12 @@ class DragonGeometry:
         """Number of handles: one more than the benches."""
         return len(self.names) + 1
 
+    def first(self, benches: int) -> "DragonGeometry":
+        """The geometry of the first ``benches`` benches (head first)."""
+        return DragonGeometry(self.names[:benches], self.body_ids[:benches], self.handle_distance_m[:benches],
+                              self.front_reach_m[:benches], self.rear_reach_m[:benches],
+                              self.half_width_m[:benches])
+
 
 def bench_order(model: mujoco.MjModel) -> list[str]:
     """Bench body names front to back, checked to be ``head``, ``body_001..``, ``tail``."""

@@ -16,6 +16,7 @@ hinge z, as generated) or, in models of earlier versions, on a free joint.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 from pathlib import Path
 
@@ -131,6 +132,26 @@ class DragonSim:
         self._free_qpos = np.zeros((len(names), 7))
         self._free_qpos[:, :2] = self.data.xpos[self.geometry.body_ids, :2]
         self._free_qpos[:, 3:] = self.data.xquat[self.geometry.body_ids]
+
+    def front(self, benches: int) -> "DragonSim":
+        """A driver of the first ``benches`` benches only, for searches that need no more.
+
+        It shares this driver's model and data (the benches behind keep whatever pose they had) and
+        gets a collision oracle of its own, of those benches; itself when ``benches`` is all of them.
+        """
+        if benches >= self.geometry.benches:
+            return self
+        part = copy.copy(self)
+        part.geometry = self.geometry.first(benches)
+        part.board_geoms = self.board_geoms[:benches]
+        part._bench_bodies = self._bench_bodies[:benches]
+        part._other_margin = self._other_margin[:benches]
+        part._front_site, part._rear_site = self._front_site[:benches], self._rear_site[:benches]
+        part._handle_sites = self._handle_sites[:benches + 1]
+        part._free_qpos = self._free_qpos[:benches].copy()
+        part._bench_of_geom = np.where(self._bench_of_geom < benches, self._bench_of_geom, -1)
+        part.oracle = CollisionOracle(self.model, part.board_geoms, part.geometry.names)
+        return part
 
     @classmethod
     def from_xml_path(cls, path: str | Path) -> "DragonSim":

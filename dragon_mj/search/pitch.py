@@ -30,6 +30,7 @@ from ..errors import DragonError
 from ..scenario import Scenario
 from ..sim import DragonSim
 from .clearance import CoilScan, Dip, Event, ScanResult
+from .coil_front import coil_scan
 from .numerics import brent_root
 
 # Pitch scan step (m): feasibility islands narrower than this can be missed.
@@ -107,7 +108,7 @@ class _Pitches:
     def scan(self, pitch_m: float, dips: tuple[Dip, ...] = ()) -> ScanResult:
         """Scan the whole coil-in at ``pitch_m`` (stopping at the first overlap found)."""
         coil, end = self.coil(pitch_m)
-        return CoilScan(self.sim, coil).scan(0.0, end, need_root=False, dips=dips)
+        return coil_scan(self.sim, coil, 0.0, end).scan(0.0, end, need_root=False, dips=dips)
 
     def head_theta(self, coil: CoilIn, time_s: float) -> float:
         """Polar angle of the head's front handle at ``time_s`` (rad)."""

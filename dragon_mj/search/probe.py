@@ -40,6 +40,7 @@ import numpy as np
 from .bounds import board_twists
 from .certify import Event, ScanError
 from .clearance import CoilScan
+from .spiral import coil_in_end_u
 
 # Grid of the first lower bounds (s, with the head at 1 m/s: metres of the head's path).
 GRID_STEP_S = 0.25
@@ -171,14 +172,15 @@ def benches_near_fronts(motion, start_s: float, end_s: float, fronts: int = 2) -
     g, path = motion.geometry, motion.path
     fr, rr, hw, d = g.front_reach_m, g.rear_reach_m, g.half_width_m, g.handle_distance_m
     first = motion.states(np.array([start_s]), benches=fronts)
-    arcs = np.arange(float(path.arclength(first.u[fronts])[0]), end_s + RADIUS_STEP_M, RADIUS_STEP_M)
+    head_arc = float(motion.head_s(np.array(end_s)))
+    arcs = np.append(np.arange(float(path.arclength(first.u[fronts])[0]), head_arc, RADIUS_STEP_M), head_arc)
     handle_rho = float(np.max(np.hypot(*path.point(arcs).T))) + 0.5 * RADIUS_STEP_M
     k = slice(0, fronts)
     front_rho = handle_rho + max(fr[k].max(), rr[k].max(), 0.5 * d[k].max()) + hw[k].max()
     last = motion.states(np.array([end_s]))
     rho = np.hypot(last.xy_m[:-1, 0, 0], last.xy_m[:-1, 0, 1])          # each board's front handle
     floor = np.minimum(np.sqrt(np.maximum(rho ** 2 - (0.5 * d) ** 2, 0.0)), rho - np.maximum(fr, rr)) - hw
-    far = (last.u[:-1, 0] <= float(path.joint_u[0])) & (floor >= front_rho + DISTMAX_M)
+    far = (last.u[:-1, 0] <= coil_in_end_u(path)) & (floor >= front_rho + DISTMAX_M)
     far[:fronts + 1] = False
     behind = np.logical_and.accumulate(far[::-1])[::-1]
     return int(np.argmax(behind)) if behind.any() else g.benches

@@ -156,3 +156,21 @@ def spiral_boxes(geometry, xy_m: np.ndarray, velocity_mps: np.ndarray, pitch_m: 
     g = np.sqrt(1.0 + (b / safe_rho) ** 2)
     spread = c * (g * spread_phi + b * spread_rho / safe_rho ** 2)
     return SpiralBoxes(theta_lo, theta_hi, eta_lo, eta_hi, rho_lo, rho_hi, tame, omega, c, vmax, drift, spread)
+
+
+def spiral_pitch(motion) -> float:
+    """The pitch (m) of the spirals ``motion`` walks: the turn-around's, or the coil-in's."""
+    turn = getattr(motion, "turn", None)
+    return float(turn.pitch_m if turn is not None else motion.path.pitch_m)
+
+
+def coil_in_end_u(path) -> float:
+    """The path parameter where the coil-in spiral ends: the turn's entry, or none (the coil-in alone)."""
+    joints = getattr(path, "joint_u", None)
+    return float(joints[0]) if joints is not None else np.inf
+
+
+def coil_out_start_u(path) -> float:
+    """The path parameter where the coil-out spiral starts: the turn's exit, or none (the coil-in alone)."""
+    joints = getattr(path, "joint_u", None)
+    return float(joints[-1]) if joints is not None else np.inf

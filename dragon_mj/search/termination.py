@@ -2,8 +2,9 @@
 
 The benches' signed clearance is scanned along the coil-in from t = 0 by
 :class:`dragon_mj.search.clearance.CoilScan` (distances from MuJoCo, every
-interval between samples proved contact-free by a rate bound), and its first
-root is located to ``clearance.ROOT_TOL_S``.
+interval between samples proved contact-free by a rate bound), on the front
+of the dragon where :mod:`dragon_mj.search.coil_front` proves the rest apart,
+and its first root is located to ``clearance.ROOT_TOL_S``.
 """
 
 from __future__ import annotations
@@ -18,6 +19,10 @@ from ..errors import DragonError
 from ..scenario import Scenario
 from ..sim import DragonSim
 from .clearance import CoilScan
+from .coil_front import coil_scan
+
+# The front scan ends when the head's front handle is this share of the head's handle distance from the centre.
+FRONT_END_RADIUS_SHARE = 0.55
 
 
 class NoTerminationError(DragonError, RuntimeError):
@@ -74,7 +79,13 @@ def find_termination(sim: DragonSim, scenario: Scenario) -> Termination:
     # cost does not grow as the head slows down; the contact's time is then rescaled.
     unit = CoilIn(sim.geometry, dataclasses.replace(scenario, head_speed_mps=1.0))
     end = float(np.nextafter(unit.centre_time_s, 0.0))
-    found = CoilScan(sim, unit).scan(0.0, end)
+    # The front of the dragon is scanned until the head is near the centre, the rest (if no contact came
+    # first) on the whole dragon: there the chain solver takes its slow, safe path for every bench.
+    front_end = min(end, unit.time_at_head_radius(FRONT_END_RADIUS_SHARE * float(sim.geometry.handle_distance_m[0])))
+    # (Every dragon, long or short, is scanned on the same two windows: the same samples near the head.)
+    found = coil_scan(sim, unit, 0.0, front_end).scan(0.0, front_end)
+    if found.contact is None and front_end < end:
+        found = CoilScan(sim, unit).scan(front_end, end)
     if found.contact is None:
         raise NoTerminationError(
             f"no two benches touch before the head reaches the spiral centre at {coil.centre_time_s:.6f} s "

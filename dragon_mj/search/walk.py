@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .spiral import RHO_FLOOR_M, spiral_boxes
+from .spiral import RHO_FLOOR_M, coil_in_end_u, coil_out_start_u, spiral_boxes, spiral_pitch
 from .strands import MAX_SPLITS, MIN_STEP_S, RELATIVE_REACH, RATE_ALLOWANCE, STEP_S, StrandProof, sweep
 
 # Benches solved along the walk: bench 1 and the RELATIVE_REACH + 2 benches behind it, with the head.
@@ -68,7 +68,7 @@ def certify_walk(geometry, motion, start_s: float, horizon_s: float, end_s: floa
         return StrandProof(False, "too few benches for the walk", 0)
     # Bench 1 trails the head by at least its chord, so by the time the head is at tail_from_m - LEAD_M
     # bench 1 has not reached tail_from_m.
-    first = tail_from_m - LEAD_M
+    first = float(tail_from_m - LEAD_M - motion.head_s(np.array(0.0))) / motion.head_speed_mps
     if first >= start_s:
         return StrandProof(False, "the walk would start after the window", 0)
     times = np.unique(np.concatenate((
@@ -101,12 +101,24 @@ def certify_walk(geometry, motion, start_s: float, horizon_s: float, end_s: floa
                               f"{times[k + 1]:.3f} s", 0)
 
 
+def certify_coil_walk(geometry, coil, delta_m: float, start_s: float = 0.0) -> StrandProof:
+    """Prove that on the coil-in (:class:`dragon_mj.coil.CoilIn`), at every moment from ``start_s`` (s) on,
+    every non-neighbour pair whose front bench is behind where bench 1 is at ``start_s`` stays at least
+    ``delta_m`` apart: bench 1's walk from where the tail is then to where bench 1 is then (parts 1 to 3 of
+    the module docstring, on the coil-in strand alone)."""
+    if geometry.benches < WALK_BENCHES + 2:
+        return StrandProof(False, "too few benches for the walk", 0)
+    state = coil.states(np.array([start_s]))
+    arc = coil.path.arclength(state.u[:, 0])
+    return certify_walk(geometry, coil, start_s, start_s, start_s, delta_m, float(arc[1]), np.inf, float(arc[-2]))
+
+
 class _Walk:
     """The first ``WALK_BENCHES`` benches at the walk's moments: their swept spiral ranges per interval, and which
     strand bench 1 and the head are on."""
 
     def __init__(self, geometry, motion, times_s: np.ndarray, delta_m: float, start_s: float, horizon_s: float):
-        self.pitch = float(motion.turn.pitch_m)
+        self.pitch = spiral_pitch(motion)
         self.delta = delta_m
         path = motion.path
         state = motion.states(times_s, benches=WALK_BENCHES)
@@ -115,7 +127,7 @@ class _Walk:
         self.boxes = boxes
         self.sw = sweep(boxes, self.h, self.pitch)
         self.arc = path.arclength(state.u)
-        entry_u, exit_u = float(path.joint_u[0]), float(path.joint_u[-1])
+        entry_u, exit_u = coil_in_end_u(path), coil_out_start_u(path)
         front_u, rear_u = state.u[:-1], state.u[1:]
         self.in_strand = front_u[:, 1:] <= entry_u           # both handles on the coil-in spiral over the interval
         self.out_strand = rear_u[:, :-1] >= exit_u           # both on the coil-out spiral
@@ -167,27 +179,31 @@ class _Walk:
         g_delta = np.sqrt(1.0 + (b / floor) ** 2) * delta
 
         def core(mask):
-            return float(e_lo[mask].min()), float(e_hi[mask].max())
+            return (float(e_lo[mask].min()), float(e_hi[mask].max())) if mask.any() else (np.inf, -np.inf)
 
-        def leaves(mask, lo, hi):
-            return np.any(mask & ((sw.eta_lo < lo) | (sw.eta_hi > hi)), axis=0)
+        def leaves(mask, lo, hi, grow):
+            if not mask.any():
+                return np.zeros(mask.shape[1], dtype=bool)
+            return np.any(mask & ((sw.eta_lo < lo - grow) | (sw.eta_hi > hi + grow)), axis=0)
 
         lo_i, hi_i = core(coil_in)
         lo_o, hi_o = core(coil_out)
         room_i = p - (hi_i - lo_i) - g_delta
         room_o = p - (hi_o - lo_o) - g_delta
         lo_x, hi_x = core(outer)
-        m0 = np.round(0.5 * ((lo_i + hi_i) - (lo_x + hi_x)) / p)
-        apart = min(max(lo_x + m * p - hi_i, lo_i - hi_x - m * p) for m in (m0 - 1.0, m0, m0 + 1.0))
-        room_x = min(apart - g_delta, p - (hi_x - lo_x) - (hi_i - lo_i) - 2.0 * g_delta)
+        room_x = np.inf
+        if outer.any() and coil_in.any():
+            m0 = np.round(0.5 * ((lo_i + hi_i) - (lo_x + hi_x)) / p)
+            apart = min(max(lo_x + m * p - hi_i, lo_i - hi_x - m * p) for m in (m0 - 1.0, m0, m0 + 1.0))
+            room_x = min(apart - g_delta, p - (hi_x - lo_x) - (hi_i - lo_i) - 2.0 * g_delta)
         if min(room_i, room_o, room_x) <= 0:
             return "the strands' eta bands are too wide to keep them apart", failing
         # Each band may grow by a quarter of the least room on each side (the outer band lies in the coil-out one).
-        grow_i, grow_o = 0.25 * min(room_i, room_x), 0.25 * min(room_o, room_x)
-        failing |= leaves(coil_in, lo_i - grow_i, hi_i + grow_i)
-        failing |= leaves(coil_out, lo_o - grow_o, hi_o + grow_o)
-        failing |= leaves(outer, lo_x - grow_o, hi_x + grow_o)
-        if np.any(turn):
+        grow_i, grow_o = 0.25 * min(room_i, room_x), 0.25 * min(room_o, room_x)    # inf for an absent strand
+        failing |= leaves(coil_in, lo_i, hi_i, grow_i)
+        failing |= leaves(coil_out, lo_o, hi_o, grow_o)
+        failing |= leaves(outer, lo_x, hi_x, grow_o)
+        if np.any(turn) and np.any(outer):
             r_lo = np.minimum(self.boxes.rho_lo[:, :-1], self.boxes.rho_lo[:, 1:])
             r_hi = np.maximum(self.boxes.rho_hi[:, :-1], self.boxes.rho_hi[:, 1:])
             inside, beyond = float(r_hi[turn].max()), float(r_lo[outer].min())
@@ -206,14 +222,16 @@ class _Walk:
         if floor < RHO_FLOOR_M:
             return False
         g_delta = np.sqrt(1.0 + (b / floor) ** 2) * delta
-        lo_i, hi_i = float(sw.eta_lo[coil_in].min()), float(sw.eta_hi[coil_in].max())
-        lo_o, hi_o = float(sw.eta_lo[coil_out].min()), float(sw.eta_hi[coil_out].max())
-        lo_x, hi_x = float(sw.eta_lo[outer].min()), float(sw.eta_hi[outer].max())
+        def band(mask):
+            return (float(sw.eta_lo[mask].min()), float(sw.eta_hi[mask].max())) if mask.any() else (np.inf, -np.inf)
+
+        (lo_i, hi_i), (lo_o, hi_o), (lo_x, hi_x) = band(coil_in), band(coil_out), band(outer)
         ok = lo_i + p - hi_i >= g_delta and lo_o + p - hi_o >= g_delta
-        ok &= (hi_x - lo_x) + (hi_i - lo_i) + 2.0 * g_delta < p
-        m0 = np.round(0.5 * ((lo_i + hi_i) - (lo_x + hi_x)) / p)
-        ok &= all(max(lo_x + m * p - hi_i, lo_i - hi_x - m * p) >= g_delta for m in (m0 - 1.0, m0, m0 + 1.0))
-        if np.any(turn):
+        if outer.any() and coil_in.any():
+            ok &= (hi_x - lo_x) + (hi_i - lo_i) + 2.0 * g_delta < p
+            m0 = np.round(0.5 * ((lo_i + hi_i) - (lo_x + hi_x)) / p)
+            ok &= all(max(lo_x + m * p - hi_i, lo_i - hi_x - m * p) >= g_delta for m in (m0 - 1.0, m0, m0 + 1.0))
+        if np.any(turn) and np.any(outer):
             ok &= float(sw.rho_lo[outer].min()) - float(sw.rho_hi[turn].max()) >= delta
         return bool(ok)
 

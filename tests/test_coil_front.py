@@ -1,0 +1,97 @@
+"""The coil-in scanned on the front of the dragon (dragon_mj.search.coil_front): the benches it leaves out
+are apart by exact distances, bench 1's walk refuses what is not kept, and the front driver measures what
+the whole one does."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from reference import rectangles as rect_reference
+from dragon_mj import api
+from dragon_mj.coil import CoilIn
+from dragon_mj.model import DragonDesign
+from dragon_mj.scenario import Scenario
+from dragon_mj.search.coil_front import WALK_DELTA_M, coil_scan
+from dragon_mj.search.probe import DISTMAX_M, benches_near_fronts
+from dragon_mj.search.walk import certify_coil_walk
+
+BENCHES = 600
+
+
+@pytest.fixture(scope="module")
+def long_dragon():
+    return api.from_design(DragonDesign(benches=BENCHES))
+
+
+@pytest.fixture(scope="module")
+def window(long_dragon):
+    """The coil-in of the long dragon until the head is 4.5 m from the centre (question 3's end)."""
+    coil = CoilIn(long_dragon.geometry, Scenario())
+    return coil, coil.time_at_head_radius(4.5)
+
+
+def test_the_scan_keeps_the_front_of_a_long_dragon(long_dragon, window):
+    coil, end = window
+    scan = coil_scan(long_dragon, coil, 0.0, end)
+    assert 100 < scan.geometry.benches < BENCHES
+    assert scan.sim.oracle.benches == scan.geometry.benches
+
+
+def test_the_benches_left_out_are_far_from_the_front_two(long_dragon, window):
+    coil, end = window
+    near = benches_near_fronts(coil, 0.0, end)
+    moments = np.linspace(0.0, end, 25)
+    state = coil.states(moments)
+    closest = np.inf
+    for t in range(moments.size):
+        rects = rect_reference.corners(long_dragon.geometry, state.xy_m[:, t])
+        centres = np.array([r.mean(axis=0) for r in rects])
+        for i in (0, 1):
+            for j in range(near, BENCHES):
+                if np.linalg.norm(centres[j] - centres[i]) < 6.0:
+                    closest = min(closest, rect_reference.signed_distance(rects[i], rects[j]))
+                else:
+                    closest = min(closest, 6.0 - 2.0)     # farther than the boards' reach: more than 1 m
+    assert closest >= DISTMAX_M
+
+
+def test_the_walk_holds_and_refuses_a_distance_the_exact_test_does_not_keep(long_dragon, window):
+    """The pairs behind where bench 1 starts stay more than WALK_DELTA_M apart; just above their smallest
+    exact distance at a few moments, the walk fails."""
+    coil, end = window
+    g = long_dragon.geometry
+    assert certify_coil_walk(g, coil, WALK_DELTA_M).proved
+    behind = float(coil.path.arclength(coil.states(np.array([0.0])).u[1, 0]))
+    moments = np.linspace(0.0, end, 6)
+    state = coil.states(moments)
+    arc = coil.path.arclength(state.u)
+    closest = np.inf
+    for t in range(moments.size):
+        rects = rect_reference.corners(g, state.xy_m[:, t])
+        centres = np.array([r.mean(axis=0) for r in rects])
+        for i in np.flatnonzero(arc[:-1, t] < behind):
+            near = np.flatnonzero(np.linalg.norm(centres[i + 2:] - centres[i], axis=1) < 3.5) + i + 2
+            for j in near:
+                closest = min(closest, rect_reference.signed_distance(rects[i], rects[j]))
+    assert WALK_DELTA_M < closest < 0.5
+    assert not certify_coil_walk(g, coil, closest + 1e-3).proved
+
+
+def test_the_front_driver_measures_what_the_whole_one_does(long_dragon, window):
+    coil, end = window
+    front = long_dragon.front(150)
+    assert front.geometry.benches == 150 and front.geometry.names == long_dragon.geometry.names[:150]
+    state = coil.states(np.array([0.8 * end]))
+    whole_poses = long_dragon.bench_poses(state.xy_m)
+    front_poses = front.bench_poses(state.xy_m[:151])
+    long_dragon.set_board_pose(whole_poses)
+    front.set_board_pose(front_poses)
+    for i, j in [(0, 8), (1, 20), (40, 60), (3, 149)]:
+        assert front.board_distance(i, j) == long_dragon.board_distance(i, j)
+    assert long_dragon.front(BENCHES) is long_dragon
+
+
+def test_a_short_dragon_is_scanned_whole(dragon):
+    coil = CoilIn(dragon.geometry, Scenario())
+    assert coil_scan(dragon, coil, 0.0, coil.time_at_head_radius(4.5)).sim is dragon
