@@ -1,4 +1,4 @@
-"""The model and timing commands as a user meets them: one stderr line and exit 2 for bad input, no file lost."""
+"""The model and bench (timing) commands as a user meets them: one stderr line and exit 2 for bad input, no file lost."""
 
 from __future__ import annotations
 
@@ -81,14 +81,14 @@ def test_the_tail_takes_the_body_length_unless_told(tmp_path):
 
 
 def test_timing_errors_are_one_line(tmp_path):
-    assert_one_line_error(run_cli("--model", str(tmp_path / "nope.xml"), module="dragon_mj.timing"), "not found")
-    assert_one_line_error(run_cli("--benches", "1", module="dragon_mj.timing"), "--benches")
-    assert_one_line_error(run_cli("--repeats", "x", module="dragon_mj.timing"), "--repeats")
-    assert_one_line_error(run_cli("--questions", "1,,2", module="dragon_mj.timing"), "--questions")
+    assert_one_line_error(run_cli("--model", str(tmp_path / "nope.xml"), module="dragon_mj.bench"), "not found")
+    assert_one_line_error(run_cli("--benches", "1", module="dragon_mj.bench"), "--benches")
+    assert_one_line_error(run_cli("--repeats", "x", module="dragon_mj.bench"), "--repeats")
+    assert_one_line_error(run_cli("--questions", "1,,2", module="dragon_mj.bench"), "--questions")
 
 
 def test_timing_prints_every_figure():
-    proc = run_cli("--benches", "30", "--questions", "1,4", "--json", module="dragon_mj.timing")
+    proc = run_cli("--benches", "30", "--questions", "1,4", "--json", module="dragon_mj.bench")
     assert proc.returncode == 0, proc.stderr
     import json
 
@@ -96,3 +96,8 @@ def test_timing_prints_every_figure():
     assert figures["benches"] == 30
     assert set(figures) == {"benches", "generate", "load", "q1", "q4", "workbooks", "peak_mib"}
     assert all(v > 0 for v in figures.values())
+
+
+def test_the_timing_command_is_the_bench_command_under_its_earlier_name():
+    proc = run_cli("--benches", "1", module="dragon_mj.timing")
+    assert proc.returncode == 2 and "--benches" in proc.stderr
