@@ -39,6 +39,7 @@ import secrets
 import shutil
 import signal
 import tempfile
+import threading
 from pathlib import Path, PurePosixPath
 from typing import Iterator
 
@@ -309,11 +310,33 @@ class _Lock:
             self.fd = -1
 
 
+_HELD = (signal.SIGINT, signal.SIGTERM)
+
+
 @contextlib.contextmanager
 def _signals_blocked() -> Iterator[None]:
-    """Hold SIGINT and SIGTERM until the block ends (they are delivered then)."""
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    """Hold SIGINT and SIGTERM until the block ends (the first to arrive is raised then).
+
+    A thread's signal mask is not enough: the operating system may hand a
+    process's signal to any thread that does not block it (numpy's BLAS
+    threads, say), and Python then runs its handler in the main thread
+    anyway. So in the main thread the handlers are swapped for one that notes
+    the signal, and the noted signal is raised again once they are back;
+    elsewhere (no handlers can be set there) the thread's mask is used.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        previous = signal.pthread_sigmask(signal.SIG_BLOCK, set(_HELD))
+        try:
+            yield
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        return
+    noted: list[int] = []
+    handlers = {signum: signal.signal(signum, lambda number, _frame: noted.append(number)) for signum in _HELD}
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        for signum, handler in handlers.items():
+            signal.signal(signum, handler)
+        if noted:
+            signal.raise_signal(noted[0])

@@ -16,6 +16,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -391,3 +392,28 @@ def test_summary_json_keeps_chinese_labels_readable(tmp_path, dragon):
     text = (tmp_path / "o" / "summary.json").read_text(encoding="utf-8")
     assert '"peak_handle_label": "第3节龙身"' in text
     assert json.loads(text)["run_id"] == results.run_id
+
+
+def test_a_signal_waits_for_the_end_of_a_held_block_whichever_thread_takes_it():
+    """The operating system may hand SIGINT to any thread (numpy's BLAS threads are there in a run): a
+    block that must not be cut (creating the staging folder and owning it, removing it) still ends first."""
+    from dragon_mj.files import _signals_blocked
+
+    go, sent = threading.Event(), threading.Event()
+
+    def other_thread():            # started before the block, as the BLAS threads are: SIGINT not masked here
+        go.wait()
+        os.kill(os.getpid(), signal.SIGINT)
+        sent.set()
+
+    thread = threading.Thread(target=other_thread)
+    thread.start()
+    done = []
+    with pytest.raises(KeyboardInterrupt):
+        with _signals_blocked():
+            go.set()
+            sent.wait()
+            time.sleep(0.05)       # Python would run the handler here, at any bytecode
+            done.append("the block ended")
+    thread.join()
+    assert done == ["the block ended"]
