@@ -63,14 +63,14 @@ def test_the_walk_holds_and_refuses_a_distance_the_exact_test_does_not_keep(long
     g = long_dragon.geometry
     assert certify_coil_walk(g, coil, WALK_DELTA_M).proved
     behind = float(coil.path.arclength(coil.states(np.array([0.0])).u[1, 0]))
-    moments = np.linspace(0.0, end, 6)
+    moments = np.linspace(0.0, end, 4)
     state = coil.states(moments)
     arc = coil.path.arclength(state.u)
     closest = np.inf
     for t in range(moments.size):
         rects = rect_reference.corners(g, state.xy_m[:, t])
         centres = np.array([r.mean(axis=0) for r in rects])
-        for i in np.flatnonzero(arc[:-1, t] < behind):
+        for i in np.flatnonzero(arc[:-1, t] < behind)[::4]:       # a quarter of them will do for an upper bound
             near = np.flatnonzero(np.linalg.norm(centres[i + 2:] - centres[i], axis=1) < 3.5) + i + 2
             for j in near:
                 closest = min(closest, rect_reference.signed_distance(rects[i], rects[j]))

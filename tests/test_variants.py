@@ -51,8 +51,9 @@ def variant(request, tmp_path_factory):
         model = DEFAULT_MODEL
         scenario = Scenario(pitch_m=0.6, head_speed_mps=1.5)
     out = tmp / "results"
+    # (The figures are tested in test_figures.py.)
     cli("--model", str(model), "--out", str(out), "--pitch", str(scenario.pitch_m),
-        "--head-speed", str(scenario.head_speed_mps))
+        "--head-speed", str(scenario.head_speed_mps), "--no-figures")
     geometry = read_geometry(mujoco.MjModel.from_xml_path(str(model)))
     return geometry, scenario, out, json.loads((out / "summary.json").read_text())
 
@@ -137,7 +138,7 @@ def test_a_hand_edit_of_one_bench_is_respected_by_every_question(tmp_path):
     model = tmp_path / "edited.xml"
     model.write_text(text)
     out = tmp_path / "results"
-    cli("--model", str(model), "--out", str(out))
+    cli("--model", str(model), "--out", str(out), "--no-figures")
     summary = json.loads((out / "summary.json").read_text())
     distances = np.full(223, 1.65)
     distances[0] = 2.86

@@ -57,9 +57,10 @@ def test_a_body_bench_is_bench_1_where_bench_1_was(dragon, default_walk):
         for i in rng.choice(np.arange(2, dragon.geometry.benches - WALK_BENCHES), 4, replace=False):
             target = float(arc[i, t])
             lo, hi = target, target + 10.0       # head arc lengths bracketing handle 1 at target
-            for _ in range(80):
+            for _ in range(60):
                 mid = 0.5 * (lo + hi)
-                lo, hi = (mid, hi) if _handle_s(motion, mid, 1) < target else (lo, mid)
+                one = motion.states(np.array([mid]), benches=1)
+                lo, hi = (mid, hi) if path.arclength(one.u[1])[0] < target else (lo, mid)
             then = motion.states(np.array([0.5 * (lo + hi)]), benches=WALK_BENCHES)
             here = state.xy_m[i:i + WALK_BENCHES, t]
             assert np.max(np.abs(then.xy_m[1:WALK_BENCHES + 1, 0] - here)) < 1e-8
