@@ -8,7 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from reference.march import first_reach_max, march_arclengths
+from reference.march import first_reach_exceeds, first_reach_max, march_arclengths
 from dragon_mj import api, chain
 from dragon_mj.model import DragonDesign
 from dragon_mj.scenario import Scenario
@@ -44,16 +44,16 @@ def reference_moment(motion):
     d = float(motion.geometry.handle_distance_m[0])
     start, _ = scan_window_m(motion)
 
-    def margin(s: float) -> float:
-        return first_reach_max(motion.path, s, span=3 * d)[1] - d
+    def reaches(s: float) -> bool:
+        return first_reach_exceeds(motion.path, s, 3 * d, d)
 
     s = start
-    while margin(s + 0.01) > 0:
+    while reaches(s + 0.01):
         s += 0.01
     lo, hi = s, s + 0.01
     while hi - lo > 1e-10:
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if margin(mid) > 0 else (lo, mid)
+        lo, hi = (mid, hi) if reaches(mid) else (lo, mid)
     return hi
 
 

@@ -62,3 +62,15 @@ def first_reach_max(path, front_s: float, span: float, step: float = 5e-3) -> tu
         c, e = b - ratio * (b - a), a + ratio * (b - a)
         a, b = (a, e) if at(c) >= at(e) else (c, b)
     return 0.5 * (a + b), at(0.5 * (a + b))
+
+
+def first_reach_exceeds(path, front_s: float, span: float, distance: float, step: float = 5e-3) -> bool:
+    """Whether :func:`first_reach_max`'s maximum exceeds ``distance`` (m): decided by the samples when one of
+    them before the first step down already does (a sample is at most the maximum), else by the maximum."""
+    front = path.point(np.array(front_s))
+    back = np.arange(step, span, step)
+    reach = np.linalg.norm(path.point(front_s - back) - front, axis=-1)
+    k = int(np.flatnonzero(reach[1:] < reach[:-1])[0])
+    if reach[:k + 1].max() > distance:
+        return True
+    return first_reach_max(path, front_s, span, step)[1] > distance
