@@ -12,7 +12,7 @@ from dragon_mj import api
 from dragon_mj.coil import CoilIn
 from dragon_mj.model import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search.coil_front import WALK_DELTA_M, coil_scan
+from dragon_mj.search.coil_front import LEFT_OUT_M, WALK_DELTA_M, coil_scan
 from dragon_mj.search.probe import DISTMAX_M, benches_near_fronts
 from dragon_mj.search.walk import certify_coil_walk
 
@@ -40,7 +40,7 @@ def test_the_scan_keeps_the_front_of_a_long_dragon(long_dragon, window):
 
 def test_the_benches_left_out_are_far_from_the_front_two(long_dragon, window):
     coil, end = window
-    near = benches_near_fronts(coil, 0.0, end)
+    near = benches_near_fronts(coil, 0.0, end, within_m=LEFT_OUT_M)
     moments = np.linspace(0.0, end, 25)
     state = coil.states(moments)
     closest = np.inf
@@ -53,7 +53,7 @@ def test_the_benches_left_out_are_far_from_the_front_two(long_dragon, window):
                     closest = min(closest, rect_reference.signed_distance(rects[i], rects[j]))
                 else:
                     closest = min(closest, 6.0 - 2.0)     # farther than the boards' reach: more than 1 m
-    assert closest >= DISTMAX_M
+    assert closest >= LEFT_OUT_M
 
 
 def test_the_walk_holds_and_refuses_a_distance_the_exact_test_does_not_keep(long_dragon, window):

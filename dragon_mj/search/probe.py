@@ -156,18 +156,19 @@ class _Kinematics:
         return np.minimum(out[0], out[1])
 
 
-def benches_near_fronts(motion, start_s: float, end_s: float, fronts: int = 2) -> int:
-    """How many benches, from the head, can come within ``DISTMAX_M`` of the first ``fronts`` over [start_s,
-    end_s] (s, head at 1 m/s); all of them where that is not shown.
+def benches_near_fronts(motion, start_s: float, end_s: float, fronts: int = 2, within_m: float = DISTMAX_M) -> int:
+    """How many benches, from the head, can come within ``within_m`` (m) of the first ``fronts`` over
+    [start_s, end_s] (s); all of them where that is not shown.
 
     The front benches' handles walk the path between where handle ``fronts`` is at the start and where the head
     is at the end, so they stay within the path's largest radius there (sampled every ``RADIUS_STEP_M``,
     plus half of it: the radius changes at most as fast as the arc length), and their boards within that plus
-    their reach. A board whose handles are both on the coil-in spiral at radius rho or more at the end was
+    the distance from a handle to its board's farthest corner (a point between the handles is no farther out
+    than the farther handle). A board whose handles are both on the coil-in spiral at radius rho or more at the end was
     farther out before (the radius grows backward along that spiral); its points are at least
     min(sqrt(rho^2 - (d/2)^2), rho - reach) - half width from the centre (a chord between two points at rho or
     more comes no nearer than that). From the first board such that it and every one behind it are that far
-    beyond the front benches' radius plus ``DISTMAX_M``, none need be paired.
+    beyond the front benches' radius plus ``within_m``, none need be paired.
     """
     g, path = motion.geometry, motion.path
     fr, rr, hw, d = g.front_reach_m, g.rear_reach_m, g.half_width_m, g.handle_distance_m
@@ -176,11 +177,11 @@ def benches_near_fronts(motion, start_s: float, end_s: float, fronts: int = 2) -
     arcs = np.append(np.arange(float(path.arclength(first.u[fronts])[0]), head_arc, RADIUS_STEP_M), head_arc)
     handle_rho = float(np.max(np.hypot(*path.point(arcs).T))) + 0.5 * RADIUS_STEP_M
     k = slice(0, fronts)
-    front_rho = handle_rho + max(fr[k].max(), rr[k].max(), 0.5 * d[k].max()) + hw[k].max()
+    front_rho = handle_rho + float(np.max(np.hypot(np.maximum(fr[k], rr[k]), hw[k])))
     last = motion.states(np.array([end_s]))
     rho = np.hypot(last.xy_m[:-1, 0, 0], last.xy_m[:-1, 0, 1])          # each board's front handle
     floor = np.minimum(np.sqrt(np.maximum(rho ** 2 - (0.5 * d) ** 2, 0.0)), rho - np.maximum(fr, rr)) - hw
-    far = (last.u[:-1, 0] <= coil_in_end_u(path)) & (floor >= front_rho + DISTMAX_M)
+    far = (last.u[:-1, 0] <= coil_in_end_u(path)) & (floor >= front_rho + within_m)
     far[:fronts + 1] = False
     behind = np.logical_and.accumulate(far[::-1])[::-1]
     return int(np.argmax(behind)) if behind.any() else g.benches
