@@ -202,9 +202,10 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     Raises:
       ScanError: when a safeguard count is exceeded.
     """
-    sim, motion = scan.sim, scan.coil
-    geometry = sim.geometry
+    motion = scan.coil
+    geometry = scan.sim.geometry
     benches = benches_near_fronts(motion, start_s, end_s, fronts)
+    sim = scan.sim.front(benches)       # its oracle poses only those benches
     pi, pj = _pairs(benches, fronts)
     grid = np.linspace(start_s, end_s, max(2, int(np.ceil((end_s - start_s) / GRID_STEP_S)) + 1))
     state = motion.states(grid, benches=benches)
