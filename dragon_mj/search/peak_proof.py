@@ -68,6 +68,12 @@ root in the box, by a bracketed Newton iteration); where the prefix's own
 bound is what fails, the interval is redone with the chain cut at the head
 (sigma = s, the samples real, and a higher sample refined into a new peak).
 
+Each interval between samples is bounded on its own (its end samples and
+the splits inside it), so the window can be proved a block of consecutive
+intervals at a time (:func:`prove_peak_blocks`, blocks sharing their end
+samples), the peak carried from block to block: memory is then one block's,
+however long the dragon and its window.
+
 The bound is on the natural log of the ratio and certifies every ratio to
 at most the peak times (1 + ``TOL_REL``). It is evaluated in floating
 point without directed rounding: the samples' ratios carry about 1e-15 of
@@ -572,19 +578,79 @@ def prove_peak(path: CompositePath, distances_m: np.ndarray, samples: Samples, p
     Raises:
       PeakProofError: when a handle walks backward or an interval cannot be proved.
     """
-    return _Proof(path, np.asarray(distances_m, dtype=float), samples, _Peak(peak, peak_s, peak_handle,
-                                                                               refine, samples)).run()
+    backward = first_backward(samples)
+    if backward is not None:
+        raise backward_error(samples.s, *backward)
+    return prove_peak_blocks(path, distances_m, [samples], (float(samples.s[0]), float(samples.s[-1])),
+                             sample_peak(samples), peak, peak_s, peak_handle, refine)
+
+
+def prove_peak_blocks(path: CompositePath, distances_m: np.ndarray, blocks, window_m: tuple[float, float],
+                      best_sample: tuple[float, float, int], peak: float, peak_s: float, peak_handle: int,
+                      refine) -> PeakProof:
+    """:func:`prove_peak` over the samples one block of moments at a time.
+
+    Intervals between samples are bounded independently of each other, so
+    the window can be proved a block of consecutive intervals after another:
+    ``blocks`` yields :class:`Samples`, each beginning with the last sample of
+    the one before (no interval is left out). The peak carries from block to
+    block and only rises; an interval proved under a lower peak stays proved.
+    The caller has checked every handle walks forward between the samples
+    (:func:`first_backward`, block by block).
+
+    Args:
+      path, distances_m, peak, peak_s, peak_handle, refine: as :func:`prove_peak`.
+      blocks: the blocks of samples, in order.
+      window_m: the first and last samples' head arc lengths (m), over all blocks.
+      best_sample: (ratio, head arc length (m), handle) of the highest sample of all blocks, the first in
+        (handle, sample) order among equals (:func:`sample_peak`; it raises the peak at once if higher).
+
+    Returns:
+      the :class:`PeakProof`: ``intervals`` and ``from_head`` summed over the blocks, ``rounds`` the most.
+    """
+    d = np.asarray(distances_m, dtype=float)
+    state = _Peak(peak, peak_s, peak_handle, refine, window_m)
+    state.see(*best_sample)
+    intervals = rounds = from_head = 0
+    for samples in blocks:
+        proof = _Proof(path, d, samples, state)
+        proof.run()
+        intervals, rounds = intervals + proof.intervals, max(rounds, proof.rounds)
+        from_head += len(proof.redone)
+    return PeakProof(state.value, state.s, state.handle, intervals, rounds, from_head)
+
+
+def sample_peak(samples: Samples) -> tuple[float, float, int]:
+    """(ratio, head arc length (m), handle) of the highest sample, the first in (handle, sample) order."""
+    handle, k = np.unravel_index(int(np.argmax(samples.ratio)), samples.ratio.shape)
+    return float(samples.ratio[handle, k]), float(samples.s[k]), int(handle)
+
+
+def first_backward(samples: Samples) -> tuple[int, int] | None:
+    """(handle, sample index k) of the first handle, then the first interval [k, k + 1], in which a handle's
+    parameter decreases between samples; None where every handle walks forward."""
+    backward = np.diff(samples.u, axis=1) < 0
+    if not np.any(backward):
+        return None
+    handle, k = (int(v[0]) for v in np.nonzero(backward))
+    return handle, k
+
+
+class WalksBackwardError(PeakProofError):
+    """A handle's parameter decreases between two samples: the proof needs every handle to walk forward."""
+
+
+def backward_error(s: np.ndarray, handle: int, k: int) -> WalksBackwardError:
+    """The refusal for a handle that walks backward between the samples at head arc lengths ``s[k]`` and
+    ``s[k + 1]`` (m)."""
+    return WalksBackwardError(f"handle {handle} walks backward between head arc lengths {s[k]:.6f} and "
+                              f"{s[k + 1]:.6f} m: the proof needs every handle to walk forward")
 
 
 class _Proof:
     """The splitting rounds of :func:`prove_peak`."""
 
     def __init__(self, path: CompositePath, d: np.ndarray, samples: Samples, peak: "_Peak"):
-        backward = np.diff(samples.u, axis=1) < 0
-        if np.any(backward):
-            handle, k = (int(v[0]) for v in np.nonzero(backward))
-            raise PeakProofError(f"handle {handle} walks backward between head arc lengths {samples.s[k]:.6f} and "
-                                 f"{samples.s[k + 1]:.6f} m: the proof needs every handle to walk forward")
         self.path, self.d, self.samples, self.peak = path, d, samples, peak
         self.cut = _cut(path, samples.u, path.arclength(samples.u))
         self.redone: set[int] = set()
@@ -666,17 +732,19 @@ class _Peak:
     Args:
       value, s, handle: the peak ratio, the head's arc length there (m), its 0-based handle.
       refine: see :func:`prove_peak`.
-      samples: the coarse samples (a higher one raises the peak at once).
+      window_m: the first and last samples' head arc lengths (m): refinements stay inside.
     """
 
     REFINE_AT_MOST = 4
 
-    def __init__(self, value: float, s: float, handle: int, refine, samples: Samples):
+    def __init__(self, value: float, s: float, handle: int, refine, window_m: tuple[float, float]):
         self.value, self.s, self.handle, self.refine = value, s, handle, refine
-        self.window_m = (float(samples.s[0]), float(samples.s[-1]))
-        if samples.ratio.max() > value * (1.0 + RAISE_REL):
-            handle, k = np.unravel_index(int(np.argmax(samples.ratio)), samples.ratio.shape)
-            self.value, self.s, self.handle = float(samples.ratio[handle, k]), float(samples.s[k]), int(handle)
+        self.window_m = window_m
+
+    def see(self, value: float, s: float, handle: int) -> None:
+        """A real sample of the chain: it becomes the peak if it exceeds it by more than rounding."""
+        if value > self.value * (1.0 + RAISE_REL):
+            self.value, self.s, self.handle = value, s, handle
 
     @property
     def threshold(self) -> float:
