@@ -3,6 +3,7 @@ dense independent march finds, and a peak hidden between two samples is found.""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -12,7 +13,7 @@ from reference.march import march_speed_ratios
 from dragon_mj import api, chain
 from dragon_mj.model import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search import peak_proof
+from dragon_mj.search import peak_proof, speed
 from dragon_mj.search.peak_proof import Samples, interval_bounds, prove_peak
 from dragon_mj.search.speed import _maximise, find_speed_limit, scan_window_m, unit_speed_motion
 
@@ -151,3 +152,66 @@ def test_the_proof_raises_the_peak_only_above_rounding(answers, geometry):
                      q5.peak_head_s_m, q5.peak_handle, lambda h, lo, hi: _maximise(motion, h, lo, hi))
     assert low.peak_ratio == pytest.approx(q5.peak_speed_ratio, rel=1e-12)
 
+
+
+# ----------------------------------------------------------------------------- the reduced proof and the blocks
+
+def test_the_reduced_proofs_three_facts_hold_on_dense_samples(geometry):
+    # speed.py proves the peak from the handles around the turn, the others bounded by three facts; here they
+    # are on every handle of the default dragon, 10 cm apart over the whole window.
+    motion = unit_speed_motion(geometry, Scenario())
+    path, d = motion.path, geometry.handle_distance_m
+    start, end = scan_window_m(motion)
+    plan = speed._plan(motion, speed._coarse_grid(motion, start, end))
+    assert plan is not None
+    s = np.arange(start, end, 0.1)
+    state = motion.states(s)
+    u, r = state.u, state.speed_mps
+    rows, cols = np.arange(geometry.handles)[:, None], np.arange(s.size)
+    # 1. Behind the first handle on the coil-in, no handle is faster than it.
+    inside = u <= path.joint_u[0]
+    first = np.argmax(inside, axis=0)
+    behind = inside.any(axis=0)[None, :] & (rows >= first[None, :])
+    assert np.all(np.where(behind, r <= r[first, cols][None, :] * (1 + 1e-12), True))
+    # 2. Up to the last handle past the exit, every ratio is within the bound B (and B is not loose by much).
+    past = u >= path.joint_u[-1]
+    assert np.all(np.diff(past.astype(int), axis=0) <= 0)          # the handles past the exit lead
+    K = past.sum(axis=0) - 1
+    ahead = rows <= K[None, :]
+    log_r = np.log(r)
+    assert np.all(np.where(ahead, log_r, 0.0) <= plan.log_ahead)
+    assert np.where(ahead, log_r, 0.0).max() > 0.2 * plan.log_ahead
+    # 3. Behind a handle K >= 1 the ratios to it are the body chain's behind x_K, x_K on the plan's stretch.
+    late = np.flatnonzero((K >= 1) & (K + plan.body_handles <= geometry.handles))
+    x = path.arclength(u[K[late], late])
+    assert plan.stretch_m[0] <= x.min() and x.max() <= plan.stretch_m[1]
+    body = speed._Chain(path, np.full(plan.body_handles - 1, d[1])).states(x).speed_mps
+    ours = r[K[late][None, :] + np.arange(plan.body_handles)[:, None], late[None, :]] / r[K[late], late][None, :]
+    np.testing.assert_allclose(ours, body, rtol=1e-9)
+
+
+@pytest.mark.parametrize("which", ["default", "other"])
+def test_reduced_full_and_blocked_scans_give_the_same_answer(which, answers, geometry, other_geometry, other_q5):
+    # The reduced proof (the default), the full scan of every handle, and the full scan in small blocks of
+    # moments (the coarse samples, the fine scan and the proof a block at a time): the same answer, bit for bit.
+    reduced, geo, scenario = ((answers(5).detail, geometry, Scenario()) if which == "default"
+                              else (other_q5, other_geometry, OTHER_TURN))
+    assert reduced.method == "reduced"
+    scans = {"unblocked": find_speed_limit(geo, scenario, reduce=False, block_handle_moments=None),
+             "blocked": find_speed_limit(geo, scenario, reduce=False, block_handle_moments=20_000)}
+    for name, full in scans.items():
+        assert full.method == "full scan", name
+        assert dataclasses.replace(full, method="reduced") == reduced, name
+
+
+def test_where_the_bodys_benches_differ_the_whole_window_is_scanned(answers, geometry):
+    # A tail bench 5 cm longer: the benches behind the head are not alike, so the body's chain is not one
+    # function of its first handle; the whole chain is scanned, and the peak (near the head) is the same.
+    d = geometry.handle_distance_m.copy()
+    d[-1] += 0.05
+    q5 = find_speed_limit(dataclasses.replace(geometry, handle_distance_m=d), Scenario())
+    ours = answers(5).detail
+    assert q5.method == "full scan"
+    assert q5.max_head_speed_mps == pytest.approx(ours.max_head_speed_mps, rel=1e-15)
+    assert q5.tied_handles == ours.tied_handles
+    assert q5.peak_head_s_m == pytest.approx(ours.peak_head_s_m, abs=1e-6)

@@ -27,6 +27,69 @@ continuously (:mod:`dragon_mj.search.continuity`); it refuses a turn on
 which a handle walks backward. The samples and the proof go a block of
 moments at a time (``BLOCK_HANDLE_MOMENTS``), so the memory does not grow
 with the dragon.
+
+A long dragon: the few handles around the turn. The window is the whole
+dragon passing the turn, so scanning every handle at every sample costs
+handles x moments. Where benches 1 .. N-1 have one handle distance and the
+path is the question's (a coil-in spiral walked inward, then the S-curve,
+then a coil-out spiral walked outward), :func:`_reduced` proves the same
+peak from the first few handles over the first few metres, by three facts
+(F = cos(alpha) / cos(beta) a bench's factor, R_i = F_0 ... F_(i-1) handle
+i's ratio; :mod:`~dragon_mj.search.peak_proof`):
+
+1. Behind the turn. A bench with both handles on the coil-in spiral lies
+   on an arc at most L = 2 asin(d k_in / 2) / k_in long (Schur's comparison,
+   k_in the spiral's curvature at the entry, its largest), so its tangent
+   turns by at most k_in L = 2 asin(d k_in / 2); below pi/2 that is
+   peak_proof's suffix case at one moment: |curvature| grows toward the
+   front, so F <= 1. At any moment, every bench behind the first handle on
+   the coil-in is such a bench, and no handle behind that one is faster.
+2. Ahead of the turn. A bench with both handles on the coil-out spiral
+   (|curvature| c falling toward its front, at most k_out, the spiral's
+   curvature at the exit) has, by the prefix bound, F - 1 <= |Theta|
+   (c_rear - c_front) l / (6 cos(spread)) with |Theta| <= c_rear l, l <= L,
+   spread <= k_out L: ln F <= A c_rear (c_rear - c_front), A = L^2 /
+   (6 cos(k_out L)) (A_0 for the head bench, A_b for a body bench). The
+   benches ahead of a handle K all on the coil-out follow each other (c_0 <
+   c_1 < ... < c_K at their handles), and c' (c' - c) = (c'^2 - c^2) / 2 +
+   (c' - c)^2 / 2, each drop c' - c at most delta = (the piece's largest
+   |d curvature / ds|) L; so for every i <= K
+   ln R_i <= A_0 k_out delta_0 + A_b (k_out^2 + delta_b k_out) / 2 = ln B.
+3. The body as one function of its first handle. With benches 1 .. N-1
+   alike, the handles behind a handle K >= 1 at position y form the same
+   chain whatever the moment: R_i = R_K P_(i-K)(y), P_m(y) the ratios of
+   the body chain behind y.
+
+So, with s_e the first sample at which the head's rear handle (handle 1)
+is past the exit (from the head's arc bound, checked on the chain):
+
+* for s <= s_e the scan, the fine scan, the golden sections and the proof
+  run on the first H handles only, handle H on the coil-in at s_e (found
+  from the benches' chords, checked on the chain); by 1 the handles behind
+  it are no faster than it, at every moment up to s_e;
+* for s >= s_e, let K be the last handle past the exit (K >= 1, handle K +
+  1 not past it): by 2 and 3 every ratio is at most B max(1, max_m
+  P_m(x_K)), and x_K lies between the exit and the front of a body bench
+  whose rear is at the exit, within L of the exit. So the body chain is
+  proved (by :func:`~.peak_proof.prove_peak`, its head at y over that
+  stretch, cut behind its first handle on the coil-in as above) to stay at
+  most peak / B: every ratio after s_e is at most the peak (times
+  1 + ``TOL_REL``). That chain is the dragon's own handles 1 .. M + 1 at
+  the moments handle 1 walks that stretch, which it does inside the window
+  (at its end the tail is out, so handle 1 is at least (N - 1) d_b past the
+  exit, and N - 1 >= M is required), so the continuity proof covers it.
+
+The peak found up to s_e is then the peak of the whole window, proved as
+the full scan proves it. It comes from the same samples (the full scan's,
+up to s_e), the same candidates among the first handles and the same
+golden sections, so it is the full scan's answer wherever the full scan
+picks no other bracket: the tests compare the two, bit for bit, on several
+dragons and turns. Where a condition fails (benches not alike, another
+kind of path, a bench whose arc could turn by pi/2, a dragon too short for
+the stretch, a later pass that could come near the peak, a proof that does
+not close) the whole chain is scanned over the whole window instead: a
+dragon whose head bench is as long as the others, say, whose later passes
+do come near (or above) the head's.
 """
 
 from __future__ import annotations
@@ -39,10 +102,12 @@ import numpy as np
 from .. import chain, tables
 from ..errors import DragonError
 from ..geometry import DragonGeometry
+from ..nearest import CONE_LIMIT_RAD
 from ..scenario import Scenario
 from ..turn import PIECE_NAMES, TurnMotion
 from .numerics import golden_max
-from .peak_proof import PeakProofError, Samples, backward_error, first_backward, prove_peak_blocks
+from .peak_proof import (PeakProofError, Samples, WalksBackwardError, backward_error, first_backward, prove_peak,
+                         prove_peak_blocks)
 
 # Coarse scan step in the head's arc length (m): this fraction of the shortest bench.
 _SCAN_STEP_FRACTION = 1.0 / 4.0
@@ -83,6 +148,8 @@ class SpeedLimit:
       tied_handles: every handle whose ratio equals the peak to 1e-9 relative there.
       where: the path piece holding the peak handle at the peak.
       scan_window_m: (start, end) of the head's arc length scanned (m).
+      method: how the peak was proved over the window: "reduced" (the handles around the turn, the rest
+        bounded; see the module) or "full scan" (every handle at every sample).
     """
 
     speed_limit_mps: float
@@ -96,6 +163,7 @@ class SpeedLimit:
     tied_handles: tuple[int, ...]
     where: str
     scan_window_m: tuple[float, float]
+    method: str = "full scan"
 
     def summary(self) -> dict:
         """Plain data for printing and summary.json: ``max_head_speed_mps``, ``peak_speed_ratio`` and where."""
@@ -386,7 +454,7 @@ def _search(chain_: _Chain, s: np.ndarray, block: int | None):
 
 
 def find_speed_limit(geometry: DragonGeometry, scenario: Scenario, *,
-                     block_handle_moments: int | None = BLOCK_HANDLE_MOMENTS) -> SpeedLimit:
+                     block_handle_moments: int | None = BLOCK_HANDLE_MOMENTS, reduce: bool = True) -> SpeedLimit:
     """The largest head speed on the question-4 path with every handle at or below ``scenario.speed_limit_mps``.
 
     Args:
@@ -394,6 +462,8 @@ def find_speed_limit(geometry: DragonGeometry, scenario: Scenario, *,
       scenario: turn pitch, turn-around diameter, radius ratio and speed limit.
       block_handle_moments: the most handle-moments whose chain is held at once (None: every sample at once;
         the same answer).
+      reduce: prove the peak from the handles around the turn where the module's conditions hold (False: always
+        scan every handle over the whole window; the same answer).
 
     Returns:
       The :class:`SpeedLimit`.
@@ -404,10 +474,15 @@ def find_speed_limit(geometry: DragonGeometry, scenario: Scenario, *,
     motion = unit_speed_motion(geometry, scenario)
     start, end = scan_window_m(motion)
     s = _coarse_grid(motion, start, end)
-    try:
-        handle, proof, _ = _search(_Chain(motion.path, geometry.handle_distance_m), s, block_handle_moments)
-    except PeakProofError as err:
-        raise SpeedLimitError(f"the peak speed ratio could not be proved: {err}") from err
+    found = _reduced(motion, s, block_handle_moments) if reduce else None
+    method = "reduced"
+    if found is None:
+        method = "full scan"
+        try:
+            found = _search(_Chain(motion.path, geometry.handle_distance_m), s, block_handle_moments)[:2]
+        except PeakProofError as err:
+            raise SpeedLimitError(f"the peak speed ratio could not be proved: {err}") from err
+    handle, proof = found
     peak, peak_s = proof.peak_ratio, proof.peak_head_s_m
     tied, piece = _at_peak(motion, peak_s, peak, max(int(handle.max()), proof.peak_handle) + 1)
     v_max = scenario.speed_limit_mps / peak
@@ -415,7 +490,116 @@ def find_speed_limit(geometry: DragonGeometry, scenario: Scenario, *,
         speed_limit_mps=scenario.speed_limit_mps, max_head_speed_mps=v_max, peak_speed_ratio=peak,
         peak_head_s_m=peak_s, peak_time_unit_speed_s=peak_s, peak_time_s=peak_s / v_max,
         peak_handle=tied[0], peak_handle_label=tables.handle_names(geometry.handles)[tied[0]],
-        tied_handles=tied, where=PIECE_NAMES[piece], scan_window_m=(start, end))
+        tied_handles=tied, where=PIECE_NAMES[piece], scan_window_m=(start, end), method=method)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Plan:
+    """Where the reduced proof of the module applies: the parts it needs, from the geometry alone.
+
+    Attributes:
+      samples: coarse samples up to and with s_e (the head's rear handle past the exit there).
+      handles: H + 1, the handles scanned up to s_e (handle H on the coil-in there).
+      log_ahead: ln B, the bound of ln R_i for the handles on the coil-out (fact 2).
+      stretch_m: (exit, exit + L): where the last handle past the exit can be (m of arc length).
+      body_handles: M + 1, the body chain's handles behind a handle on that stretch (handle M on the coil-in).
+    """
+
+    samples: int
+    handles: int
+    log_ahead: float
+    stretch_m: tuple[float, float]
+    body_handles: int
+
+
+def _first_handle_behind(d: np.ndarray, s_m: float) -> int:
+    """The first handle sure to be behind arc length 0 when the head is at ``s_m``: a bench's arc is at least
+    its chord, so handle i is at most s_m - (d_0 + ... + d_(i-1)) (m)."""
+    return int(np.searchsorted(np.cumsum(d), s_m, side="left")) + 1
+
+
+def _plan(motion: TurnMotion, s: np.ndarray) -> _Plan | None:
+    """The :class:`_Plan` of the reduced proof, or None where one of its conditions fails."""
+    path, d = motion.path, np.asarray(motion.geometry.handle_distance_m, dtype=float)
+    if d.size < 3 or not np.all(d[1:] == d[1]) or len(path.pieces) < 2:
+        return None
+    # Only the handle distances matter for the speeds: benches 1 .. N-1 alike in them is what fact 3 needs.
+    slope = [piece.polar_form() for piece in (path.pieces[0], path.pieces[-1])]
+    if slope[0] is None or slope[1] is None or not (slope[0][3] < 0 < slope[1][3]):
+        return None                                  # not a spiral in, then a spiral out
+    entry_u, exit_u = float(path.joint_u[0]), float(path.joint_u[-1])
+    k_in = float(np.max(np.abs(path.curvature_bounds(np.array([entry_u - 1.0]), np.array([entry_u]))[:2])))
+    k_out = float(np.max(np.abs(path.curvature_bounds(np.array([exit_u]), np.array([exit_u + 1.0]))[:2])))
+    inside = _arc_bound_m(d[1:2], k_in)                  # a body bench on the coil-in (fact 1)
+    outside = _arc_bound_m(d[:2], k_out)                 # the head bench and a body bench on the coil-out (fact 2)
+    head = _arc_bound_m(d[:1], path.max_curvature_per_m())
+    if inside is None or outside is None or head is None:
+        return None
+    if k_in * inside[0] >= CONE_LIMIT_RAD or np.any(k_out * outside >= CONE_LIMIT_RAD):
+        return None
+    exit_s = float(path.joint_s[-1])
+    samples = int(np.searchsorted(s, exit_s + head[0], side="left")) + 1
+    if samples >= s.size:
+        return None                                  # the window ends about when the head bench leaves the turn
+    handles = _first_handle_behind(d, float(s[samples - 1])) + 1
+    stretch = (exit_s, exit_s + float(outside[1]))
+    body_handles = _first_handle_behind(np.full(d.size, d[1]), stretch[1]) + 1
+    if handles > d.size or body_handles > d.size:
+        return None                                  # a short dragon: scanned whole
+    # Fact 2: the head bench's term and the body benches' telescoped sum; the rate bound on [exit, exit + 1]
+    # holds on the whole coil-out (it falls with rho past its peak, see CompositePath.curvature_bounds).
+    rate = float(path.curvature_bounds(np.array([exit_u]), np.array([exit_u + 1.0]))[2][0])
+    a_head, a_body = outside ** 2 / (6.0 * np.cos(k_out * outside))
+    drop_head, drop_body = rate * outside
+    log_ahead = float(a_head * k_out * drop_head + a_body * (k_out ** 2 + drop_body * k_out) / 2.0)
+    return _Plan(samples, handles, log_ahead, stretch, body_handles)
+
+
+def _reduced(motion: TurnMotion, s: np.ndarray, block: int | None):
+    """The module's reduced proof: (the candidates' handles, the :class:`~.peak_proof.PeakProof`), or None
+    where it does not apply and the whole window must be scanned.
+
+    Raises:
+      SpeedLimitError: where a handle walks backward on the samples up to s_e (the full scan would refuse the
+        turn for it too).
+    """
+    plan = _plan(motion, s)
+    if plan is None:
+        return None
+    path, d = motion.path, motion.geometry.handle_distance_m
+    early = _Chain(path, d[:plan.handles - 1])
+    try:
+        handle, proof, last_u = _search(early, s[:plan.samples], block)
+    except WalksBackwardError as err:
+        raise SpeedLimitError(f"the peak speed ratio could not be proved: {err}") from err
+    except PeakProofError:
+        return None
+    if not (last_u[1] >= path.joint_u[-1] and last_u[-1] <= path.joint_u[0]):
+        return None                                  # the bounds' positions not confirmed by the chain
+    if not _body_stays_below(path, d, plan, proof.peak_ratio / math.exp(plan.log_ahead + 1e-12)):
+        return None
+    return handle, proof
+
+
+def _body_stays_below(path, d: np.ndarray, plan: _Plan, allowed: float) -> bool:
+    """Whether the body chain behind a handle anywhere on the plan's stretch is proved to keep every ratio to
+    that handle at most ``allowed`` (times 1 + ``TOL_REL``), its handles behind the last one no faster (fact 1)."""
+    if not allowed >= 1.0:
+        return False                                 # the handle itself has ratio 1
+    body = _Chain(path, np.full(plan.body_handles - 1, d[1]))
+    a, b = plan.stretch_m
+    step = float(np.min(d)) * _SCAN_STEP_FRACTION
+    y = np.linspace(a, b, int(math.ceil((b - a) / step)) + 1)
+    state = body.states(y)
+    samples = Samples(y, state.u, state.speed_mps)
+    if samples.u[-1, -1] > path.joint_u[0] or first_backward(samples) is not None:
+        return False
+    try:
+        proof = prove_peak(path, body.distances_m, samples, allowed, a, 0,
+                           lambda h, lo, hi: _maximise(body, h, lo, hi))
+    except PeakProofError:
+        return False
+    return proof.peak_ratio <= allowed
 
 
 def _maximise(motion, handle: np.ndarray, lo: np.ndarray, hi: np.ndarray):
