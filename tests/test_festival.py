@@ -56,8 +56,13 @@ def test_minimum_pitch_is_the_same(long_dragon, answers):
 
 
 def test_speed_limit_is_the_same(long_dragon, answers):
-    long, ours = api.question5(long_dragon).summary, answers(5).summary
-    for key in ("max_head_speed_mps", "peak_speed_ratio", "peak_handle"):
+    long_answer = api.question5(long_dragon)
+    long, ours = long_answer.summary, answers(5).summary
+    for key in ("max_head_speed_mps", "peak_speed_ratio", "peak_handle", "peak_handle_label", "tied_handles",
+                "where"):
         assert long[key] == ours[key], key
+    # Proved, as the default dragon's, from the handles around the turn (dragon_mj.search.speed), not by
+    # solving all 1,001 handles over the 1,765 m window.
+    assert long_answer.detail.method == answers(5).detail.method == "reduced"
     # Where the peak is, found by a bracketing search over a window that spans the whole dragon: to 1e-6 s.
     assert long["peak_time_s_at_1_mps"] == pytest.approx(ours["peak_time_s_at_1_mps"], abs=1e-6)
