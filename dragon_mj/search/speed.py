@@ -69,8 +69,10 @@ is past the exit (from the head's arc bound, checked on the chain):
   it are no faster than it, at every moment up to s_e;
 * for s >= s_e, let K be the last handle past the exit (K >= 1, handle K +
   1 not past it): by 2 and 3 every ratio is at most B max(1, max_m
-  P_m(x_K)), and x_K lies between the exit and the front of a body bench
-  whose rear is at the exit, within L of the exit. So the body chain is
+  P_m(x_K)), and x_K is within L of the exit (every point between a
+  bench's handles is nearer its front handle than d, the rear being the
+  nearest root; so the coil-out part of bench K's arc, from the exit to
+  x_K, is no longer than L, by Schur's comparison). So the body chain is
   proved (by :func:`~.peak_proof.prove_peak`, its head at y over that
   stretch, cut behind its first handle on the coil-in as above) to stay at
   most peak / B: every ratio after s_e is at most the peak (times
