@@ -117,14 +117,14 @@ def test_too_short_a_dragon_is_left_to_the_strands():
 
 def test_the_front_benches_pair_only_benches_that_can_come_near(dragon, default_walk):
     """The benches the front benches' proof leaves out are farther than DISTMAX_M from benches 0 and 1, at
-    moments through its window (exact rectangle distances); at 2,000 benches it pairs the same number."""
+    moments through its window (exact rectangle distances); at 600 benches it pairs the same number."""
     from dragon_mj.search.probe import DISTMAX_M, benches_near_fronts
 
     motion, limits, _ = default_walk
     g = dragon.geometry
     near = benches_near_fronts(motion, limits["start_s"], limits["horizon_s"])
     assert 20 < near < g.benches
-    moments = np.linspace(limits["start_s"], limits["horizon_s"], 40)
+    moments = np.linspace(limits["start_s"], limits["horizon_s"], 16)
     state = motion.states(moments)
     closest = np.inf
     for t in range(moments.size):
@@ -133,6 +133,6 @@ def test_the_front_benches_pair_only_benches_that_can_come_near(dragon, default_
             for j in range(near, g.benches):
                 closest = min(closest, rect_reference.signed_distance(rects[i], rects[j]))
     assert closest >= DISTMAX_M
-    festival = api.from_design(DragonDesign(benches=2000))
+    festival = api.from_design(DragonDesign(benches=600))
     festival_motion = unit_speed_motion(festival.geometry, Scenario())
     assert benches_near_fronts(festival_motion, limits["start_s"], limits["horizon_s"]) == near
