@@ -88,17 +88,12 @@ class Playback:
 
 def build_parser() -> argparse.ArgumentParser:
     """The parser of ``python -m dragon_mj.view``."""
-    from .render.command import add_render_scenario_flags
-    from .render.scenes import SCENES
+    from .render.command import add_dragon_flags, add_render_scenario_flags
 
     p = OneLineParser(prog="python -m dragon_mj.view",
                       description="The bench dragon moving in MuJoCo's viewer: space pauses, arrows step 1 s, "
                                   "[ and ] change the speed.")
-    p.add_argument("--model", type=Path, default=None, help="dragon MJCF model (default: models/bench_dragon.xml)")
-    p.add_argument("--scene", choices=SCENES, default="coil", help="coil (questions 1-2) or turn (question 4)")
-    p.add_argument("--start", type=float, default=None, help="start time, s (default: coil 0, turn -100)")
-    p.add_argument("--end", type=float, default=None,
-                   help="end time, s (default: coil the first contact, turn 100)")
+    add_dragon_flags(p, "start time, s", "end time, s")
     p.add_argument("--rate", type=float, default=1.0,
                    help="playback speed, simulation seconds per second (%(default)g: real time)")
     p.add_argument("--exit-after", type=float, default=None, metavar="SECONDS",

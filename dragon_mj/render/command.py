@@ -69,25 +69,52 @@ def clip_argv(spec: ClipSpec, model_path: Path | None, scenario: Scenario) -> li
     return argv + render_scenario_argv(scenario)
 
 
+def add_dragon_flags(parser: argparse.ArgumentParser, start_help: str, end_help: str) -> None:
+    """Add the flags of every command that shows the dragon's motion (``python -m dragon_mj.render``,
+    ``dragon_mj.view``, ``dragon_mj.render.timing``): ``--model``, ``--scene``, ``--start`` and ``--end``
+    (the scenario flags that change a picture come with :func:`add_render_scenario_flags`).
+
+    ``start_help`` and ``end_help`` say what the two times (s) are to this command; the scenes' defaults are
+    added to them.
+    """
+    defaults = Scenario()
+    parser.add_argument("--model", type=Path, default=None, help="dragon MJCF model (default: models/bench_dragon.xml)")
+    parser.add_argument("--scene", choices=SCENES, default="coil", help="coil (questions 1-2) or turn (question 4)")
+    parser.add_argument("--start", type=float, default=None,
+                        help=f"{start_help} (default: coil 0, turn {defaults.q4_start_s:g})")
+    parser.add_argument("--end", type=float, default=None,
+                        help=f"{end_help} (default: coil the first contact, turn {defaults.q4_end_s:g})")
+
+
+def add_frame_flags(parser: argparse.ArgumentParser) -> None:
+    """Add the flags of a clip's frames (``--fps``, ``--speedup``, ``--width``, ``--height``, ``--camera``), as
+    ``python -m dragon_mj.render`` and ``dragon_mj.render.timing`` take them."""
+    parser.add_argument("--fps", type=float, default=DEFAULT_FPS, help="video frames per second (%(default)g)")
+    parser.add_argument("--speedup", type=float, default=DEFAULT_SPEEDUP,
+                        help="simulation seconds per video second (%(default)g)")
+    parser.add_argument("--width", type=int, default=DEFAULT_WIDTH, help="frame width, pixels, even (%(default)s)")
+    parser.add_argument("--height", type=int, default=DEFAULT_HEIGHT,
+                        help="frame height, pixels, even (%(default)s)")
+    parser.add_argument("--camera", choices=CAMERAS, default="top",
+                        help="top (coil: the whole dragon, zooming in as it coils; turn: the turn-around disc and "
+                             "the S-curve) or chase (follows the head)")
+
+
+def clip_spec(args: argparse.Namespace, **fields) -> ClipSpec:
+    """The :class:`ClipSpec` of the flags of :func:`add_dragon_flags` and :func:`add_frame_flags` in ``args``;
+    ``fields`` give the rest (``out``, ``hold_s``) or replace any."""
+    return ClipSpec(**{"scene": args.scene, "start_s": args.start, "end_s": args.end, "fps": args.fps,
+                       "speedup": args.speedup, "width": args.width, "height": args.height, "camera": args.camera,
+                       **fields})
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser of ``python -m dragon_mj.render`` (its flags mirror :class:`ClipSpec` and the scenario's)."""
     p = OneLineParser(prog="python -m dragon_mj.render",
                 description="Render the bench dragon's coil-in or turn-around to an MP4, off-screen "
                             "(EGL, else OSMesa).")
-    p.add_argument("--model", type=Path, default=None, help="dragon MJCF model (default: models/bench_dragon.xml)")
-    p.add_argument("--scene", choices=SCENES, default="coil", help="coil (questions 1-2) or turn (question 4)")
-    p.add_argument("--start", type=float, default=None,
-                   help="first frame's simulation time, s (default: coil 0, turn -100)")
-    p.add_argument("--end", type=float, default=None,
-                   help="end of the clip, s, not itself a frame (default: coil the termination time, turn 100)")
-    p.add_argument("--fps", type=float, default=DEFAULT_FPS, help="video frames per second (%(default)g)")
-    p.add_argument("--speedup", type=float, default=DEFAULT_SPEEDUP,
-                   help="simulation seconds per video second (%(default)g)")
-    p.add_argument("--width", type=int, default=DEFAULT_WIDTH, help="frame width, pixels, even (%(default)s)")
-    p.add_argument("--height", type=int, default=DEFAULT_HEIGHT, help="frame height, pixels, even (%(default)s)")
-    p.add_argument("--camera", choices=CAMERAS, default="top",
-                   help="top (coil: the whole dragon, zooming in as it coils; turn: the turn-around disc and the "
-                        "S-curve) or chase (follows the head)")
+    add_dragon_flags(p, "first frame's simulation time, s", "end of the clip, s, not itself a frame")
+    add_frame_flags(p)
     p.add_argument("--out", type=Path, default=None, help="output MP4 (default: render/<scene>_<camera>.mp4)")
     p.add_argument("--hold", type=float, default=None,
                    help="seconds of video to hold the first contact's frame (else the last frame); default 2 s "
@@ -105,8 +132,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command on ``argv`` (default: ``sys.argv[1:]``); return its exit status (EXIT_*)."""
     args = build_parser().parse_args(argv)
     previous = signal.signal(signal.SIGTERM, _terminate)
-    spec = ClipSpec(scene=args.scene, start_s=args.start, end_s=args.end, fps=args.fps, speedup=args.speedup,
-                    width=args.width, height=args.height, camera=args.camera, out=args.out, hold_s=args.hold)
+    spec = clip_spec(args, out=args.out, hold_s=args.hold)
     try:
         scenario = scenario_from_args(args)
         try:
