@@ -15,9 +15,13 @@
   1920x1080 off-screen buffer (dragon_mj.render raises it to the requested
   frame size), no shadow map and no multisampling (each costs about a factor
   of 8 on a CPU renderer), near and far clipping planes as fractions of the
-  extent, and 12-sided handles (the 446 handle cylinders dominate the
+  extent, 12-sided handles (the 446 handle cylinders dominate the
   triangle count; MuJoCo's default 28 slices halve the frame rate on a CPU
-  renderer for no visible gain at these scales). dragon_mj.render hides the
+  renderer for no visible gain at these scales), and box faces drawn as one
+  quad each (numquads="1"; MuJoCo's default 4 splits each face into 4x4 for
+  lights that vary across it, which the stage's directional lights do not:
+  the same frames but for a few edge pixels, and the renderer's CPU time a
+  quarter less at 223 benches, half at 2,000). dragon_mj.render hides the
   sites (they sit inside the handles).
 -->
 <mujoco model="dragon_stage">
@@ -25,7 +29,7 @@
   <visual>
     <global offwidth="1920" offheight="1080" />
     <map znear="0.01" zfar="50" />
-    <quality shadowsize="0" offsamples="0" numslices="12" numstacks="2" />
+    <quality shadowsize="0" offsamples="0" numslices="12" numstacks="2" numquads="1" />
     <headlight ambient="0.35 0.35 0.35" diffuse="0.35 0.35 0.35" specular="0 0 0" />
     <rgba haze="0.12 0.13 0.15 1" />
   </visual>
