@@ -61,7 +61,8 @@ class ClipResult:
                 f"t = {self.times_s[0]:.2f} .. {self.times_s[-1]:.2f} s; "
                 f"{self.frames_per_s:.1f} frames/s ({len(self.times_s)} frames in {t.wall_s:.2f} s; render thread: "
                 f"pose {t.pose_s:.2f} s, scene update {t.scene_s:.2f} s, renderer {t.render_s:.2f} s; "
-                f"alongside: overlay {t.overlay_s:.2f} s, encoder {t.encode_s:.2f} s) via {self.backend}")
+                f"alongside: overlay {t.overlay_s:.2f} s, encoder {t.encode_s:.2f} s; CPU: {t.cpu_s:.2f} s here, "
+                f"{t.encoder_cpu_s:.2f} s ffmpeg) via {self.backend}")
 
 
 @dataclasses.dataclass

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import queue
+import resource
 import threading
 import time
 from pathlib import Path
@@ -40,8 +41,10 @@ class Terminated(KeyboardInterrupt):
 
 @dataclasses.dataclass
 class LoopTimes:
-    """Where the frame loop's time went (s). The first three are on the render thread, the last two on the
-    worker, which runs alongside: ``wall_s`` is less than their sum when they overlap."""
+    """Where the frame loop's time went (s). Pose, scene update and renderer are on the render thread, overlay
+    and encoder on the worker, which runs alongside: ``wall_s`` is less than their sum when they overlap.
+    ``cpu_s`` is the CPU time of this process over the loop (every thread: the renderer's own threads too),
+    ``encoder_cpu_s`` that of the ffmpeg process; their sum over ``wall_s`` is how many cores were busy."""
 
     wall_s: float = 0.0
     pose_s: float = 0.0
@@ -49,6 +52,14 @@ class LoopTimes:
     render_s: float = 0.0
     overlay_s: float = 0.0
     encode_s: float = 0.0
+    cpu_s: float = 0.0
+    encoder_cpu_s: float = 0.0
+
+
+def _cpu_s(who: int) -> float:
+    """User and system CPU time (s) of this process (RUSAGE_SELF) or of its ended children (RUSAGE_CHILDREN)."""
+    usage = resource.getrusage(who)
+    return usage.ru_utime + usage.ru_stime
 
 
 def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int,
@@ -104,7 +115,7 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
 
     try:
         with atomic_path(out) as tmp:
-            start = time.perf_counter()
+            start, cpu, children = time.perf_counter(), _cpu_s(resource.RUSAGE_SELF), _cpu_s(resource.RUSAGE_CHILDREN)
             with mujoco.Renderer(model, spec.height, spec.width) as renderer, \
                     mediapy.VideoWriter(tmp, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
                                          ffmpeg_args=["-preset", VIDEO_PRESET]) as writer:
@@ -129,6 +140,8 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
                 if failure:
                     raise failure[0]
             times.wall_s = time.perf_counter() - start
+            times.cpu_s = _cpu_s(resource.RUSAGE_SELF) - cpu
+            times.encoder_cpu_s = _cpu_s(resource.RUSAGE_CHILDREN) - children  # ffmpeg, ended with the writer
     except BaseException as err:
         interrupt = err if isinstance(err, KeyboardInterrupt) else err.__context__
         if isinstance(interrupt, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):
