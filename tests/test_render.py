@@ -303,6 +303,32 @@ def test_dragon_is_where_the_kinematics_puts_it():
     assert result["head_geom"] in ("head_look", "head_front_handle"), result
 
 
+def test_top_view_frames_are_the_same_without_mipmaps():
+    """The renderer setting that makes top views cheaper on llvmpipe (textures sampled without mipmaps) leaves
+    the frames as MuJoCo's own setting draws them: the floor is magnified there."""
+    result = run_python("""
+        import json
+        import numpy as np
+        from dragon_mj import render
+        clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=0.0, end_s=400.0, fps=0.01, speedup=1,
+                                                   width=640, height=360))
+        import mujoco
+        from OpenGL import GL
+        frames, changed, filters = [], [], []
+        for tuned in (False, True):
+            with mujoco.Renderer(clip.model, 360, 640) as renderer:
+                if tuned:
+                    changed.append(render.gl.sample_textures_without_mipmaps(renderer))
+                    GL.glBindTexture(GL.GL_TEXTURE_2D, int(renderer._mjr_context.texture[0]))
+                    filters.append(int(GL.glGetTexParameteriv(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER)))
+                frames.append(np.array([clip.frame(renderer, k) for k in range(len(clip.times_s))], dtype=int))
+        print(json.dumps({"changed": changed[0], "linear": filters[0] == GL.GL_LINEAR, "frames": len(frames[0]),
+                          "max_difference": int(np.abs(frames[1] - frames[0]).max())}))
+    """)
+    assert result["changed"] == 1 and result["linear"], result  # the floor's texture
+    assert result["frames"] == 4 and result["max_difference"] <= 1, result
+
+
 def test_first_contact_is_red_ringed_with_an_inset_and_held(tmp_path):
     """With a first contact inside the clip, its frame is added, the pair drawn red with rings and the
     zoomed inset in the bottom-left corner, and that frame held DEFAULT_HOLD_S."""

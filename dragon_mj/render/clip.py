@@ -15,7 +15,7 @@ from ..scenario import Scenario
 from .cameras import TOP_SMOOTHING_S, TURN_VIEW_RADII, scene_option, top_camera_track, zoom_camera
 from .encode import LoopTimes, encode_frames
 from .errors import RenderError
-from .gl import choose_gl
+from .gl import choose_gl, sample_textures_without_mipmaps
 from .overlay import INSET_SPAN_M, Overlay
 from .poser import Poser
 from .scenes import default_end, default_start, find_first_contact, scene_motion, shows_contact
@@ -104,6 +104,12 @@ class Clip:
     def scene_option(self) -> "mujoco.MjvOption":
         """The visual options the frames are rendered with."""
         return self._option
+
+    def setup_renderer(self, renderer) -> None:
+        """Settings of ``renderer`` that cost the CPU renderer less for the same frames: the top view's floor is
+        sampled without mipmaps (:func:`~dragon_mj.render.gl.sample_textures_without_mipmaps`)."""
+        if self.spec.camera == "top":
+            sample_textures_without_mipmaps(renderer)
 
     def render(self, renderer, k: int, times: LoopTimes | None = None):
         """Pose and render frame ``k`` (this thread, which owns the GL context); what :meth:`finish` draws on."""
@@ -207,7 +213,7 @@ def render_clip(spec: ClipSpec = ClipSpec(), model_path: Path | None = None, sce
     (log or (lambda line: print(line, file=sys.stderr)))(f"render: OpenGL through {clip.backend}")
     out = spec.out_path()
     times = encode_frames(spec, out, len(clip.times_s), clip.hold_at, clip.hold, clip.render, clip.finish,
-                          clip.model, progress)
+                          clip.model, progress, clip.setup_renderer)
     return ClipResult(out, len(clip.times_s) + clip.hold, clip.times_s, spec.width, spec.height, clip.backend,
                       times, len(clip.times_s) / times.wall_s,
                       clip.termination.time_s if clip.termination is not None else None)

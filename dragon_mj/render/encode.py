@@ -63,12 +63,14 @@ def _cpu_s(who: int) -> float:
 
 
 def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int,
-                  render_frame: Callable, finish_frame: Callable, model, progress: bool) -> LoopTimes:
+                  render_frame: Callable, finish_frame: Callable, model, progress: bool,
+                  setup_renderer: Callable | None = None) -> LoopTimes:
     """Render ``count`` frames, frame ``hold_at`` repeated ``hold`` more times, into the MP4 ``out``.
 
     ``render_frame(renderer, k, times)`` poses and renders frame ``k`` on this
     thread and returns what ``finish_frame(item)`` (on the worker) turns into
-    the final RGB frame (height, width, 3). The temporary file is renamed to
+    the final RGB frame (height, width, 3); ``setup_renderer(renderer)``, when
+    given, runs once before the first frame. The temporary file is renamed to
     ``out`` only when complete, and removed on any failure or interruption.
     """
     import imageio_ffmpeg
@@ -119,6 +121,8 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
             with mujoco.Renderer(model, spec.height, spec.width) as renderer, \
                     mediapy.VideoWriter(tmp, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
                                          ffmpeg_args=["-preset", VIDEO_PRESET]) as writer:
+                if setup_renderer is not None:
+                    setup_renderer(renderer)
                 worker = threading.Thread(target=work, args=(writer,), name="overlay-encode", daemon=True)
                 worker.start()
                 try:

@@ -1,7 +1,9 @@
-"""Choosing the off-screen OpenGL backend: EGL, else OSMesa, each probed in a subprocess.
+"""Choosing the off-screen OpenGL backend: EGL, else OSMesa, each probed in a subprocess; and one setting of
+MuJoCo's GL context that a CPU renderer pays for (:func:`sample_textures_without_mipmaps`).
 
 MuJoCo reads ``MUJOCO_GL`` when it is first imported, so the choice must come
-before the process's first ``import mujoco``; this module never imports it.
+before the process's first ``import mujoco``; this module never imports it at
+its top.
 """
 
 from __future__ import annotations
@@ -117,3 +119,35 @@ def choose_gl(candidates: Sequence[str] = GL_BACKENDS) -> str:
            else f"the Debian packages {' '.join(p for b in GL_BACKENDS for p in GL_PACKAGES[b])} are installed, "
                 "so check the GPU driver or unset MUJOCO_GL")
     raise GLUnavailable(f"no off-screen OpenGL ({'; '.join(failures)}); {fix}")
+
+
+def sample_textures_without_mipmaps(renderer) -> int:
+    """Make ``renderer`` (a ``mujoco.Renderer``, its GL context current) sample its 2D textures bilinearly from
+    the full-size image, not trilinearly between mipmap levels, which is MuJoCo's setting.
+
+    For the stage's floor seen from straight above, the texture is magnified
+    (a check is more pixels than texels), where both settings take the same
+    bilinear sample: the frames are the same to the pixel (or one level of
+    one channel where a far top view shrinks it a little), and Mesa's
+    llvmpipe draws the floor a third faster (its mipmapped path works out a
+    level of detail for every pixel). A slanted view (the chase camera) keeps
+    the mipmaps: without them the far checks alias.
+
+    Returns how many textures were changed (0 when this MuJoCo's ``Renderer``
+    does not expose its ``MjrContext`` as ``_mjr_context``: the frames are
+    then drawn with MuJoCo's setting).
+    """
+    import mujoco
+    from OpenGL import GL
+
+    context = getattr(renderer, "_mjr_context", None)
+    if context is None:
+        return 0
+    changed = 0
+    for k in range(context.ntexture):
+        if context.textureType[k] == mujoco.mjtTexture.mjTEXTURE_2D:
+            GL.glBindTexture(GL.GL_TEXTURE_2D, int(context.texture[k]))
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR)
+            changed += 1
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+    return changed
