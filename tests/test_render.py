@@ -167,6 +167,22 @@ def test_help_offers_no_flag_that_does_nothing_for_a_picture():
     assert "--pitch" in text and "--turn-pitch" in text
 
 
+def test_timing_prints_each_stage_and_the_frame_loop():
+    """``python -m dragon_mj.render.timing`` prints figures (it checks none): each stage alone, the renderer's
+    floor, and the frame loop of the render command."""
+    done = subprocess.run([sys.executable, "-m", "dragon_mj.render.timing", "--frames", "3", "--repeats", "1",
+                           "--width", "160", "--height", "90", "--start", "100"], cwd=REPO, env=_env(),
+                          capture_output=True, text=True, timeout=SUBPROCESS_TIMEOUT_S)
+    assert done.returncode == 0, done.stderr[-3000:]
+    out = done.stdout
+    for words in ("160x90, 223 benches, 3 frames", "mjr_render", "draw", "readPixels", "overlay", "encoder",
+                  "empty scene", "frame loop as python -m dragon_mj.render runs it", "cores busy"):
+        assert words in out, out
+    bad = subprocess.run([sys.executable, "-m", "dragon_mj.render.timing", "--frames", "-1"], cwd=REPO, env=_env(),
+                         capture_output=True, text=True, timeout=SUBPROCESS_TIMEOUT_S)
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr
+
+
 def test_gl_error_names_the_missing_packages(monkeypatch):
     monkeypatch.setattr(gl, "_GL_CHOSEN", None)
     monkeypatch.setattr(gl, "probe_gl", lambda backend: (False, f"{backend} cannot start"))

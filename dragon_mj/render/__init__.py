@@ -36,6 +36,7 @@ Modules, one job each:
 - :mod:`.clip`: :func:`prepare_clip` and :func:`render_clip`.
 - :mod:`.default_clips`: the clips of ``python -m dragon_mj.run --render``.
 - :mod:`.command`: the command line (flags, :func:`main`, exit statuses).
+- :mod:`.timing`: ``python -m dragon_mj.render.timing``, where a frame's time goes (figures only).
 """
 
 from __future__ import annotations

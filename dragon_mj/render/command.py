@@ -108,13 +108,20 @@ def clip_spec(args: argparse.Namespace, **fields) -> ClipSpec:
                        **fields})
 
 
+def clip_parser(prog: str, description: str, end_help: str) -> OneLineParser:
+    """A parser of a command that makes a clip's frames, with the flags of :func:`add_dragon_flags` (``--end``
+    saying ``end_help``) and :func:`add_frame_flags`; the command adds its own, then the scenario's
+    (:func:`add_render_scenario_flags`)."""
+    parser = OneLineParser(prog=prog, description=description)
+    add_dragon_flags(parser, "first frame's simulation time, s", end_help)
+    add_frame_flags(parser)
+    return parser
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser of ``python -m dragon_mj.render`` (its flags mirror :class:`ClipSpec` and the scenario's)."""
-    p = OneLineParser(prog="python -m dragon_mj.render",
-                description="Render the bench dragon's coil-in or turn-around to an MP4, off-screen "
-                            "(EGL, else OSMesa).")
-    add_dragon_flags(p, "first frame's simulation time, s", "end of the clip, s, not itself a frame")
-    add_frame_flags(p)
+    p = clip_parser("python -m dragon_mj.render", "Render the bench dragon's coil-in or turn-around to an MP4, "
+                    "off-screen (EGL, else OSMesa).", "end of the clip, s, not itself a frame")
     p.add_argument("--out", type=Path, default=None, help="output MP4 (default: render/<scene>_<camera>.mp4)")
     p.add_argument("--hold", type=float, default=None,
                    help="seconds of video to hold the first contact's frame (else the last frame); default 2 s "

@@ -56,10 +56,21 @@ class LoopTimes:
     encoder_cpu_s: float = 0.0
 
 
-def _cpu_s(who: int) -> float:
+def cpu_s(who: int = resource.RUSAGE_SELF) -> float:
     """User and system CPU time (s) of this process (RUSAGE_SELF) or of its ended children (RUSAGE_CHILDREN)."""
     usage = resource.getrusage(who)
     return usage.ru_utime + usage.ru_stime
+
+
+def video_writer(path: Path, spec: ClipSpec):
+    """The MP4 writer of a clip's frames (mediapy through imageio-ffmpeg's ffmpeg: H.264 at VIDEO_CRF and
+    VIDEO_PRESET), to enter as a context."""
+    import imageio_ffmpeg
+    import mediapy
+
+    mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
+    return mediapy.VideoWriter(path, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
+                               ffmpeg_args=["-preset", VIDEO_PRESET])
 
 
 def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int,
@@ -73,12 +84,9 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
     given, runs once before the first frame. The temporary file is renamed to
     ``out`` only when complete, and removed on any failure or interruption.
     """
-    import imageio_ffmpeg
-    import mediapy
     import mujoco
     from tqdm import tqdm
 
-    mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
     times = LoopTimes()
     frames: queue.Queue = queue.Queue(QUEUE_FRAMES)
     stop = threading.Event()
@@ -117,10 +125,8 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
 
     try:
         with atomic_path(out) as tmp:
-            start, cpu, children = time.perf_counter(), _cpu_s(resource.RUSAGE_SELF), _cpu_s(resource.RUSAGE_CHILDREN)
-            with mujoco.Renderer(model, spec.height, spec.width) as renderer, \
-                    mediapy.VideoWriter(tmp, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
-                                         ffmpeg_args=["-preset", VIDEO_PRESET]) as writer:
+            start, cpu, children = time.perf_counter(), cpu_s(resource.RUSAGE_SELF), cpu_s(resource.RUSAGE_CHILDREN)
+            with mujoco.Renderer(model, spec.height, spec.width) as renderer, video_writer(tmp, spec) as writer:
                 if setup_renderer is not None:
                     setup_renderer(renderer)
                 worker = threading.Thread(target=work, args=(writer,), name="overlay-encode", daemon=True)
@@ -144,8 +150,8 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
                 if failure:
                     raise failure[0]
             times.wall_s = time.perf_counter() - start
-            times.cpu_s = _cpu_s(resource.RUSAGE_SELF) - cpu
-            times.encoder_cpu_s = _cpu_s(resource.RUSAGE_CHILDREN) - children  # ffmpeg, ended with the writer
+            times.cpu_s = cpu_s(resource.RUSAGE_SELF) - cpu
+            times.encoder_cpu_s = cpu_s(resource.RUSAGE_CHILDREN) - children  # ffmpeg, ended with the writer
     except BaseException as err:
         interrupt = err if isinstance(err, KeyboardInterrupt) else err.__context__
         if isinstance(interrupt, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):

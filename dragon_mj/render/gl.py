@@ -121,6 +121,12 @@ def choose_gl(candidates: Sequence[str] = GL_BACKENDS) -> str:
     raise GLUnavailable(f"no off-screen OpenGL ({'; '.join(failures)}); {fix}")
 
 
+def mjr_context(renderer):
+    """The ``MjrContext`` of a ``mujoco.Renderer`` (which keeps it as ``_mjr_context``), or None where this
+    MuJoCo's Renderer keeps it otherwise."""
+    return getattr(renderer, "_mjr_context", None)
+
+
 def sample_textures_without_mipmaps(renderer) -> int:
     """Make ``renderer`` (a ``mujoco.Renderer``, its GL context current) sample its 2D textures bilinearly from
     the full-size image, not trilinearly between mipmap levels, which is MuJoCo's setting.
@@ -140,7 +146,7 @@ def sample_textures_without_mipmaps(renderer) -> int:
     import mujoco
     from OpenGL import GL
 
-    context = getattr(renderer, "_mjr_context", None)
+    context = mjr_context(renderer)
     if context is None:
         return 0
     changed = 0
