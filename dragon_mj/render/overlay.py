@@ -163,14 +163,19 @@ class Overlay:
         frame[top:bottom, left:right] = np.asarray(img)
 
     def _blend_legend(self, frame: np.ndarray) -> None:
-        """Alpha-blend the legend (RGBA) into the frame at its place."""
+        """Alpha-blend the legend (RGBA) into the frame at its place (copy it, where it is opaque throughout:
+        the same pixels, at a tenth of the cost)."""
         if not hasattr(self, "_legend_premultiplied"):  # integer blend: a float one costs ten times more
             rgba = np.asarray(self.legend, dtype=np.uint16)
             self._legend_premultiplied = rgba[..., :3] * rgba[..., 3:] + 127
             self._legend_keep = 255 - rgba[..., 3:]
+            self._legend_rgb = rgba[..., :3].astype(np.uint8) if not self._legend_keep.any() else None
         x, y = max(0, self.legend_xy[0]), self.legend_xy[1]
         part = frame[y:y + self._legend_keep.shape[0], x:x + self._legend_keep.shape[1]]  # cut to a tiny frame
         h, w = part.shape[:2]
+        if self._legend_rgb is not None:
+            part[:] = self._legend_rgb[:h, :w]
+            return
         part[:] = ((part * self._legend_keep[:h, :w] + self._legend_premultiplied[:h, :w]) // 255).astype(np.uint8)
 
     def _paste_inset(self, frame: np.ndarray, zoomed: np.ndarray) -> None:
