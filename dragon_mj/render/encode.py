@@ -62,15 +62,21 @@ def cpu_s(who: int = resource.RUSAGE_SELF) -> float:
     return usage.ru_utime + usage.ru_stime
 
 
-def video_writer(path: Path, spec: ClipSpec):
-    """The MP4 writer of a clip's frames (mediapy through imageio-ffmpeg's ffmpeg: H.264 at VIDEO_CRF and
-    VIDEO_PRESET), to enter as a context."""
+def import_mediapy():
+    """mediapy, pointed at imageio-ffmpeg's ffmpeg. Its first import takes a third of a second (it brings
+    matplotlib), which a timed loop imports before its clock starts."""
     import imageio_ffmpeg
     import mediapy
 
     mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
-    return mediapy.VideoWriter(path, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
-                               ffmpeg_args=["-preset", VIDEO_PRESET])
+    return mediapy
+
+
+def video_writer(path: Path, spec: ClipSpec):
+    """The MP4 writer of a clip's frames (mediapy through imageio-ffmpeg's ffmpeg: H.264 at VIDEO_CRF and
+    VIDEO_PRESET), to enter as a context."""
+    return import_mediapy().VideoWriter(path, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
+                                        ffmpeg_args=["-preset", VIDEO_PRESET])
 
 
 def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int,
@@ -87,6 +93,7 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
     import mujoco
     from tqdm import tqdm
 
+    import_mediapy()
     times = LoopTimes()
     frames: queue.Queue = queue.Queue(QUEUE_FRAMES)
     stop = threading.Event()

@@ -43,7 +43,7 @@ import numpy as np
 from ..cli import EXIT_BAD_INPUT, scenario_from_args
 from ..errors import DragonError
 from .command import EXIT_CANNOT_RENDER, add_render_scenario_flags, clip_parser, clip_spec
-from .encode import EncodeError, LoopTimes, cpu_s, encode_frames, video_writer
+from .encode import EncodeError, LoopTimes, cpu_s, encode_frames, import_mediapy, video_writer
 from .errors import RenderError
 from .gl import GLUnavailable, choose_gl, mjr_context
 
@@ -138,8 +138,7 @@ def time_encoder(spec, frames: list[np.ndarray], folder: Path) -> tuple[float, f
     """Wall and CPU time (s) of this process writing ``frames`` into ffmpeg, and ffmpeg's CPU time (s)."""
     import resource
 
-    import mediapy  # noqa: F401 (imported before the clocks start: it brings matplotlib, a third of a second)
-
+    import_mediapy()
     wall, here, children = time.perf_counter(), cpu_s(), cpu_s(resource.RUSAGE_CHILDREN)
     with video_writer(folder / "encoder.mp4", spec) as writer:
         for frame in frames:
