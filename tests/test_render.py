@@ -167,6 +167,22 @@ def test_help_offers_no_flag_that_does_nothing_for_a_picture():
     assert "--pitch" in text and "--turn-pitch" in text
 
 
+def test_timing_prints_each_stage_and_the_frame_loop():
+    """``python -m dragon_mj.render.timing`` prints figures (it checks none): each stage alone, the renderer's
+    floor, and the frame loop of the render command."""
+    done = subprocess.run([sys.executable, "-m", "dragon_mj.render.timing", "--frames", "3", "--repeats", "1",
+                           "--width", "160", "--height", "90", "--start", "100"], cwd=REPO, env=_env(),
+                          capture_output=True, text=True, timeout=SUBPROCESS_TIMEOUT_S)
+    assert done.returncode == 0, done.stderr[-3000:]
+    out = done.stdout
+    for words in ("160x90, 223 benches, 3 frames", "mjr_render", "draw", "readPixels", "overlay", "encoder",
+                  "empty scene", "frame loop as python -m dragon_mj.render runs it", "cores busy"):
+        assert words in out, out
+    bad = subprocess.run([sys.executable, "-m", "dragon_mj.render.timing", "--frames", "-1"], cwd=REPO, env=_env(),
+                         capture_output=True, text=True, timeout=SUBPROCESS_TIMEOUT_S)
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr
+
+
 def test_gl_error_names_the_missing_packages(monkeypatch):
     monkeypatch.setattr(gl, "_GL_CHOSEN", None)
     monkeypatch.setattr(gl, "probe_gl", lambda backend: (False, f"{backend} cannot start"))
@@ -301,6 +317,32 @@ def test_dragon_is_where_the_kinematics_puts_it():
     assert result["inside"] == result["benches"]  # the top camera frames the whole dragon
     assert result["matches"] >= 0.98 * result["benches"], result
     assert result["head_geom"] in ("head_look", "head_front_handle"), result
+
+
+def test_top_view_frames_are_the_same_without_mipmaps():
+    """The renderer setting that makes top views cheaper on llvmpipe (textures sampled without mipmaps) leaves
+    the frames as MuJoCo's own setting draws them: the floor is magnified there."""
+    result = run_python("""
+        import json
+        import numpy as np
+        from dragon_mj import render
+        clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=0.0, end_s=400.0, fps=0.01, speedup=1,
+                                                   width=640, height=360))
+        import mujoco
+        from OpenGL import GL
+        frames, changed, filters = [], [], []
+        for tuned in (False, True):
+            with mujoco.Renderer(clip.model, 360, 640) as renderer:
+                if tuned:
+                    changed.append(render.gl.sample_textures_without_mipmaps(renderer))
+                    GL.glBindTexture(GL.GL_TEXTURE_2D, int(renderer._mjr_context.texture[0]))
+                    filters.append(int(GL.glGetTexParameteriv(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER)))
+                frames.append(np.array([clip.frame(renderer, k) for k in range(len(clip.times_s))], dtype=int))
+        print(json.dumps({"changed": changed[0], "linear": filters[0] == GL.GL_LINEAR, "frames": len(frames[0]),
+                          "max_difference": int(np.abs(frames[1] - frames[0]).max())}))
+    """)
+    assert result["changed"] == 1 and result["linear"], result  # the floor's texture
+    assert result["frames"] == 4 and result["max_difference"] <= 1, result
 
 
 def test_first_contact_is_red_ringed_with_an_inset_and_held(tmp_path):

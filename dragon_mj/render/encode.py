@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import queue
+import resource
 import threading
 import time
 from pathlib import Path
@@ -40,8 +41,10 @@ class Terminated(KeyboardInterrupt):
 
 @dataclasses.dataclass
 class LoopTimes:
-    """Where the frame loop's time went (s). The first three are on the render thread, the last two on the
-    worker, which runs alongside: ``wall_s`` is less than their sum when they overlap."""
+    """Where the frame loop's time went (s). Pose, scene update and renderer are on the render thread, overlay
+    and encoder on the worker, which runs alongside: ``wall_s`` is less than their sum when they overlap.
+    ``cpu_s`` is the CPU time of this process over the loop (every thread: the renderer's own threads too),
+    ``encoder_cpu_s`` that of the ffmpeg process; their sum over ``wall_s`` is how many cores were busy."""
 
     wall_s: float = 0.0
     pose_s: float = 0.0
@@ -49,23 +52,48 @@ class LoopTimes:
     render_s: float = 0.0
     overlay_s: float = 0.0
     encode_s: float = 0.0
+    cpu_s: float = 0.0
+    encoder_cpu_s: float = 0.0
+
+
+def cpu_s(who: int = resource.RUSAGE_SELF) -> float:
+    """User and system CPU time (s) of this process (RUSAGE_SELF) or of its ended children (RUSAGE_CHILDREN)."""
+    usage = resource.getrusage(who)
+    return usage.ru_utime + usage.ru_stime
+
+
+def import_mediapy():
+    """mediapy, pointed at imageio-ffmpeg's ffmpeg. Its first import takes a third of a second (it brings
+    matplotlib), which a timed loop imports before its clock starts."""
+    import imageio_ffmpeg
+    import mediapy
+
+    mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
+    return mediapy
+
+
+def video_writer(path: Path, spec: ClipSpec):
+    """The MP4 writer of a clip's frames (mediapy through imageio-ffmpeg's ffmpeg: H.264 at VIDEO_CRF and
+    VIDEO_PRESET), to enter as a context."""
+    return import_mediapy().VideoWriter(path, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
+                                        ffmpeg_args=["-preset", VIDEO_PRESET])
 
 
 def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int,
-                  render_frame: Callable, finish_frame: Callable, model, progress: bool) -> LoopTimes:
+                  render_frame: Callable, finish_frame: Callable, model, progress: bool,
+                  setup_renderer: Callable | None = None) -> LoopTimes:
     """Render ``count`` frames, frame ``hold_at`` repeated ``hold`` more times, into the MP4 ``out``.
 
     ``render_frame(renderer, k, times)`` poses and renders frame ``k`` on this
     thread and returns what ``finish_frame(item)`` (on the worker) turns into
-    the final RGB frame (height, width, 3). The temporary file is renamed to
+    the final RGB frame (height, width, 3); ``setup_renderer(renderer)``, when
+    given, runs once before the first frame. The temporary file is renamed to
     ``out`` only when complete, and removed on any failure or interruption.
     """
-    import imageio_ffmpeg
-    import mediapy
     import mujoco
     from tqdm import tqdm
 
-    mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
+    import_mediapy()
     times = LoopTimes()
     frames: queue.Queue = queue.Queue(QUEUE_FRAMES)
     stop = threading.Event()
@@ -104,10 +132,10 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
 
     try:
         with atomic_path(out) as tmp:
-            start = time.perf_counter()
-            with mujoco.Renderer(model, spec.height, spec.width) as renderer, \
-                    mediapy.VideoWriter(tmp, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
-                                         ffmpeg_args=["-preset", VIDEO_PRESET]) as writer:
+            start, cpu, children = time.perf_counter(), cpu_s(resource.RUSAGE_SELF), cpu_s(resource.RUSAGE_CHILDREN)
+            with mujoco.Renderer(model, spec.height, spec.width) as renderer, video_writer(tmp, spec) as writer:
+                if setup_renderer is not None:
+                    setup_renderer(renderer)
                 worker = threading.Thread(target=work, args=(writer,), name="overlay-encode", daemon=True)
                 worker.start()
                 try:
@@ -129,6 +157,8 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
                 if failure:
                     raise failure[0]
             times.wall_s = time.perf_counter() - start
+            times.cpu_s = cpu_s(resource.RUSAGE_SELF) - cpu
+            times.encoder_cpu_s = cpu_s(resource.RUSAGE_CHILDREN) - children  # ffmpeg, ended with the writer
     except BaseException as err:
         interrupt = err if isinstance(err, KeyboardInterrupt) else err.__context__
         if isinstance(interrupt, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):
