@@ -12,7 +12,7 @@ from dragon_mj import api
 from dragon_mj.coil import CoilIn
 from dragon_mj.model import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search.coil_front import LEFT_OUT_M, WALK_DELTA_M, coil_scan
+from dragon_mj.search.coil_front import KEEP_M, coil_scan
 from dragon_mj.search.probe import DISTMAX_M, benches_near_fronts
 from dragon_mj.search.walk import certify_coil_walk
 
@@ -40,7 +40,7 @@ def test_the_scan_keeps_the_front_of_a_long_dragon(long_dragon, window):
 
 def test_the_benches_left_out_are_far_from_the_front_two(long_dragon, window):
     coil, end = window
-    near = benches_near_fronts(coil, 0.0, end, within_m=LEFT_OUT_M)
+    near = benches_near_fronts(coil, 0.0, end, within_m=KEEP_M)
     moments = np.linspace(0.0, end, 25)
     state = coil.states(moments)
     closest = np.inf
@@ -53,15 +53,15 @@ def test_the_benches_left_out_are_far_from_the_front_two(long_dragon, window):
                     closest = min(closest, rect_reference.signed_distance(rects[i], rects[j]))
                 else:
                     closest = min(closest, 6.0 - 2.0)     # farther than the boards' reach: more than 1 m
-    assert closest >= LEFT_OUT_M
+    assert closest >= KEEP_M
 
 
 def test_the_walk_holds_and_refuses_a_distance_the_exact_test_does_not_keep(long_dragon, window):
-    """The pairs behind where bench 1 starts stay more than WALK_DELTA_M apart; just above their smallest
+    """The pairs behind where bench 1 starts stay more than KEEP_M apart; just above their smallest
     exact distance at a few moments, the walk fails."""
     coil, end = window
     g = long_dragon.geometry
-    assert certify_coil_walk(g, coil, WALK_DELTA_M).proved
+    assert certify_coil_walk(g, coil, KEEP_M).proved
     behind = float(coil.path.arclength(coil.states(np.array([0.0])).u[1, 0]))
     moments = np.linspace(0.0, end, 4)
     state = coil.states(moments)
@@ -74,7 +74,7 @@ def test_the_walk_holds_and_refuses_a_distance_the_exact_test_does_not_keep(long
             near = np.flatnonzero(np.linalg.norm(centres[i + 2:] - centres[i], axis=1) < 3.5) + i + 2
             for j in near:
                 closest = min(closest, rect_reference.signed_distance(rects[i], rects[j]))
-    assert WALK_DELTA_M < closest < 0.5
+    assert KEEP_M < closest < 0.5
     assert not certify_coil_walk(g, coil, closest + 1e-3).proved
 
 

@@ -13,6 +13,7 @@ from .. import chain
 from ..coil import CoilIn
 from ..scenario import Scenario
 from ..search.clearance import CoilScan
+from ..search.coil_front import coil_scan
 from ..search.pitch import MinPitch
 from ..sim import DragonSim
 from ..turn import TurnMotion
@@ -25,10 +26,16 @@ SWEEP_SHARES = (0.25, 1.0)
 FINAL_ONLY_POINTS = 12
 # ... from this far (m) below the minimum pitch (or the bottom of the pitch range) to its top.
 FINAL_ONLY_BELOW_M = 0.07
+# The pitch sweep's scans first prove the pairs they leave out at least this far apart (m).
+SWEEP_KEEP_M = 0.05
 # Detection distance (m) of the final-position samples (larger clearances read as this).
 FINAL_DETECTION_M = 0.3
-# Step of the head's arc length (m) in the speed-ratio curve over the turn.
+# Step of the head's arc length (m) in the speed-ratio curve over the turn, widened so that the window has
+# at most RATIO_MOMENTS (a long dragon's window is long: the curve would cost handles x moments).
 RATIO_STEP_M = 0.5
+RATIO_MOMENTS = 1500
+# The chain is solved this many handle-moments at a time (memory).
+BLOCK_HANDLE_MOMENTS = 250_000
 # ... and around the peak: this step (m) over PEAK_SPAN_M either side.
 PEAK_STEP_M = 0.01
 PEAK_SPAN_M = 3.0
@@ -74,7 +81,8 @@ def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSwe
         if not found.pitch_m < pitch <= top:
             continue
         coil = CoilIn(sim.geometry, dataclasses.replace(scenario, pitch_m=pitch))
-        scan = CoilScan(sim, coil).scan(0.0, coil.time_at_head_radius(scenario.turn_radius_m), need_root=False)
+        end = coil.time_at_head_radius(scenario.turn_radius_m)
+        scan = _closest_scan(sim, coil, end)
         pitches.append(pitch)
         smallest.append(min(scan.contact.distance_m, 0.0) if scan.contact is not None else scan.closest.distance_m)
         contact.append(scan.contact is not None)
@@ -91,6 +99,20 @@ def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSwe
         final_v.append(min(sample.value, FINAL_DETECTION_M))
     return PitchSweep(np.array(pitches)[order], np.array(smallest)[order], np.array(contact)[order],
                       np.array(final_p), np.array(final_v))
+
+
+def _closest_scan(sim: DragonSim, coil: CoilIn, end_s: float):
+    """The coil-in's scan over [0, end_s] (s), its closest approach the dragon's: on the front benches, the
+    pairs left out proved at least as far apart as that approach (:func:`dragon_mj.search.coil_front.coil_scan`),
+    else on the whole dragon."""
+    keep = SWEEP_KEEP_M
+    for _ in range(3):
+        front = coil_scan(sim, coil, 0.0, end_s, keep_m=keep)
+        scan = front.scan(0.0, end_s, need_root=False)
+        if front.sim is sim or scan.contact is not None or scan.closest.distance_m <= keep:
+            return scan
+        keep = scan.closest.distance_m      # prove the left-out pairs that far apart, and scan again
+    return CoilScan(sim, coil).scan(0.0, end_s, need_root=False)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -112,10 +134,15 @@ class RatioCurve:
 
 def ratio_curve(motion: TurnMotion, window_m: tuple[float, float], peak_s_m: float) -> RatioCurve:
     """The speed ratios over ``window_m`` (m of the head's arc length) and along the dragon at ``peak_s_m``."""
-    s = np.arange(window_m[0], window_m[1] + RATIO_STEP_M, RATIO_STEP_M)
+    step = max(RATIO_STEP_M, (window_m[1] - window_m[0]) / RATIO_MOMENTS)
+    s = np.arange(window_m[0], window_m[1] + step, step)
     fine = np.arange(peak_s_m - PEAK_SPAN_M, peak_s_m + PEAK_SPAN_M, PEAK_STEP_M)
     s = np.unique(np.concatenate((s, fine[(fine >= window_m[0]) & (fine <= window_m[1])], [peak_s_m])))
     d = motion.geometry.handle_distance_m
-    ratio = chain.solve(motion.path, s, d, 1.0).speed_mps
+    largest, handle = np.empty(s.size), np.empty(s.size, dtype=int)
+    block = max(1, BLOCK_HANDLE_MOMENTS // (d.size + 1))
+    for first in range(0, s.size, block):
+        ratio = chain.solve(motion.path, s[first:first + block], d, 1.0).speed_mps
+        largest[first:first + block], handle[first:first + block] = ratio.max(axis=0), ratio.argmax(axis=0)
     peak = chain.solve(motion.path, np.array([peak_s_m]), d, 1.0).speed_mps[:, 0]
-    return RatioCurve(s, ratio.max(axis=0), ratio.argmax(axis=0), peak)
+    return RatioCurve(s, largest, handle, peak)

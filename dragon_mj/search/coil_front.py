@@ -8,17 +8,16 @@ of:
 * a pair among the first K benches at a moment of the window: scanned, by
   :class:`dragon_mj.search.clearance.CoilScan` on a driver of those K benches;
 * a pair of bench 0 or 1 with a bench from K on: farther apart than
-  ``LEFT_OUT_M`` (:func:`dragon_mj.search.probe.benches_near_fronts`, which
-  picks K);
+  ``keep_m`` (:func:`dragon_mj.search.probe.benches_near_fronts`, which picks K);
 * a pair whose front bench is behind where bench 1 is at ``start``: at
-  least ``WALK_DELTA_M`` apart, by bench 1's walk
+  least ``keep_m`` apart, by bench 1's walk
   (:func:`dragon_mj.search.walk.certify_coil_walk`).
 
 So the front scan's first contact is the dragon's, and no pair it leaves out
-comes within ``WALK_DELTA_M``. (Its closest approach is the front benches';
-question 3 only takes approaches to follow from it, and proves each pitch by
-a scan.) Where a part does not hold, the whole dragon is
-scanned.
+comes within ``keep_m`` (``KEEP_M`` by default: enough to rule out a contact;
+a caller that needs the smallest clearance too takes the front's closest
+approach where it is no farther than ``keep_m``). Where a part does not hold,
+the whole dragon is scanned.
 """
 
 from __future__ import annotations
@@ -31,23 +30,22 @@ from .probe import benches_near_fronts
 from .strands import alike_behind_head
 from .walk import WALK_BENCHES, certify_coil_walk
 
-# The pairs bench 1's walk speaks for, and those of the front two with the benches left out, stay at least
-# this far apart (m): enough to rule out a contact.
-WALK_DELTA_M = 1e-3
-LEFT_OUT_M = 0.05
+# The pairs a front scan leaves out stay at least this far apart (m): enough to rule out a contact.
+KEEP_M = 1e-3
 
 
-def coil_scan(sim: DragonSim, coil: CoilIn, start_s: float, end_s: float) -> CoilScan:
+def coil_scan(sim: DragonSim, coil: CoilIn, start_s: float, end_s: float, keep_m: float = KEEP_M) -> CoilScan:
     """A clearance scan of ``coil`` for the window [start_s, end_s] (s): on its front benches where the module
-    docstring's proof holds, else on the whole dragon."""
+    docstring's proof holds with ``keep_m`` (m), else on the whole dragon."""
     geometry = sim.geometry
     if not alike_behind_head(geometry) or geometry.benches < WALK_BENCHES + 2:
         return CoilScan(sim, coil)
     try:
-        near = benches_near_fronts(coil, start_s, end_s, within_m=LEFT_OUT_M)
+        near = benches_near_fronts(coil, start_s, end_s, within_m=keep_m)
     except ChainError:
         return CoilScan(sim, coil)
-    if near >= geometry.benches or not certify_coil_walk(geometry, coil, WALK_DELTA_M, start_s).proved:
+    if near >= geometry.benches or not certify_coil_walk(geometry, coil, keep_m, start_s).proved:
         return CoilScan(sim, coil)
     front = sim.front(near)
     return CoilScan(front, CoilIn(front.geometry, coil.scenario))
+
