@@ -41,6 +41,7 @@ from .bounds import board_twists
 from .certify import Event, ScanError
 from .clearance import CoilScan
 from .spiral import coil_in_end_u
+from .strands import alike_behind_head
 
 # Grid of the first lower bounds (s, with the head at 1 m/s: metres of the head's path).
 GRID_STEP_S = 0.25
@@ -57,8 +58,10 @@ RATE_ALLOWANCE = 0.1
 MIN_STEP_S = 1e-9
 # mj_geomDistance reports distances above this (m) as this: a lower bound.
 DISTMAX_M = 1.0
-# The path's radius is sampled this often (m of arc) for the front benches' reach.
+# The path's radius is sampled this often (m of arc) for the front benches' reach; the benches behind are
+# looked at this many first, then twice as many, ...
 RADIUS_STEP_M = 0.01
+FIRST_PREFIX = 256
 # An item is split into at most this many parts per round.
 MAX_PARTS = 16
 # Safeguards: branch-and-bound rounds and exact evaluations.
@@ -178,13 +181,22 @@ def benches_near_fronts(motion, start_s: float, end_s: float, fronts: int = 2, w
     handle_rho = float(np.max(np.hypot(*path.point(arcs).T))) + 0.5 * RADIUS_STEP_M
     k = slice(0, fronts)
     front_rho = handle_rho + float(np.max(np.hypot(np.maximum(fr[k], rr[k]), hw[k])))
-    last = motion.states(np.array([end_s]))
-    rho = np.hypot(last.xy_m[:-1, 0, 0], last.xy_m[:-1, 0, 1])          # each board's front handle
-    floor = np.minimum(np.sqrt(np.maximum(rho ** 2 - (0.5 * d) ** 2, 0.0)), rho - np.maximum(fr, rr)) - hw
-    far = (last.u[:-1, 0] <= coil_in_end_u(path)) & (floor >= front_rho + within_m)
-    far[:fronts + 1] = False
-    behind = np.logical_and.accumulate(far[::-1])[::-1]
-    return int(np.argmax(behind)) if behind.any() else g.benches
+    # With the benches behind the head alike, a far board has only far boards behind it (their handles are
+    # farther out, and the floor grows with rho): the chain is solved a growing prefix at a time.
+    k = min(g.benches, FIRST_PREFIX) if alike_behind_head(g) else g.benches
+    while True:
+        last = motion.states(np.array([end_s]), benches=k)
+        rho = np.hypot(last.xy_m[:-1, 0, 0], last.xy_m[:-1, 0, 1])          # each board's front handle
+        floor = (np.minimum(np.sqrt(np.maximum(rho ** 2 - (0.5 * d[:k]) ** 2, 0.0)), rho - np.maximum(fr, rr)[:k])
+                 - hw[:k])
+        far = (last.u[:-1, 0] <= coil_in_end_u(path)) & (floor >= front_rho + within_m)
+        far[:fronts + 1] = False
+        behind = np.logical_and.accumulate(far[::-1])[::-1]
+        if behind.any():
+            return int(np.argmax(behind))
+        if k >= g.benches:
+            return g.benches
+        k = min(2 * k, g.benches)
 
 
 def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 2) -> FrontClearance:
