@@ -54,3 +54,13 @@ def answers(dragon):
         return cache[question]
 
     return answer
+
+
+def pytest_collection_modifyitems(config, items):
+    """Under pytest-xdist (``--dist loadgroup``), keep each module that builds module-scoped fixtures on one
+    worker, so its dragons and runs are built once, not once per worker; other tests go wherever is free."""
+    for item in items:
+        module = item.module
+        if any(getattr(f, "_fixture_function_marker", None) is not None and f._fixture_function_marker.scope == "module"
+               for f in vars(module).values()):
+            item.add_marker(pytest.mark.xdist_group(module.__name__))

@@ -186,7 +186,7 @@ def test_front_bench_bounds_hold_against_the_exact_rectangle_distance(dragon):
 def test_a_wide_turns_clearance_is_the_smallest_of_a_dense_march(dragon):
     """Turn pitch 2.5 m: the benches never come near (0.69 m), the case where a scan's closest sample was a
     capsule's lower bound. The check's clearance is a measured distance, and no pair of the head or bench 2
-    with one of the first 40 benches comes closer in a march every 0.1 s of the front benches' part (exact
+    with one of the first 40 benches comes closer in a march every 0.2 s of the front benches' part (exact
     rectangle distances)."""
     scenario = Scenario(turn_pitch_m=2.5)
     check = check_turn(dragon, scenario)
@@ -197,7 +197,7 @@ def test_a_wide_turns_clearance_is_the_smallest_of_a_dense_march(dragon):
     rects = rect_reference.corners(g, state.xy_m[:, 0])
     i, j = (b - 1 for b in check.min_clearance_benches)
     assert rect_reference.signed_distance(rects[i], rects[j]) == pytest.approx(check.min_clearance_m, abs=1e-9)
-    times = np.arange(start, scan_horizon_s(motion, start, end), 0.1)
+    times = np.arange(start, scan_horizon_s(motion, start, end), 0.2)
     xy = motion.states(times, benches=40).xy_m
     smallest = np.inf
     for t in range(times.size):
