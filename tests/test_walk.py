@@ -136,3 +136,14 @@ def test_the_front_benches_pair_only_benches_that_can_come_near(dragon, default_
     festival = api.from_design(DragonDesign(benches=600))
     festival_motion = unit_speed_motion(festival.geometry, Scenario())
     assert benches_near_fronts(festival_motion, limits["start_s"], limits["horizon_s"]) == near
+
+
+def test_benches_that_differ_are_not_walked(dragon, default_walk):
+    import dataclasses
+
+    motion, limits, check = default_walk
+    half = dragon.geometry.half_width_m.copy()
+    half[50] *= 1.05
+    varied = dataclasses.replace(dragon.geometry, half_width_m=half)
+    proof = certify_walk(varied, unit_speed_motion(varied, Scenario()), delta_m=check.min_clearance_m, **limits)
+    assert not proof.proved and "differ" in proof.reason

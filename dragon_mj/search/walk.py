@@ -40,7 +40,8 @@ from __future__ import annotations
 import numpy as np
 
 from .spiral import RHO_FLOOR_M, coil_in_end_u, coil_out_start_u, spiral_boxes, spiral_pitch
-from .strands import MAX_SPLITS, MIN_STEP_S, RELATIVE_REACH, RATE_ALLOWANCE, STEP_S, StrandProof, sweep
+from .strands import (MAX_SPLITS, MIN_STEP_S, RELATIVE_REACH, RATE_ALLOWANCE, STEP_S, StrandProof,
+                      alike_behind_head, sweep)
 
 # Benches solved along the walk: bench 1 and the RELATIVE_REACH + 2 benches behind it, with the head.
 WALK_BENCHES = RELATIVE_REACH + 4
@@ -66,6 +67,8 @@ def certify_walk(geometry, motion, start_s: float, horizon_s: float, end_s: floa
     """
     if geometry.benches < WALK_BENCHES + 2:
         return StrandProof(False, "too few benches for the walk", 0)
+    if not alike_behind_head(geometry):
+        return StrandProof(False, "the benches behind the head differ: bench 1 does not stand for them", 0)
     # Bench 1 trails the head by at least its chord, so by the time the head is at tail_from_m - LEAD_M
     # bench 1 has not reached tail_from_m.
     first = float(tail_from_m - LEAD_M - motion.head_s(np.array(0.0))) / motion.head_speed_mps
