@@ -13,15 +13,16 @@ from __future__ import annotations
 
 import dataclasses
 from pathlib import Path
-from typing import Callable
-
-import pandas as pd
+from typing import TYPE_CHECKING, Callable
 
 from . import tables
 from .coil import CoilIn
 from .model import DragonDesign, build_spec, default_model_path
 from .scenario import Scenario
 from .sim import DragonSim
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 REPORT_TIMES_Q1_S = (0.0, 60.0, 120.0, 180.0, 240.0, 300.0)
 REPORT_TIMES_Q4_S = (-100.0, -50.0, 0.0, 50.0, 100.0)

@@ -19,8 +19,6 @@ import sys
 import time
 from pathlib import Path
 
-import pandas as pd
-
 from . import api
 from .cli import (EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_TERMINATED, OneLineParser, Terminated, add_scenario_flags,
                   scenario_from_args, sigterm_as_exception)
@@ -79,6 +77,8 @@ def parse_questions(text: str | None) -> list[int]:
 
 def print_report(answer: api.Answer) -> None:
     """Print an answer's report tables and lines to stdout (columns aligned for CJK labels)."""
+    import pandas as pd
+
     with pd.option_context("display.width", 200, "display.max_columns", 20, "display.float_format",
                            "{:.6f}".format, "display.unicode.east_asian_width", True):
         for title, body in answer.report:

@@ -15,12 +15,14 @@ import datetime
 import re
 import zipfile
 from pathlib import Path
-from typing import Iterator
+from typing import TYPE_CHECKING, Iterator
 
 import numpy as np
-import pandas as pd
 
 from .files import atomic_path
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 NUMBER_FORMAT = "0.000000"
 # Column A's width in Excel's units: 16 characters and the cell padding, as xlsxwriter writes set_column(0, 0, 16).
