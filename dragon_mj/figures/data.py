@@ -15,6 +15,7 @@ from ..scenario import Scenario
 from ..search.clearance import CoilScan
 from ..search.coil_front import coil_scan
 from ..search.pitch import MinPitch
+from ..search.speed import BLOCK_HANDLE_MOMENTS
 from ..sim import DragonSim
 from ..turn import TurnMotion
 
@@ -34,8 +35,6 @@ FINAL_DETECTION_M = 0.3
 # at most RATIO_MOMENTS (a long dragon's window is long: the curve would cost handles x moments).
 RATIO_STEP_M = 0.5
 RATIO_MOMENTS = 1500
-# The chain is solved this many handle-moments at a time (memory).
-BLOCK_HANDLE_MOMENTS = 250_000
 # ... and around the peak: this step (m) over PEAK_SPAN_M either side.
 PEAK_STEP_M = 0.01
 PEAK_SPAN_M = 3.0

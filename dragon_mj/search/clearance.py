@@ -91,6 +91,9 @@ MAX_COVER = 20000
 # Local minimisation (following a close approach): points per zoom round, resolution (s).
 ZOOM_POINTS = 13
 ZOOM_TOL_S = 1e-6
+# With the head's front handle nearer the centre than this share of the head's handle distance, the chain
+# solver's fast path gives way to its slow, safe one for a whole call.
+NEAR_CENTRE_SHARE = 0.5
 # Whole samples are computed this many moments at a time (memory).
 WHOLE_BLOCK = 512
 # Distances above this (m) are reported as this by mj_geomDistance (a lower bound).
@@ -139,7 +142,7 @@ class CoilScan:
         detection_m = np.broadcast_to(np.asarray(detection_m, dtype=float), times.shape)
         if stop_on_overlap and times.size > 1 and isinstance(self.coil, CoilIn):
             radius = self.coil.path.b * np.abs(self.coil.path.param(self.coil.head_s(times)))
-            split = int(np.searchsorted(-radius, -0.5 * float(self.geometry.handle_distance_m[0])))
+            split = int(np.searchsorted(-radius, -NEAR_CENTRE_SHARE * float(self.geometry.handle_distance_m[0])))
             if 0 < split < times.size:
                 out = self.whole(times[:split], step_s[:split], detection_m[:split], True)
                 if out[-1].value < 0:

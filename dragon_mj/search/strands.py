@@ -135,6 +135,24 @@ def sweep(boxes: SpiralBoxes, h: np.ndarray, pitch_m: float) -> _Swept:
                   (drift_a, drift_b), spread)
 
 
+def theta_ends(sw: _Swept, outward: bool):
+    """Every board's Theta ranges at both ends of each interval (lo_a, hi_a, lo_b, hi_b), negated on the
+    coil-out spiral, where Theta falls along the chain: so that on either strand it rises along the chain."""
+    lo_a, hi_a, lo_b, hi_b = sw.theta
+    return (-hi_a, -lo_a, -hi_b, -lo_b) if outward else (lo_a, hi_a, lo_b, hi_b)
+
+
+def theta_gap_rate(sw: _Swept, i, j) -> np.ndarray:
+    """Bound (rad/s) on how fast a Theta gap between boards ``i`` and ``j`` can change over each interval:
+    |omega_i - omega_j| (widened by ``RATE_ALLOWANCE``) + |c_i| / rho_i + |c_j| / rho_j, or the point speeds
+    over rho; ``i`` and ``j`` index the (K, n) arrays of ``sw`` (rows, slices of rows, or (row, column) arrays)."""
+    floor = np.maximum(sw.rho_floor, 1e-9)
+    om_a, om_b = sw.omega
+    d_omega = (1.0 + RATE_ALLOWANCE) * np.maximum(np.abs(om_a[i] - om_a[j]), np.abs(om_b[i] - om_b[j]))
+    return np.minimum(d_omega + sw.centre_speed[i] / floor[i] + sw.centre_speed[j] / floor[j],
+                      sw.point_speed[i] / floor[i] + sw.point_speed[j] / floor[j])
+
+
 def _masked(x: np.ndarray, mask: np.ndarray, fill: float) -> np.ndarray:
     return np.where(mask, x, fill)
 
@@ -158,26 +176,18 @@ def _strand_fails(sw: _Swept, mask: np.ndarray, outward: bool, h: np.ndarray, de
     band = (_masked(sw.eta_lo, mask, np.inf).min(axis=0) + pitch_m) - _masked(sw.eta_hi, mask, -np.inf).max(axis=0)
     fails |= (count >= 3) & (band < g * delta_m)
     # Along the strand, gap(i, j) = Theta_lo(j) - Theta_hi(i) for j > i (Theta negated on the coil-out spiral).
-    if outward:
-        lo_a, hi_a, lo_b, hi_b = -sw.theta[1], -sw.theta[0], -sw.theta[3], -sw.theta[2]
-        lo_sw, hi_sw = -sw.theta_hi, -sw.theta_lo
-    else:
-        lo_a, hi_a, lo_b, hi_b = sw.theta
-        lo_sw, hi_sw = sw.theta_lo, sw.theta_hi
+    lo_a, hi_a, lo_b, hi_b = theta_ends(sw, outward)
+    lo_sw, hi_sw = (-sw.theta_hi, -sw.theta_lo) if outward else (sw.theta_lo, sw.theta_hi)
     # A pair closer than delta is joined by a segment shorter than delta, all of it within delta of either
     # board: at least max(floor_i, floor_j) - delta from the centre, so Theta changes along it by less than
     # delta over that.
-    grow = 1.0 + RATE_ALLOWANCE
     safe_floor = np.maximum(sw.rho_floor, 1e-9)
-    c_over, v_over = sw.centre_speed / safe_floor, sw.point_speed / safe_floor
-    om_a, om_b = sw.omega
     k = mask.shape[0]
     # Benches i and i+n, n = 2 .. RELATIVE_REACH + 1, by their relative motion: the gap's rate is at most
     # |omega_i - omega_j| + |c_i| / rho_i + |c_j| / rho_j (or their point speeds over rho).
     for n in range(2, min(RELATIVE_REACH + 2, k)):
         both = mask[:-n] & mask[n:]
-        d_omega = grow * np.maximum(np.abs(om_a[:-n] - om_a[n:]), np.abs(om_b[:-n] - om_b[n:]))
-        rate = np.minimum(d_omega + c_over[:-n] + c_over[n:], v_over[:-n] + v_over[n:])
+        rate = theta_gap_rate(sw, slice(None, -n), slice(n, None))
         lower = 0.5 * ((lo_a[n:] - hi_a[:-n]) + (lo_b[n:] - hi_b[:-n]) - rate * h)
         need = delta_m / np.maximum(np.maximum(safe_floor[:-n], safe_floor[n:]) - delta_m, RHO_FLOOR_M)
         fails |= np.any(both & (lower < need), axis=0)
@@ -248,10 +258,6 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     # Gaps at both ends, closed at most at the pair's relative rates (eta: the difference of the drifts, their
     # allowance and both spreads; Theta: |omega_i - omega_j| + |c_i| / rho_i + |c_j| / rho_j; or the point
     # speeds' forms).
-    grow = 1.0 + RATE_ALLOWANCE
-    om_a, om_b = sw.omega
-    d_omega = grow * np.maximum(np.abs(om_a[ii, cc] - om_a[jj, cc]), np.abs(om_b[ii, cc] - om_b[jj, cc]))
-    ci, cj = sw.centre_speed[ii, cc], sw.centre_speed[jj, cc]
     vi, vj = sw.point_speed[ii, cc], sw.point_speed[jj, cc]
     (da, db) = sw.eta_drift
     d_drift = np.maximum(np.abs(da[ii, cc] - da[jj, cc]), np.abs(db[ii, cc] - db[jj, cc]))
@@ -260,7 +266,7 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     g_own = np.sqrt(1.0 + (b / np.minimum(fi, fj)) ** 2)          # over the boards' own points
     eta_rate = np.minimum(d_drift + RATE_ALLOWANCE * size + sw.eta_spread[ii, cc] + sw.eta_spread[jj, cc],
                           g_own * (vi + vj)) * h[0, cc]
-    theta_rate = np.minimum(d_omega + ci / fi + cj / fj, vi / fi + vj / fj) * h[0, cc]
+    theta_rate = theta_gap_rate(sw, (ii, cc), (jj, cc)) * h[0, cc]
     # Both ends' ranges of i and of j (lo_a, hi_a, lo_b, hi_b), gathered once.
     eta_i, eta_j = [x[ii, cc] for x in sw.eta], [x[jj, cc] for x in sw.eta]
     theta_i, theta_j = [x[ii, cc] for x in sw.theta], [x[jj, cc] for x in sw.theta]

@@ -18,11 +18,12 @@ from ..coil import CoilIn
 from ..errors import DragonError
 from ..scenario import Scenario
 from ..sim import DragonSim
-from .clearance import CoilScan
+from .clearance import NEAR_CENTRE_SHARE, CoilScan
 from .coil_front import coil_scan
 
-# The front scan ends when the head's front handle is this share of the head's handle distance from the centre.
-FRONT_END_RADIUS_SHARE = 0.55
+# The front scan ends when the head's front handle is this share of the head's handle distance from the centre:
+# a little before the chain solver's slow path near the centre.
+FRONT_END_RADIUS_SHARE = 1.1 * NEAR_CENTRE_SHARE
 
 
 class NoTerminationError(DragonError, RuntimeError):

@@ -149,15 +149,15 @@ def _clearance(scan: CoilScan, start: float, end: float):
         except ScanError:
             front = None        # its safeguards tripped: the whole-dragon scan decides
         if front is not None and not front.contact and front.closest.distance_m > 0:
-            before = np.linspace(start, horizon, max(2, int(np.ceil((horizon - start) / STRAND_STEP_S)) + 1))
-            after = np.linspace(horizon, end, max(2, int(np.ceil((end - horizon) / STRAND_STEP_S)) + 1))
-            times = np.concatenate((before, after[1:])) if end > horizon else before
             delta = front.closest.distance_m
             inner_behind, outer_from = _handle_s(motion, start, 1), _handle_s(motion, horizon, 1)
             tail_from = _handle_s(motion, start, motion.geometry.benches - 1)
             if certify_walk(motion.geometry, motion, start, horizon, end, delta, inner_behind, outer_from,
                             tail_from).proved:
                 return None, front.closest, "front benches and bench 1's walk"
+            before = np.linspace(start, horizon, max(2, int(np.ceil((horizon - start) / STRAND_STEP_S)) + 1))
+            after = np.linspace(horizon, end, max(2, int(np.ceil((end - horizon) / STRAND_STEP_S)) + 1))
+            times = np.concatenate((before, after[1:])) if end > horizon else before
             if certify_strands(motion.geometry, motion, times, delta, outer_from, inner_behind, horizon).proved:
                 return None, front.closest, "front benches and strands"
     found = scan.scan(start, end)

@@ -40,8 +40,8 @@ from __future__ import annotations
 import numpy as np
 
 from .spiral import RHO_FLOOR_M, coil_in_end_u, coil_out_start_u, spiral_boxes, spiral_pitch
-from .strands import (MAX_SPLITS, MIN_STEP_S, RELATIVE_REACH, RATE_ALLOWANCE, STEP_S, StrandProof,
-                      alike_behind_head, sweep)
+from .strands import (MAX_SPLITS, MIN_STEP_S, RELATIVE_REACH, STEP_S, StrandProof, alike_behind_head, sweep,
+                      theta_ends, theta_gap_rate)
 
 # Benches solved along the walk: bench 1 and the RELATIVE_REACH + 2 benches behind it, with the head.
 WALK_BENCHES = RELATIVE_REACH + 4
@@ -156,7 +156,8 @@ class _Walk:
 
     def placement_failure(self, inner_behind_m: float, outer_from_m: float) -> str:
         """Why bench 1 or the head is not where the walk assumes (empty when they are)."""
-        if np.any(self.inner & ~self.in_strand[1]) or np.any(self.inner & (self.front_arc[1] > inner_behind_m + ARC_TOL_M)):
+        behind = self.front_arc[1] <= inner_behind_m + ARC_TOL_M
+        if np.any(self.inner & ~(self.in_strand[1] & behind)):
             return "bench 1 is not on the coil-in spiral behind where it starts"
         if (np.any(self.late & ~(self.out_strand[0] & self.out_strand[1]))
                 or np.any(self.late & (self.front_arc[1] < outer_from_m - ARC_TOL_M))):
@@ -265,30 +266,17 @@ class _Walk:
             fails |= failing
         return fails, reasons
 
-    def _theta(self, outward: bool):
-        """Both ends' Theta ranges (lo_a, hi_a, lo_b, hi_b), negated on the coil-out spiral."""
-        lo_a, hi_a, lo_b, hi_b = self.sw.theta
-        return (-hi_a, -lo_a, -hi_b, -lo_b) if outward else (lo_a, hi_a, lo_b, hi_b)
-
-    def _relative_rate(self, i: int, j: int) -> np.ndarray:
-        """Bound on the rate of change of a Theta gap between boards i and j over each interval (rad/s)."""
-        sw = self.sw
-        floor = np.maximum(sw.rho_floor, 1e-9)
-        om_a, om_b = sw.omega
-        d_omega = (1.0 + RATE_ALLOWANCE) * np.maximum(np.abs(om_a[i] - om_a[j]), np.abs(om_b[i] - om_b[j]))
-        return np.minimum(d_omega + sw.centre_speed[i] / floor[i] + sw.centre_speed[j] / floor[j],
-                          sw.point_speed[i] / floor[i] + sw.point_speed[j] / floor[j])
-
     def _neighbours_fail(self, front: int, strand: np.ndarray, outward: bool) -> np.ndarray:
         """Part 2: board ``front`` against each of the next RELATIVE_REACH + 1 boards behind it on ``strand``,
         apart in Theta by delta over the nearest radius (the last by its own floor: it stands for all beyond)."""
-        lo_a, hi_a, lo_b, hi_b = self._theta(outward)
+        lo_a, hi_a, lo_b, hi_b = theta_ends(self.sw, outward)
         floor = np.maximum(self.sw.rho_floor, 1e-9)
         fails = np.zeros(self.h.shape[1], dtype=bool)
         last = front + RELATIVE_REACH + 2
         for j in range(front + 2, last + 1):
             both = strand[front] & strand[j]
-            lower = 0.5 * ((lo_a[j] - hi_a[front]) + (lo_b[j] - hi_b[front]) - self._relative_rate(front, j) * self.h[0])
+            rate = theta_gap_rate(self.sw, front, j)
+            lower = 0.5 * ((lo_a[j] - hi_a[front]) + (lo_b[j] - hi_b[front]) - rate * self.h[0])
             nearest = floor[front] if j == last else np.maximum(floor[front], floor[j])
             need = self.delta / np.maximum(nearest - self.delta, RHO_FLOOR_M)
             fails |= both & (lower < need)
@@ -296,6 +284,6 @@ class _Walk:
 
     def _order_fails(self, strand: np.ndarray, outward: bool) -> np.ndarray:
         """Part 3: bench 2's lowest Theta (along the strand's direction) stays at or above bench 1's."""
-        lo_a, _, lo_b, _ = self._theta(outward)
-        lower = 0.5 * ((lo_a[2] - lo_a[1]) + (lo_b[2] - lo_b[1]) - self._relative_rate(1, 2) * self.h[0])
+        lo_a, _, lo_b, _ = theta_ends(self.sw, outward)
+        lower = 0.5 * ((lo_a[2] - lo_a[1]) + (lo_b[2] - lo_b[1]) - theta_gap_rate(self.sw, 1, 2) * self.h[0])
         return strand[1] & strand[2] & (lower < 0.0)
