@@ -264,9 +264,10 @@ def results(earlier_set, tmp_path) -> Path:
 
 
 def _start(out: Path) -> subprocess.Popen:
-    """Start a run of questions 1 and 2 into ``out``; return once it holds the folder's lock and stages
-    its set (it is computing then)."""
-    proc = subprocess.Popen([*COMMAND, "--questions", "1,2", "--out", str(out)], cwd=out.parent,
+    """Start a run of questions 1 and 3 into ``out``; return once it holds the folder's lock and stages
+    its set (it is computing then, for about 2 s: time enough for a loaded machine's test to signal it
+    before it ends)."""
+    proc = subprocess.Popen([*COMMAND, "--questions", "1,3", "--out", str(out)], cwd=out.parent,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + LIMIT_S
     while not list(out.parent.glob(f".{out.name}.*.staging")):
@@ -413,6 +414,10 @@ def test_a_signal_waits_for_the_end_of_a_held_block_whichever_thread_takes_it():
         with _signals_blocked():
             go.set()
             sent.wait()
+            # The kernel may hand the signal to a thread a little later (on a loaded machine, much later).
+            deadline = time.monotonic() + 5.0
+            while signal.SIGINT in signal.sigpending() and time.monotonic() < deadline:
+                time.sleep(0.005)
             time.sleep(0.05)       # Python would run the handler here, at any bytecode
             done.append("the block ended")
     thread.join()
