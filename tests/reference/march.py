@@ -5,11 +5,19 @@ from __future__ import annotations
 import numpy as np
 
 
+# The march's bracket is cut into this many parts per round, down to WIDTH_M (m) or, far along the path,
+# a few steps of the floats there.
+SECTIONS = 64
+WIDTH_M = 1e-13
+
+
 def march_arclengths(path, head_s: float, distances, reach: float = 3.0) -> np.ndarray:
     """Independent of dragon_mj.chain: each handle's arc length (m), found by stepping back along the arc
     length (1 cm steps, at most ``reach`` handle distances) to the first point farther than the handle
-    distance, then bisecting in arc length."""
+    distance, then cutting that bracket into ``SECTIONS`` parts at a time, keeping the part where the chord
+    first exceeds the handle distance, down to ``WIDTH_M`` (or four float steps at that arc length)."""
     ahead, s, out = path.point(np.array(head_s)), head_s, [head_s]
+    cuts = np.linspace(0.0, 1.0, SECTIONS + 1)
     for d in distances:
         steps = s - np.arange(1, int(reach * d / 0.01) + 2) * 0.01
         far = np.linalg.norm(path.point(steps) - ahead, axis=-1) > d
@@ -17,12 +25,12 @@ def march_arclengths(path, head_s: float, distances, reach: float = 3.0) -> np.n
             raise ValueError(f"no point farther than {d} m within {reach} handle distances behind")
         k = int(np.argmax(far))
         lo, hi = steps[k], steps[k] + 0.01  # chord(lo) > d >= chord(hi)
-        for _ in range(60):
-            mid = 0.5 * (lo + hi)
-            if np.linalg.norm(path.point(np.array(mid)) - ahead) > d:
-                lo = mid
-            else:
-                hi = mid
+        while hi - lo > max(WIDTH_M, 4 * np.spacing(abs(lo))):
+            grid = lo + (hi - lo) * cuts
+            far = np.linalg.norm(path.point(grid) - ahead, axis=-1) > d
+            far[0], far[-1] = True, False
+            m = int(np.flatnonzero(far)[-1])     # the last far point before the front: chord(m) > d >= chord(m+1)
+            lo, hi = grid[m], grid[m + 1]
         s = 0.5 * (lo + hi)
         ahead = path.point(np.array(s))
         out.append(s)

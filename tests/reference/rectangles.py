@@ -11,7 +11,6 @@ along one of their edge normals).
 
 from __future__ import annotations
 
-import itertools
 import math
 
 import numpy as np
@@ -35,31 +34,38 @@ def bench_corners(front_xy, angle_rad: float, front_reach: float, rear_reach: fl
 
 
 def _axes(corners: np.ndarray) -> np.ndarray:
-    edges = np.roll(corners, -1, axis=0) - corners
-    normals = np.column_stack((edges[:, 1], -edges[:, 0]))
-    return normals[:2] / np.linalg.norm(normals[:2], axis=1, keepdims=True)
+    """The unit normals of the first two edges of each rectangle, shape (..., 2, 2)."""
+    edges = np.roll(corners, -1, axis=-2) - corners
+    normals = np.stack((edges[..., 1], -edges[..., 0]), axis=-1)[..., :2, :]
+    return normals / np.linalg.norm(normals, axis=-1, keepdims=True)
 
 
-def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+def _point_segments(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance from points p to segments ab (broadcast over leading axes, last axis the plane)."""
     ab = b - a
-    w = np.clip(np.dot(p - a, ab) / np.dot(ab, ab), 0.0, 1.0)
-    return float(np.linalg.norm(p - (a + w * ab)))
+    w = np.clip(np.sum((p - a) * ab, axis=-1) / np.sum(ab * ab, axis=-1), 0.0, 1.0)
+    return np.linalg.norm(p - (a + w[..., None] * ab), axis=-1)
+
+
+def signed_distances(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Signed distances (m) of rectangle pairs given by their corners, shape (P, 4, 2) each: positive apart,
+    negative = minus the penetration depth; shape (P,)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    axes = np.concatenate((_axes(a), _axes(b)), axis=-2)                    # (P, 4, 2)
+    pa, pb = np.einsum("pkx,pax->pak", a, axes), np.einsum("pkx,pax->pak", b, axes)   # (P, axis, corner)
+    overlap = np.minimum(pa.max(-1), pb.max(-1)) - np.maximum(pa.min(-1), pb.min(-1))
+    apart = np.full(len(a), np.inf)
+    for p_set, q_set in ((a, b), (b, a)):
+        ends = np.roll(q_set, -1, axis=-2)
+        # Every corner of p_set against every edge of q_set: (P, corner, edge).
+        d = _point_segments(p_set[:, :, None, :], q_set[:, None, :, :], ends[:, None, :, :])
+        apart = np.minimum(apart, d.min(axis=(1, 2)))
+    return np.where(overlap.min(-1) <= 0, apart, -overlap.min(-1))
 
 
 def signed_distance(a: np.ndarray, b: np.ndarray) -> float:
     """Signed distance (m) between two rectangles given by their corners: positive apart, negative = depth."""
-    overlaps = []
-    for axis in np.vstack((_axes(a), _axes(b))):
-        pa, pb = a @ axis, b @ axis
-        overlaps.append(min(pa.max(), pb.max()) - max(pa.min(), pb.min()))
-    if min(overlaps) <= 0:
-        best = np.inf
-        for p_set, q_set in ((a, b), (b, a)):
-            for p in p_set:
-                for k in range(4):
-                    best = min(best, _point_segment(p, q_set[k], q_set[(k + 1) % 4]))
-        return best
-    return -min(overlaps)
+    return float(signed_distances(np.asarray(a)[None], np.asarray(b)[None])[0])
 
 
 def corners(geometry, xy: np.ndarray) -> list[np.ndarray]:
@@ -75,14 +81,14 @@ def corners(geometry, xy: np.ndarray) -> list[np.ndarray]:
 
 def min_clearance(geometry, xy: np.ndarray) -> tuple[float, tuple[int, int]]:
     """Smallest exact distance (m) over non-neighbour benches, and the 0-based pair."""
-    rects = corners(geometry, xy)
-    centres = np.array([r.mean(axis=0) for r in rects])
-    reach = np.array([np.linalg.norm(r[0] - r[2]) / 2 for r in rects])
-    best = (np.inf, (-1, -1))
-    for i, j in itertools.combinations(range(len(rects)), 2):
-        if j == i + 1 or np.linalg.norm(centres[i] - centres[j]) > reach[i] + reach[j] + 0.5:
-            continue
-        d = signed_distance(rects[i], rects[j])
-        if d < best[0]:
-            best = (d, (i, j))
-    return best
+    rects = np.array(corners(geometry, xy))
+    centres = rects.mean(axis=1)
+    reach = np.linalg.norm(rects[:, 0] - rects[:, 2], axis=-1) / 2
+    i, j = np.triu_indices(len(rects), k=2)
+    near = np.linalg.norm(centres[i] - centres[j], axis=-1) <= reach[i] + reach[j] + 0.5
+    i, j = i[near], j[near]
+    if i.size == 0:
+        return np.inf, (-1, -1)
+    d = signed_distances(rects[i], rects[j])
+    k = int(np.argmin(d))
+    return float(d[k]), (int(i[k]), int(j[k]))
