@@ -53,6 +53,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+from typing import Iterator
 
 import mujoco
 import numpy as np
@@ -190,6 +191,7 @@ class CollisionOracle:
         # Bench k is geom k and body k + 1 of both models (dragon_mj.oracle_models).
         self._probes = self._boards = self._bench_of_geom = np.arange(self.benches)
         self._bodies = self._probes + 1
+        self._fronts: int | None = None
 
     # -- detection distance ----------------------------------------------------------
 
@@ -226,6 +228,25 @@ class CollisionOracle:
         self.model.geom_gap[self._probes] = gap
         self.model.body_margin[self._bodies] = self.reach_m
         return gap
+
+    @contextlib.contextmanager
+    def pairs_with_first(self, fronts: int) -> Iterator[None]:
+        """While inside, :meth:`collide` lists only the pairs (i, j) with i < ``fronts``: the capsules behind
+        the first ``fronts`` collide with those only (the probe's ``contype`` 0 behind them, ``conaffinity``
+        1 everywhere)."""
+        self._fronts = int(fronts)
+        self._filter_pairs()
+        try:
+            yield
+        finally:
+            self._fronts = None
+            self._filter_pairs()
+
+    def _filter_pairs(self) -> None:
+        contype = self.model.geom_contype
+        contype[self._probes] = 1
+        if self._fronts is not None:
+            contype[self._probes[self._fronts:]] = 0
 
     # -- posing and measuring ------------------------------------------------------------
 
@@ -297,6 +318,7 @@ class CollisionOracle:
         self._spec.memory = 2 * self.model.narena
         self.model = self._spec.compile()
         self.model.geom_gap[:], self.model.body_margin[:] = gap, margin
+        self._filter_pairs()
         self.data = mujoco.MjData(self.model)
 
     def contacts(self) -> Contacts:

@@ -29,6 +29,9 @@ from .geometry import DragonGeometry, ModelError, read_geometry
 from .loading import load_model
 from .poses import BenchFrames, BenchPoses, bench_poses
 
+# Front copies (:meth:`DragonSim.front`) each driver keeps for the next calls.
+FRONT_COPIES = 4
+
 __all__ = ["BenchPoses", "Clearance", "Contacts", "DragonSim", "EqualityResiduals", "load_model"]
 
 
@@ -127,6 +130,7 @@ class DragonSim:
         # See dragon_mj.collision: mj_geomDistance needs a tight GJK tolerance (pair_distance uses this model).
         model.opt.ccd_tolerance = min(float(model.opt.ccd_tolerance), CCD_TOLERANCE)
         self.oracle = CollisionOracle(model, self.board_geoms, names)
+        self._front_copies: dict[int, DragonSim] = {}
         # Every bench's pose as last set, as free-joint coordinates: what the oracle is posed from.
         mujoco.mj_kinematics(model, self.data)
         self._free_qpos = np.zeros((len(names), 7))
@@ -137,10 +141,13 @@ class DragonSim:
         """A driver of the first ``benches`` benches only, for searches that need no more.
 
         It shares this driver's model and data (the benches behind keep whatever pose they had) and
-        gets a collision oracle of its own, of those benches; itself when ``benches`` is all of them.
+        gets a collision oracle of its own, of those benches; itself when ``benches`` is all of them. The last
+        ``FRONT_COPIES`` are kept for the next calls.
         """
         if benches >= self.geometry.benches:
             return self
+        if benches in self._front_copies:
+            return self._front_copies[benches]
         part = copy.copy(self)
         part.geometry = self.geometry.first(benches)
         part.board_geoms = self.board_geoms[:benches]
@@ -151,6 +158,10 @@ class DragonSim:
         part._free_qpos = self._free_qpos[:benches].copy()
         part._bench_of_geom = np.where(self._bench_of_geom < benches, self._bench_of_geom, -1)
         part.oracle = CollisionOracle(self.model, part.board_geoms, part.geometry.names)
+        part._front_copies = {}
+        self._front_copies[benches] = part
+        while len(self._front_copies) > FRONT_COPIES:
+            del self._front_copies[next(iter(self._front_copies))]
         return part
 
     @classmethod

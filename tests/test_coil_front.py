@@ -12,6 +12,8 @@ from dragon_mj import api
 from dragon_mj.coil import CoilIn
 from dragon_mj.model import DragonDesign
 from dragon_mj.scenario import Scenario
+from dragon_mj.search import bounds
+from dragon_mj.search.clearance import CoilScan
 from dragon_mj.search.coil_front import KEEP_M, coil_scan
 from dragon_mj.search.probe import DISTMAX_M, benches_near_fronts
 from dragon_mj.search.walk import certify_coil_walk
@@ -90,8 +92,63 @@ def test_the_front_driver_measures_what_the_whole_one_does(long_dragon, window):
     for i, j in [(0, 8), (1, 20), (40, 60), (3, 149)]:
         assert front.board_distance(i, j) == long_dragon.board_distance(i, j)
     assert long_dragon.front(BENCHES) is long_dragon
+    assert long_dragon.front(150) is front                 # kept for the next call
 
 
 def test_a_short_dragon_is_scanned_whole(dragon):
     coil = CoilIn(dragon.geometry, Scenario())
     assert coil_scan(dragon, coil, 0.0, coil.time_at_head_radius(4.5)).sim is dragon
+
+
+def _near_the_end(dragon, pitch_m: float, share: float = 0.9):
+    """The coil-in at ``pitch_m`` and a moment ``share`` of the way to the head's arrival at 4.5 m."""
+    coil = CoilIn(dragon.geometry, Scenario(pitch_m=pitch_m))
+    return coil, share * coil.time_at_head_radius(4.5)
+
+
+def test_the_front_pairs_are_the_whole_listings_pairs_of_the_first_two(dragon):
+    coil, t = _near_the_end(dragon, 0.47)
+    dragon.set_pose(dragon.bench_poses(coil.states(np.array([t])).xy_m), kinematics=False)
+    dragon.set_detection_distance(0.4)
+    dragon.collide()
+    whole = dragon.contacts()
+    with dragon.oracle.pairs_with_first(2):
+        dragon.collide()
+        front = dragon.contacts()
+    dragon.collide()
+    assert np.array_equal(dragon.contacts().benches, whole.benches)          # the filter is lifted after
+    keep = whole.benches[:, 0] < 2
+    assert front.benches.shape[0] == np.count_nonzero(keep) >= 5
+    assert np.array_equal(front.benches, whole.benches[keep])
+    assert np.array_equal(front.distance_m, whole.distance_m[keep])
+
+
+def test_the_front_pairs_rate_bound_bounds_their_rates_and_no_more_than_all(dragon):
+    coil, t = _near_the_end(dragon, 0.47)
+    times = t + np.array([0.0, 1e-4])
+    state = coil.states(times)
+    poses = dragon.bench_poses(state.xy_m, state.velocity_mps)
+    ours = bounds.rate_bound(dragon.geometry, state.xy_m, poses, 1.0, fronts=2)
+    assert np.all(ours <= bounds.rate_bound(dragon.geometry, state.xy_m, poses, 1.0))
+    rects = [rect_reference.corners(dragon.geometry, state.xy_m[:, k]) for k in range(2)]
+    # The pairs that can come into contact within the horizon (the bound's), by exact distances.
+    rates = [abs(rect_reference.signed_distance(rects[1][i], rects[1][j]) - d) / 1e-4
+             for i in range(2) for j in range(i + 2, dragon.geometry.benches)
+             if (d := rect_reference.signed_distance(rects[0][i], rects[0][j])) < 0.2]
+    assert len(rates) > 2 and 0 < max(rates) <= ours[0]
+
+
+@pytest.mark.parametrize("pitch_m", [0.45035, 0.45032])
+def test_the_front_pairs_scan_decides_as_the_whole_dragons_scan(dragon, pitch_m):
+    # Just above and just below the minimum pitch (0.450337 m): a graze and a shallow contact.
+    coil = CoilIn(dragon.geometry, Scenario(pitch_m=pitch_m))
+    end = coil.time_at_head_radius(4.5)
+    front = coil_scan(dragon, coil, 0.0, end, fronts_only=True)
+    assert front.fronts == 2
+    ours = front.scan(0.0, end)
+    whole = CoilScan(dragon, coil).scan(0.0, end)
+    assert (ours.contact is None) == (whole.contact is None) == (pitch_m > 0.450337)
+    if whole.contact is not None:
+        assert ours.contact.benches == whole.contact.benches
+        assert ours.contact.time_s == pytest.approx(whole.contact.time_s, abs=1e-9)
+    assert ours.closest.benches == whole.closest.benches

@@ -7,6 +7,8 @@ import dataclasses
 import numpy as np
 import pytest
 
+from reference import rectangles as rect_reference
+from reference import scalar_chain
 from dragon_mj.coil import CoilIn
 from dragon_mj.model import DragonDesign, generate
 from dragon_mj.scenario import Scenario
@@ -39,6 +41,22 @@ def test_the_critical_moment_is_on_the_way_not_at_the_end(min_pitch):
     assert min_pitch.head_radius_m > Scenario().turn_radius_m
     assert min_pitch.benches[0] == 1
     assert min_pitch.head_radius_m == pytest.approx(min_pitch.pitch_m / (2 * np.pi) * min_pitch.head_theta_rad)
+
+
+def test_the_critical_moment_is_the_grazing_distances_vertex_by_the_exact_rectangle_test(dragon, min_pitch):
+    # The graze's distance changes by about 1e-15 m over 1e-6 s: its moment is the vertex of the parabola
+    # through the exact distances 1e-4 s either side (on the scalar reference chain), to 1e-7 s.
+    i, j = (k - 1 for k in min_pitch.benches)
+    h, t = 1e-4, min_pitch.time_s
+    d = []
+    for moment in (t - h, t, t + h):
+        xy = np.array(scalar_chain.chain_points(min_pitch.pitch_m, Scenario().start_theta_rad, 1.0, moment,
+                                                dragon.geometry.handle_distance_m))
+        rects = rect_reference.corners(dragon.geometry, xy)
+        d.append(rect_reference.signed_distance(rects[i], rects[j]))
+    assert d[0] > d[1] < d[2]
+    vertex = t + 0.5 * h * (d[0] - d[2]) / (d[0] - 2 * d[1] + d[2])
+    assert abs(vertex - t) < 1e-7
 
 
 def test_just_below_touches_and_just_above_does_not(dragon, min_pitch):

@@ -73,8 +73,9 @@ def board_twists(geometry, xy_m: np.ndarray, velocity_mps: np.ndarray) -> tuple[
     return omega, np.hypot(vf[..., 0], vf[..., 1]) + np.abs(omega) * reach[:, None]
 
 
-def rate_bound(geometry, xy_m: np.ndarray, poses: BenchPoses, horizon_s) -> np.ndarray:
-    """Bound on |d/dt| of every non-neighbour pair distance that can reach contact (m/s), shape (T,).
+def rate_bound(geometry, xy_m: np.ndarray, poses: BenchPoses, horizon_s, fronts: int | None = None) -> np.ndarray:
+    """Bound on |d/dt| of every non-neighbour pair distance that can reach contact (m/s), shape (T,); with
+    ``fronts``, of the pairs whose front bench is among the first ``fronts`` only.
 
     For benches i < j - 1: |d'_ij| <= |c_i| + |c_j| + |omega_i - omega_j| * R_i,
     where omega is a bench's angular velocity, c its velocity field at the
@@ -89,6 +90,7 @@ def rate_bound(geometry, xy_m: np.ndarray, poses: BenchPoses, horizon_s) -> np.n
       xy_m: handle centres (m), shape (N+1, T, 2).
       poses: the benches' poses and twists at those moments (with velocities).
       horizon_s: length of the intervals the bound must cover (s), one or one per moment.
+      fronts: bound only the pairs (i, j) with i < ``fronts`` (all pairs when None).
     """
     omega = poses.omega_radps
     k, t = omega.shape
@@ -120,4 +122,4 @@ def rate_bound(geometry, xy_m: np.ndarray, poses: BenchPoses, horizon_s) -> np.n
     hi = np.minimum(suf_max[first, cols], pre_max[last, cols])
     spread = np.where(has, np.maximum(np.maximum(omega - lo, hi - omega), 0.0), 0.0)
     lever = rho_max + (c_max * horizon_s)[None, :]
-    return 2.0 * c_max + np.max(spread * lever, axis=0)
+    return 2.0 * c_max + np.max((spread * lever)[:fronts], axis=0)

@@ -43,6 +43,7 @@ contact can hide between two samples:
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import numpy as np
@@ -91,6 +92,9 @@ MAX_COVER = 20000
 # Local minimisation (following a close approach): points per zoom round, resolution (s).
 ZOOM_POINTS = 13
 ZOOM_TOL_S = 1e-6
+# A grazing minimum's moment: the vertex of the parabola through the distances this far (s) either side of
+# the zoom's best moment (there the distance rises far above its rounding; at the zoom's 1e-6 s it does not).
+VERTEX_HALF_S = 1e-4
 # With the head's front handle nearer the centre than this share of the head's handle distance, the chain
 # solver's fast path gives way to its slow, safe one for a whole call.
 NEAR_CENTRE_SHARE = 0.5
@@ -107,11 +111,14 @@ class CoilScan:
       sim: the MuJoCo driver of the dragon (its boards' gaps are changed).
       coil: the motion: a :class:`dragon_mj.coil.CoilIn` or anything with its ``path``, ``head_s(times)``
         and ``states(times, benches=k)`` (such as :class:`dragon_mj.turn.TurnMotion`).
+      fronts: scan only the pairs whose front bench is among the first ``fronts`` (0-based i < fronts), for a
+        caller that proves the others (:func:`dragon_mj.search.coil_front.coil_scan`); all pairs when None.
     """
 
-    def __init__(self, sim: DragonSim, coil):
+    def __init__(self, sim: DragonSim, coil, fronts: int | None = None):
         self.sim = sim
         self.coil = coil
+        self.fronts = fronts
         self.geometry = sim.geometry
         self.whole_samples = 0
         self.pair_samples = 0
@@ -168,7 +175,7 @@ class CoilScan:
         state = self._chain(times)
         poses = self.sim.bench_poses(state.xy_m, state.velocity_mps)
         step = np.broadcast_to(np.asarray(step_s, dtype=float), state.times_s.shape)
-        rates = rate_bound(self.geometry, state.xy_m, poses, np.maximum(step, MIN_RATE_HORIZON_S))
+        rates = rate_bound(self.geometry, state.xy_m, poses, np.maximum(step, MIN_RATE_HORIZON_S), self.fronts)
         padded = np.concatenate((rates[:1], rates, rates[-1:]))
         widened = np.maximum(np.maximum(padded[:-2], padded[1:-1]), padded[2:])
         detection = np.maximum(detection_m, DETECTION_SHARE * (1.0 + RATE_ALLOWANCE) * widened * step)
@@ -178,7 +185,8 @@ class CoilScan:
             self.sim.set_pose(poses, k, kinematics=False)
             self.sim.set_detection_distance(float(detection[k]))
             # Capsule distances (lower bounds) will do for the farther pairs.
-            self.sim.collide(exact_below_m=EXACT_SHARE * float(detection[k]))
+            with self._pair_filter():
+                self.sim.collide(exact_below_m=EXACT_SHARE * float(detection[k]))
             found = self.sim.contacts()
             exact = np.ones(len(found.benches), dtype=bool) if found.exact is None else found.exact
             out.append(WholeSample(float(t), float(rates[k]), found.detection_m, found.benches, found.distance_m, exact))
@@ -188,6 +196,10 @@ class CoilScan:
             if stop_on_overlap and out[-1].value < 0:
                 break
         return out
+
+    def _pair_filter(self):
+        """The context in which the oracle lists this scan's pairs: those of the first ``fronts`` benches, or all."""
+        return contextlib.nullcontext() if self.fronts is None else self.sim.oracle.pairs_with_first(self.fronts)
 
     def pair_values(self, pairs: np.ndarray, times: np.ndarray) -> np.ndarray:
         """Signed distances (m) of ``pairs`` (0-based, shape (P, 2)) at ``times``, shape (T, P)."""
@@ -432,3 +444,20 @@ class CoilScan:
             if hi - lo <= tol_s:
                 break
         return best
+
+    def vertex(self, found: Event, half_s: float = VERTEX_HALF_S) -> Event:
+        """The moment of a smooth minimum found by :meth:`local_min`, to far better than its zoom: the vertex of
+        the parabola through the pair's distances ``half_s`` (s) either side of it (kept only where the
+        distance curves up there and the vertex lies between them; else ``found``)."""
+        pair = np.array([found.benches])
+        t = found.time_s
+        before, at, after = self.pair_values(pair, np.array([t - half_s, t, t + half_s]))[:, 0]
+        curve = before - 2.0 * at + after
+        if not curve > 0:
+            return found
+        offset = 0.5 * half_s * (before - after) / curve
+        if abs(offset) >= half_s:
+            return found
+        moment = t + offset
+        return Event(float(moment), found.benches, float(self.pair_values(pair, np.array([moment]))[0, 0]))
+

@@ -18,6 +18,16 @@ comes within ``keep_m`` (``KEEP_M`` by default: enough to rule out a contact;
 a caller that needs the smallest clearance too takes the front's closest
 approach where it is no farther than ``keep_m``). Where a part does not hold,
 the whole dragon is scanned.
+
+A caller that needs only the first contact, or only the window's closest
+approach, can ask for the *front pairs* alone (``fronts_only``): pairs (0, j)
+and (1, j). A pair (i, j), i >= 2, of the first K benches at a moment of the
+window is pair (1, j - i + 1) at the earlier moment handle 1 was where handle
+i is: a moment of the window (a front pair there), or one before it (the
+walk's). So the front pairs' first contact and closest approach over the
+window are the dragon's; their clearance at one moment need not be. Their
+rate bound is theirs alone, several times tighter than every pair's, so the
+scan takes about a third of the samples.
 """
 
 from __future__ import annotations
@@ -34,9 +44,17 @@ from .walk import WALK_BENCHES, certify_coil_walk
 KEEP_M = 1e-3
 
 
-def coil_scan(sim: DragonSim, coil: CoilIn, start_s: float, end_s: float, keep_m: float = KEEP_M) -> CoilScan:
+# The front pairs: those of the head and bench 1 (0-based) with the benches behind.
+FRONTS = 2
+# The front benches are taken in multiples of this, so that windows alike share one front driver.
+FRONT_STEP = 16
+
+
+def coil_scan(sim: DragonSim, coil: CoilIn, start_s: float, end_s: float, keep_m: float = KEEP_M,
+              fronts_only: bool = False) -> CoilScan:
     """A clearance scan of ``coil`` for the window [start_s, end_s] (s): on its front benches where the module
-    docstring's proof holds with ``keep_m`` (m), else on the whole dragon."""
+    docstring's proof holds with ``keep_m`` (m), else on the whole dragon; with ``fronts_only``, of the front
+    pairs alone where the proof holds (for the first contact and the window's closest approach only)."""
     geometry = sim.geometry
     if not alike_behind_head(geometry) or geometry.benches < WALK_BENCHES + 2:
         return CoilScan(sim, coil)
@@ -46,6 +64,6 @@ def coil_scan(sim: DragonSim, coil: CoilIn, start_s: float, end_s: float, keep_m
         return CoilScan(sim, coil)
     if near >= geometry.benches or not certify_coil_walk(geometry, coil, keep_m, start_s).proved:
         return CoilScan(sim, coil)
-    front = sim.front(near)
-    return CoilScan(front, CoilIn(front.geometry, coil.scenario))
+    front = sim.front(min(geometry.benches, -(-near // FRONT_STEP) * FRONT_STEP))
+    return CoilScan(front, CoilIn(front.geometry, coil.scenario), FRONTS if fronts_only else None)
 

@@ -53,7 +53,8 @@ class MinPitch:
 
     Attributes:
       pitch_m: the minimum pitch (m), feasible, within ``PITCH_TOL_M`` of the root.
-      time_s: the critical moment (s): the closest approach at that pitch.
+      time_s: the critical moment (s): the closest approach at that pitch (its distance's vertex: a graze,
+        whose distance changes by 1e-15 m over 1e-6 s, is timed by the parabola around it).
       head_theta_rad: polar angle of the head's front handle then (rad, measured along the spiral).
       head_radius_m: its distance from the centre then (m).
       benches: the pair closest then, 1-based (head = 1).
@@ -106,9 +107,10 @@ class _Pitches:
         return coil, end
 
     def scan(self, pitch_m: float, dips: tuple[Dip, ...] = ()) -> ScanResult:
-        """Scan the whole coil-in at ``pitch_m`` (stopping at the first overlap found)."""
+        """Scan the whole coil-in at ``pitch_m`` (stopping at the first overlap found): its front pairs, where
+        :func:`dragon_mj.search.coil_front.coil_scan` proves the others."""
         coil, end = self.coil(pitch_m)
-        return coil_scan(self.sim, coil, 0.0, end).scan(0.0, end, need_root=False, dips=dips)
+        return coil_scan(self.sim, coil, 0.0, end, fronts_only=True).scan(0.0, end, need_root=False, dips=dips)
 
     def head_theta(self, coil: CoilIn, time_s: float) -> float:
         """Polar angle of the head's front handle at ``time_s`` (rad)."""
@@ -161,9 +163,11 @@ def find_min_pitch(sim: DragonSim, scenario: Scenario) -> MinPitch:
         check = pitches.scan(root, dips=tuple(d for d in dips if d.distance_m > 0))
         if check.contact is None and value > 0:
             coil, end = pitches.coil(root)
+            vertex = CoilScan(sim, coil).vertex(best)
+            best = vertex if vertex.distance_m > 0 else best
             theta = pitches.head_theta(coil, best.time_s)
             i, j = best.benches
-            return MinPitch(root, best.time_s, theta, coil.path.b * theta, (i + 1, j + 1), value, end,
+            return MinPitch(root, best.time_s, theta, coil.path.b * theta, (i + 1, j + 1), best.distance_m, end,
                             tuple(scanned))
         if check.contact is not None:
             event = check.contact
