@@ -115,18 +115,22 @@ def _continuity(motion, start: float, end: float) -> Continuity:
     handle over the window, and F over every place a front handle takes: the
     first two benches over the window (handle 2 follows handle 1 wherever it
     goes), and one body bench led from where the last front handle starts to
-    where handle 1 starts. Any discontinuity found is then reported by the
-    whole chain's proof, which names the first bench and moment.
+    where handle 1 starts. A discontinuity of the first two is then the whole
+    chain's first (a body bench meets a place bench 1 meets in the window
+    later than bench 1 does); one of the led bench, or a dragon whose benches
+    differ, is reported by the whole chain's proof, which names the first
+    bench and moment.
     """
     d = motion.geometry.handle_distance_m
     path = motion.path
     if alike_behind_head(motion.geometry):
         first = check_continuity(path, d[:2], start, end)
-        if first.discontinuity is None:
-            last = _handle_s(motion, start, len(d) - 1)
-            rest = check_continuity(path, d[1:2], last, _handle_s(motion, start, 1))
-            if rest.discontinuity is None:
-                return Continuity((start, end), first.samples + rest.samples, None)
+        last = _handle_s(motion, start, len(d) - 1)
+        rest = check_continuity(path, d[1:2], last, _handle_s(motion, start, 1))
+        if rest.discontinuity is None:
+            # A body bench at a place bench 1 reaches in the window reaches it later: so the first bench and
+            # moment of the first two are the whole chain's.
+            return Continuity((start, end), first.samples + rest.samples, first.discontinuity)
     return check_continuity(path, d, start, end)
 
 
