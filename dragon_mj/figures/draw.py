@@ -15,6 +15,9 @@ from ..geometry import DragonGeometry
 from .colormap import CONTACT_RGBA as COLLISION_RGBA, bench_speed_ratios, speed_colors
 
 EDGE_RGBA = (0.15, 0.15, 0.15, 0.9)
+# A bench is drawn when its bounding box meets the axes' view grown by this share of the view's span each
+# side (the clip hides the rest; the margin keeps every bench whose edge line could reach into the view).
+VIEW_MARGIN = 0.02
 
 
 def bench_corners(geometry: DragonGeometry, xy_m: np.ndarray) -> np.ndarray:
@@ -48,9 +51,22 @@ def closest_points(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return best[1], best[2]
 
 
+def in_view(ax: Axes, corners_m: np.ndarray) -> np.ndarray:
+    """Which benches (corners in m, shape (benches, 4, 2)) can show in ``ax``: all while it autoscales, else
+    those whose bounding box meets its view limits grown by :data:`VIEW_MARGIN`."""
+    if ax.get_autoscalex_on() or ax.get_autoscaley_on():
+        return np.ones(len(corners_m), dtype=bool)
+    (x0, x1), (y0, y1) = sorted(ax.get_xlim()), sorted(ax.get_ylim())
+    margin = VIEW_MARGIN * max(x1 - x0, y1 - y0)
+    lo, hi = corners_m.min(axis=1), corners_m.max(axis=1)
+    return (hi[:, 0] >= x0 - margin) & (lo[:, 0] <= x1 + margin) & (hi[:, 1] >= y0 - margin) & (lo[:, 1] <= y1 + margin)
+
+
 def draw_dragon(ax: Axes, geometry: DragonGeometry, xy_m: np.ndarray, speed_mps: np.ndarray | None = None,
                 highlight: tuple[int, ...] = (), alpha: float = 1.0) -> PolyCollection:
     """Draw every bench at one moment, coloured by its speed over the head's (the videos' colour map).
+
+    Set the axes' limits first: the benches wholly outside them (:func:`in_view`) are left out of the drawing.
 
     Args:
       ax: the axes.
@@ -69,7 +85,8 @@ def draw_dragon(ax: Axes, geometry: DragonGeometry, xy_m: np.ndarray, speed_mps:
     face[:, 3] = alpha
     for number in highlight:
         face[number - 1] = COLLISION_RGBA
-    polys = PolyCollection(corners, facecolors=face, edgecolors=EDGE_RGBA, linewidths=0.3, zorder=3)
+    shown = in_view(ax, corners)
+    polys = PolyCollection(corners[shown], facecolors=face[shown], edgecolors=EDGE_RGBA, linewidths=0.3, zorder=3)
     ax.add_collection(polys)
     for number in highlight:
         ax.add_collection(PolyCollection(corners[number - 1:number], facecolors=[COLLISION_RGBA],

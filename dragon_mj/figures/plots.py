@@ -44,10 +44,10 @@ def coil_in(answer, dragon, scenario, lang: str = "en") -> Figure:
         ax.plot(spiral[:, 0], spiral[:, 1], color=SPIRAL_COLOR, linewidth=0.5, label=text("spiral", lang))
         head = state.xy_m[0, :k + 1]
         ax.plot(head[:, 0], head[:, 1], color=PATH_COLOR, linewidth=1.0, label=text("head_path", lang), zorder=6)
-        draw.draw_dragon(ax, geometry, state.xy_m[:, k], state.speed_mps[:, k])
-        ax.set_title(text("at_time", lang, t=float(state.times_s[k])))
         ax.set_xlim(-reach, reach)
         ax.set_ylim(-reach, reach)
+        draw.draw_dragon(ax, geometry, state.xy_m[:, k], state.speed_mps[:, k])
+        ax.set_title(text("at_time", lang, t=float(state.times_s[k])))
         draw.equal_axes(ax, text("x", lang), text("y", lang))
     for ax in axes[len(columns):]:
         ax.set_visible(False)
@@ -88,15 +88,15 @@ def clearance(answer, dragon, scenario, lang: str = "en") -> Figure:
 
 def _contact_view(ax, zoom, geometry, xy_m, speed_mps, pair, lang, limit_m, pair_label="touching"):
     """The dragon at one moment with ``pair`` (1-based) highlighted, and in ``zoom`` where the two are closest."""
+    ax.set_xlim(-limit_m, limit_m)
+    ax.set_ylim(-limit_m, limit_m)
     draw.draw_dragon(ax, geometry, xy_m, speed_mps, highlight=pair)
     corners = draw.bench_corners(geometry, xy_m)
     p, q = draw.closest_points(corners[pair[0] - 1], corners[pair[1] - 1])
-    ax.set_xlim(-limit_m, limit_m)
-    ax.set_ylim(-limit_m, limit_m)
     draw.equal_axes(ax, text("x", lang), text("y", lang))
+    draw.zoom_panel(ax, zoom, 0.5 * (p + q), CONTACT_ZOOM_M)
     draw.draw_dragon(zoom, geometry, xy_m, speed_mps, highlight=pair)
     zoom.plot(*np.column_stack((p, q)), color="black", linewidth=0.8)
-    draw.zoom_panel(ax, zoom, 0.5 * (p + q), CONTACT_ZOOM_M)
     draw.equal_axes(zoom, text("x", lang), text("y", lang))
     zoom.set_title(text("contact_zoom", lang))
     ax.plot([], [], "s", color=COLLISION_RGBA, label=text(pair_label, lang))
