@@ -15,6 +15,7 @@ from __future__ import annotations
 import dataclasses
 import html
 import json
+import math
 import os
 from pathlib import Path
 
@@ -102,12 +103,23 @@ def closest_neighbours(sim: DragonSim, xy_m: np.ndarray, detection_m: float = NE
         sim.set_pose(poses, column, kinematics=False)
         sim.collide()
         found = sim.contacts()
-        # Pairs come sorted by distance: assign from the farthest so the nearest wins.
-        for (i, j), d in zip(found.benches[::-1], found.distance_m[::-1]):
-            for a, b in ((i, j), (j, i)):
-                if d < dist[column, a]:
-                    dist[column, a], partner[column, a] = d, b
+        bench, other, d = _nearest_partners(found.benches, found.distance_m)
+        dist[column, bench], partner[column, bench] = d, other
     return dist, partner
+
+
+def _nearest_partners(pairs: np.ndarray, distance_m: np.ndarray):
+    """Each bench's nearest partner among ``pairs`` (shape (n, 2)) at ``distance_m`` (m, shape (n,)).
+
+    Returns (bench, partner, distance), one entry per bench in the pairs; of two pairs at one distance the
+    first listed wins.
+    """
+    order = np.argsort(distance_m, kind="stable")
+    pairs, distance_m = np.asarray(pairs).reshape(-1, 2)[order], np.asarray(distance_m)[order]
+    bench = pairs.ravel()                    # i0, j0, i1, j1, ...: nearest pairs first
+    other = pairs[:, ::-1].ravel()
+    bench, first = np.unique(bench, return_index=True)
+    return bench, other[first], distance_m[first // 2]
 
 
 def _view(key: str, title: str, motion, times_s: np.ndarray, sim: DragonSim, circle_m: float | None = None) -> TopView:
@@ -158,22 +170,28 @@ def _frame_traces(view: TopView, k: int, names: list[str]) -> list[dict]:
     t = speed_ratio_to_unit(view.ratio[k])
     bins = np.clip(((t + 1.0) * 0.5 * COLOR_BINS).astype(int), 0, COLOR_BINS - 1)
     corners = np.round(view.corners_m[k], PAGE_DECIMALS)
+    xs, ys = _outlines(corners[:, :, 0]), _outlines(corners[:, :, 1])
     traces = []
     for b in range(COLOR_BINS):
-        xs, ys = [], []
-        for bench in np.flatnonzero(bins == b):
-            ring = corners[bench]
-            xs += ring[:, 0].tolist() + [ring[0, 0], None]
-            ys += ring[:, 1].tolist() + [ring[0, 1], None]
-        traces.append({"x": xs, "y": ys})
+        benches = bins == b
+        traces.append({"x": xs[benches].ravel().tolist(), "y": ys[benches].ravel().tolist()})
     centre = np.round(corners.mean(axis=1), PAGE_DECIMALS)
-    closest = []
-    for d, p in zip(view.closest_m[k], view.partner[k]):
-        closest.append(f"{d:.4f} m ({names[p]})" if np.isfinite(d) else f"over {NEIGHBOUR_DETECTION_M:g} m")
-    custom = [[f"{v:.6f}", f"{r:.6f}", c] for v, r, c in zip(view.speed_mps[k], view.ratio[k], closest)]
+    far = f"over {NEIGHBOUR_DETECTION_M:g} m"
+    closest = [f"{d:.4f} m ({names[p]})" if math.isfinite(d) else far
+               for d, p in zip(view.closest_m[k].tolist(), view.partner[k].tolist())]
+    custom = [[f"{v:.6f}", f"{r:.6f}", c]
+              for v, r, c in zip(view.speed_mps[k].tolist(), view.ratio[k].tolist(), closest)]
     traces.append({"x": centre[:, 0].tolist(), "y": centre[:, 1].tolist(), "customdata": custom,
                    "marker.color": np.round(t, 4).tolist()})
     return traces
+
+
+def _outlines(corner_m: np.ndarray) -> np.ndarray:
+    """One coordinate of each bench's closed outline for plotly: its 4 corners, the first again, a gap (None);
+    ``corner_m`` shape (benches, 4), the result (benches, 6) of Python floats and None."""
+    out = np.full((len(corner_m), 6), None, dtype=object)
+    out[:, :4], out[:, 4] = corner_m, corner_m[:, 0]
+    return out
 
 
 def view_figure(view: TopView, bench_names: list[str]) -> dict:
