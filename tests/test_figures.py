@@ -62,6 +62,39 @@ def test_closest_points_of_the_touching_pair_meet_at_the_termination(dragon, ans
     assert abs(np.hypot(*(p - q)) - signed_distance(a, moved)) < 1e-9
 
 
+def _zoom_pixels(geometry, xy, speed, centre, half_m):
+    """RGBA pixels of a zoom panel (half side ``half_m`` m around ``centre``) and the benches it drew."""
+    fig = style.new_figure(4.0, 4.0, (0.1, 0.9, 0.1, 0.9))
+    ax = fig.subplots()
+    ax.set_xlim(centre[0] - half_m, centre[0] + half_m)
+    ax.set_ylim(centre[1] - half_m, centre[1] + half_m)
+    polys = draw.draw_dragon(ax, geometry, xy, speed, highlight=(1, 9))
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba()).copy(), len(polys.get_paths())
+
+
+def test_a_zoom_draws_only_the_benches_in_view_and_the_same_pixels(dragon, answers, monkeypatch):
+    term = _answer(answers, 2).detail
+    xy, speed = term.state.xy_m[:, 0], term.state.speed_mps[:, 0]
+    corners = draw.bench_corners(dragon.geometry, xy)
+    centre = 0.5 * np.add(*draw.closest_points(corners[0], corners[8]))
+    culled, drawn = _zoom_pixels(dragon.geometry, xy, speed, centre, 0.4)
+    monkeypatch.setattr(draw, "VIEW_MARGIN", np.inf)   # every bench drawn, the clip hiding the rest
+    full, every = _zoom_pixels(dragon.geometry, xy, speed, centre, 0.4)
+    assert every == dragon.geometry.benches == 223 and drawn < 20
+    np.testing.assert_array_equal(culled, full)
+
+
+def test_nearest_partners_pick_each_benchs_nearest_listed_pair():
+    pairs = np.array([[3, 7], [0, 3], [7, 9], [0, 5], [2, 9]])
+    distance = np.array([0.05, 0.1, 0.1, 0.2, 0.3])
+    bench, partner, d = report._nearest_partners(pairs, distance)
+    assert bench.tolist() == [0, 2, 3, 5, 7, 9]
+    assert partner.tolist() == [3, 9, 7, 0, 3, 7]
+    np.testing.assert_array_equal(d, [0.1, 0.3, 0.05, 0.2, 0.05, 0.1])
+    assert [a.size for a in report._nearest_partners(np.empty((0, 2), dtype=int), np.empty(0))] == [0, 0, 0]
+
+
 def test_the_scan_trace_is_every_whole_sample_sorted_and_touches_zero_only_at_the_end(answers):
     term = _answer(answers, 2).detail
     times, clearance = term.trace
