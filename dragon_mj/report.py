@@ -18,12 +18,13 @@ import json
 import math
 import os
 from pathlib import Path
+from typing import Iterator
 
 import numpy as np
 import pandas as pd
 
 from .coil import CoilIn
-from .files import write_text_atomic
+from .files import atomic_path
 from .figures.colormap import (SPEED_COLOR_STOPS, bench_speed_ratios, speed_colors, speed_ratio_to_unit,
                                unit_to_speed_ratio)
 from .scenario import Scenario
@@ -289,36 +290,41 @@ def _videos_html(out_dir: Path, videos: list[Path]) -> str:
     return "\n".join(parts)
 
 
-def report_html(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, figures: list[Path] = (),
-                videos: list[Path] = (), model_path: str | None = None) -> str:
-    """The whole page as a string (plotly.js inlined)."""
-    import plotly.io as pio
+def report_lines(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, figures: list[Path] = (),
+                 videos: list[Path] = (), model_path: str | None = None) -> Iterator[str]:
+    """The page's lines, one at a time (plotly.js inlined; a top view's figure is built when its line is due)."""
     from plotly.offline import get_plotlyjs
+
+    params = "".join(f'<tr><td class="key">{k}</td><td class="key">{html.escape(json.dumps(v))}</td></tr>'
+                     for k, v in dataclasses.asdict(scenario).items())
+    yield from ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+                "<title>dragon_mj report</title>", f"<style>{_STYLE}</style>",
+                f'<script type="text/javascript">{get_plotlyjs()}</script>', "</head><body>",
+                "<h1>Bench dragon (CUMCM 2024 A): the answers</h1>",
+                f"<p>Model <code>{html.escape(str(model_path or 'the packaged bench dragon'))}</code>, "
+                f"{dragon.geometry.benches} benches. "
+                "The values are those of <code>summary.json</code>.</p>",
+                f'<details><summary>Scenario</summary><table>{params}</table></details>',
+                _answers_html(answers), _figures_html(Path(out_dir), list(figures)),
+                _videos_html(Path(out_dir), list(videos))]
+    yield from _views_html(dragon, scenario, answers)
+    yield "</body></html>"
+
+
+def _views_html(dragon: DragonSim, scenario: Scenario, answers) -> Iterator[str]:
+    """The top views' heading and one line per view (its plotly div)."""
+    import plotly.io as pio
 
     names = _bench_labels(dragon.geometry.benches)
     views = top_views(dragon, scenario, answers)
-    view_parts = []
     if views:
-        view_parts.append('<h2 id="top-view">Top view</h2><p>Move the slider to redraw the dragon; hover over a '
-                          'bench for its speed and its closest non-neighbour bench.</p>')
+        yield ('<h2 id="top-view">Top view</h2><p>Move the slider to redraw the dragon; hover over a '
+               'bench for its speed and its closest non-neighbour bench.</p>')
     for view in views:
         div = pio.to_html(view_figure(view, names), include_plotlyjs=False, full_html=False, validate=False,
                           div_id=f"view-{view.key}", default_width="100%", default_height="760px", auto_play=False,
                           config={"displaylogo": False, "responsive": True})
-        view_parts.append(f'<div class="view-wrap" data-view="{view.key}">{div}</div>')
-    params = "".join(f'<tr><td class="key">{k}</td><td class="key">{html.escape(json.dumps(v))}</td></tr>'
-                     for k, v in dataclasses.asdict(scenario).items())
-    return "\n".join([
-        "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
-        "<title>dragon_mj report</title>", f"<style>{_STYLE}</style>",
-        f'<script type="text/javascript">{get_plotlyjs()}</script>', "</head><body>",
-        "<h1>Bench dragon (CUMCM 2024 A): the answers</h1>",
-        f"<p>Model <code>{html.escape(str(model_path or 'the packaged bench dragon'))}</code>, "
-        f"{dragon.geometry.benches} benches. "
-        "The values are those of <code>summary.json</code>.</p>",
-        f'<details><summary>Scenario</summary><table>{params}</table></details>',
-        _answers_html(answers), _figures_html(Path(out_dir), list(figures)), _videos_html(Path(out_dir), list(videos)),
-        *view_parts, "</body></html>", ""])
+        yield f'<div class="view-wrap" data-view="{view.key}">{div}</div>'
 
 
 def _bench_labels(benches: int) -> list[str]:
@@ -330,9 +336,13 @@ def _bench_labels(benches: int) -> list[str]:
 
 def write_report(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, figures: list[Path] = (),
                  videos: list[Path] = (), model_path: str | None = None) -> Path:
-    """Write ``out_dir/report.html`` atomically; return its path."""
-    text = report_html(out_dir, answers, dragon, scenario, figures, videos, model_path)
-    return write_text_atomic(Path(out_dir) / "report.html", text)
+    """Write ``out_dir/report.html`` atomically, a line at a time (the page is never held whole); return its path."""
+    path = Path(out_dir) / "report.html"
+    with atomic_path(path) as tmp, open(tmp, "w", encoding="utf-8") as page:
+        for line in report_lines(out_dir, answers, dragon, scenario, figures, videos, model_path):
+            page.write(line)
+            page.write("\n")
+    return path
 
 
 def write_figures_and_report(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, lang: str = "en",
