@@ -138,9 +138,10 @@ def test_the_front_pairs_rate_bound_bounds_their_rates_and_no_more_than_all(drag
     assert len(rates) > 2 and 0 < max(rates) <= ours[0]
 
 
-@pytest.mark.parametrize("pitch_m", [0.45035, 0.45032])
+@pytest.mark.parametrize("pitch_m", [0.53, 0.45035, 0.45032])
 def test_the_front_pairs_scan_decides_as_the_whole_dragons_scan(dragon, pitch_m):
-    # Just above and just below the minimum pitch (0.450337 m): a graze and a shallow contact.
+    # Far above (every bench near the front two: the whole driver, its front pairs), just above and just below
+    # the minimum pitch (0.450337 m): a graze and a shallow contact.
     coil = CoilIn(dragon.geometry, Scenario(pitch_m=pitch_m))
     end = coil.time_at_head_radius(4.5)
     front = coil_scan(dragon, coil, 0.0, end, fronts_only=True)

@@ -101,14 +101,15 @@ def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSwe
 
 
 def _closest_scan(sim: DragonSim, coil: CoilIn, end_s: float):
-    """The coil-in's scan over [0, end_s] (s), its closest approach the dragon's: on the front benches, the
+    """The coil-in's scan over [0, end_s] (s), its closest approach the dragon's: of the front pairs, the
     pairs left out proved at least as far apart as that approach (:func:`dragon_mj.search.coil_front.coil_scan`),
     else on the whole dragon."""
     keep = SWEEP_KEEP_M
     for _ in range(3):
-        front = coil_scan(sim, coil, 0.0, end_s, keep_m=keep)
+        front = coil_scan(sim, coil, 0.0, end_s, keep_m=keep, fronts_only=True)
         scan = front.scan(0.0, end_s, need_root=False)
-        if front.sim is sim or scan.contact is not None or scan.closest.distance_m <= keep:
+        every_pair = front.sim is sim and front.fronts is None
+        if every_pair or scan.contact is not None or scan.closest.distance_m <= keep:
             return scan
         keep = scan.closest.distance_m      # prove the left-out pairs that far apart, and scan again
     return CoilScan(sim, coil).scan(0.0, end_s, need_root=False)

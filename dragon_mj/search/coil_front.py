@@ -62,8 +62,11 @@ def coil_scan(sim: DragonSim, coil: CoilIn, start_s: float, end_s: float, keep_m
         near = benches_near_fronts(coil, start_s, end_s, within_m=keep_m)
     except ChainError:
         return CoilScan(sim, coil)
-    if near >= geometry.benches or not certify_coil_walk(geometry, coil, keep_m, start_s).proved:
+    if near >= geometry.benches and not fronts_only:
+        return CoilScan(sim, coil)          # every bench is near: the whole dragon, and no walk needed
+    if not certify_coil_walk(geometry, coil, keep_m, start_s).proved:
         return CoilScan(sim, coil)
     front = sim.front(min(geometry.benches, -(-near // FRONT_STEP) * FRONT_STEP))
-    return CoilScan(front, CoilIn(front.geometry, coil.scenario), FRONTS if fronts_only else None)
+    motion = coil if front is sim else CoilIn(front.geometry, coil.scenario)
+    return CoilScan(front, motion, FRONTS if fronts_only else None)
 
