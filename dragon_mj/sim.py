@@ -29,8 +29,9 @@ from .geometry import DragonGeometry, ModelError, read_geometry
 from .loading import load_model
 from .poses import BenchFrames, BenchPoses, bench_poses
 
-# Front copies (:meth:`DragonSim.front`) each driver keeps for the next calls.
-FRONT_COPIES = 4
+# Front copies (:meth:`DragonSim.front`) each driver keeps for the next calls (each holds an oracle of its own,
+# 20 MiB or so: one, which question 3's pitch scans reuse in turn).
+FRONT_COPIES = 1
 
 __all__ = ["BenchPoses", "Clearance", "Contacts", "DragonSim", "EqualityResiduals", "load_model"]
 
