@@ -77,6 +77,21 @@ class Terminated(BaseException):
     """SIGTERM arrived: raised in the main thread like KeyboardInterrupt is for SIGINT."""
 
 
+def signal_behind(err: BaseException) -> BaseException | None:
+    """The KeyboardInterrupt or :class:`Terminated` that ``err`` was raised from or while handling, if any.
+
+    Python wraps an exception raised inside some of its own machinery (a class's ``__set_name__`` while a
+    module is imported, say) in a RuntimeError: a Ctrl-C that lands there surfaces as that error.
+    """
+    seen = set()
+    while err is not None and id(err) not in seen:
+        if isinstance(err, (KeyboardInterrupt, Terminated)):
+            return err
+        seen.add(id(err))
+        err = err.__cause__ or err.__context__
+    return None
+
+
 def _raise_terminated(signum, frame):
     raise Terminated()
 

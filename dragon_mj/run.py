@@ -21,7 +21,7 @@ from pathlib import Path
 
 from . import api
 from .cli import (EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_TERMINATED, OneLineParser, Terminated, add_scenario_flags,
-                  scenario_from_args, sigterm_as_exception)
+                  scenario_from_args, signal_behind, sigterm_as_exception)
 from .errors import DragonError
 from .files import ResultSet, publish_set
 from .geometry import ignored_collision_geoms
@@ -171,10 +171,13 @@ def main(argv: list[str] | None = None) -> int:
         except (DragonError, OSError) as err:
             print(f"error: {err}", file=sys.stderr)
             return EXIT_BAD_INPUT
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, Terminated, Exception) as err:
+            signalled = signal_behind(err)
+            if signalled is None:
+                raise
+            if isinstance(signalled, Terminated):
+                return _stopped("terminated (SIGTERM)", results, EXIT_TERMINATED)
             return _stopped("interrupted", results, EXIT_INTERRUPTED)
-        except Terminated:
-            return _stopped("terminated (SIGTERM)", results, EXIT_TERMINATED)
     return status
 
 

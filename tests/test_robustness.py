@@ -25,6 +25,7 @@ import pytest
 
 from conftest import DEFAULT_MODEL
 from dragon_mj import cli, run
+from dragon_mj.cli import Terminated
 from dragon_mj.files import MANIFEST, PREVIOUS
 from dragon_mj.scenario import Scenario, ScenarioError, flag_fields
 
@@ -422,3 +423,25 @@ def test_a_signal_waits_for_the_end_of_a_held_block_whichever_thread_takes_it():
             done.append("the block ended")
     thread.join()
     assert done == ["the block ended"]
+
+
+@pytest.mark.parametrize("raised, status, words", [(KeyboardInterrupt, 130, "interrupted"),
+                                                    (Terminated, 143, "terminated (SIGTERM)")])
+def test_a_signal_that_python_wraps_in_another_error_is_still_one_line(tmp_path, monkeypatch, capsys, raised,
+                                                                         status, words):
+    # A Ctrl-C that lands in a class's __set_name__ while matplotlib is imported (seen once, sending SIGINT to a
+    # run's process group) surfaces as a RuntimeError; Python wraps it so, as this does.
+    class Raises:
+        def __set_name__(self, owner, name):
+            raise raised()
+
+    def write_figures(*args, **kwargs):
+        type("Imported", (), {"widths": Raises()})
+
+    monkeypatch.setattr(run, "write_figures", write_figures)
+    with pytest.raises(RuntimeError) as wrapped:
+        write_figures()
+    assert isinstance(wrapped.value.__cause__ or wrapped.value.__context__, raised)
+    assert run.main(["--questions", "1", "--out", str(tmp_path / "o")]) == status
+    assert capsys.readouterr().err.splitlines() == [f"error: {words}; no result written"]
+    assert not list(tmp_path.iterdir())
