@@ -460,4 +460,3 @@ class CoilScan:
             return found
         moment = t + offset
         return Event(float(moment), found.benches, float(self.pair_values(pair, np.array([moment]))[0, 0]))
-
