@@ -192,6 +192,7 @@ class CollisionOracle:
         self._probes = self._boards = self._bench_of_geom = np.arange(self.benches)
         self._bodies = self._probes + 1
         self._fronts: int | None = None
+        self._contype = self.model.geom_contype[self._probes].copy()
 
     # -- detection distance ----------------------------------------------------------
 
@@ -243,8 +244,9 @@ class CollisionOracle:
             self._filter_pairs()
 
     def _filter_pairs(self) -> None:
+        """Set the probe's ``contype``: as compiled, or 0 behind the first ``_fronts`` capsules."""
         contype = self.model.geom_contype
-        contype[self._probes] = 1
+        contype[self._probes] = self._contype
         if self._fronts is not None:
             contype[self._probes[self._fronts:]] = 0
 
