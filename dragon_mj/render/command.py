@@ -10,13 +10,12 @@ output path, not even a temporary one.
 from __future__ import annotations
 
 import argparse
-import ctypes
 import signal
 import sys
 from pathlib import Path
 from typing import Sequence
 
-from ..cli import EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_argv, scenario_from_args
+from ..cli import EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_argv, scenario_from_args, signal_behind
 from ..errors import DragonError
 from ..scenario import Scenario
 from .cameras import CAMERAS
@@ -144,11 +143,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         scenario = scenario_from_args(args)
         try:
             result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
-        except ctypes.ArgumentError as err:
-            # A signal that arrives while ctypes converts a GL call's arguments (EGL) surfaces wrapped.
-            if isinstance(err.__context__, KeyboardInterrupt):
-                raise err.__context__ from None
-            raise
+        except Exception as err:
+            # A signal can surface wrapped (ctypes converting a GL call's arguments under EGL, say).
+            signalled = signal_behind(err)
+            if signalled is None:
+                raise
+            raise signalled from None
     except (GLUnavailable, EncodeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_CANNOT_RENDER
