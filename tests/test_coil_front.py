@@ -28,9 +28,9 @@ def long_dragon():
 
 @pytest.fixture(scope="module")
 def window(long_dragon):
-    """The coil-in of the long dragon until the head is 4.5 m from the centre (question 3's end)."""
+    """The coil-in of the long dragon until the head reaches the turn-around circle (question 3's end)."""
     coil = CoilIn(long_dragon.geometry, Scenario())
-    return coil, coil.time_at_head_radius(4.5)
+    return coil, coil.time_at_head_radius(Scenario().turn_radius_m)
 
 
 def test_the_scan_keeps_the_front_of_a_long_dragon(long_dragon, window):
@@ -97,13 +97,13 @@ def test_the_front_driver_measures_what_the_whole_one_does(long_dragon, window):
 
 def test_a_short_dragon_is_scanned_whole(dragon):
     coil = CoilIn(dragon.geometry, Scenario())
-    assert coil_scan(dragon, coil, 0.0, coil.time_at_head_radius(4.5)).sim is dragon
+    assert coil_scan(dragon, coil, 0.0, coil.time_at_head_radius(Scenario().turn_radius_m)).sim is dragon
 
 
 def _near_the_end(dragon, pitch_m: float, share: float = 0.9):
-    """The coil-in at ``pitch_m`` and a moment ``share`` of the way to the head's arrival at 4.5 m."""
+    """The coil-in at ``pitch_m`` and a moment ``share`` of the way to the head's arrival at the turn-around circle."""
     coil = CoilIn(dragon.geometry, Scenario(pitch_m=pitch_m))
-    return coil, share * coil.time_at_head_radius(4.5)
+    return coil, share * coil.time_at_head_radius(Scenario().turn_radius_m)
 
 
 def test_the_front_pairs_are_the_whole_listings_pairs_of_the_first_two(dragon):
@@ -143,7 +143,7 @@ def test_the_front_pairs_scan_decides_as_the_whole_dragons_scan(dragon, pitch_m)
     # Far above (every bench near the front two: the whole driver, its front pairs), just above and just below
     # the minimum pitch (0.450337 m): a graze and a shallow contact.
     coil = CoilIn(dragon.geometry, Scenario(pitch_m=pitch_m))
-    end = coil.time_at_head_radius(4.5)
+    end = coil.time_at_head_radius(Scenario().turn_radius_m)
     front = coil_scan(dragon, coil, 0.0, end, fronts_only=True)
     assert front.fronts == 2
     ours = front.scan(0.0, end)
