@@ -7,6 +7,14 @@ bench i's handle distance. Work is vectorized over time: the loop runs over
 handles, each step solving all times together by a safeguarded Newton
 iteration in the path parameter ``u``.
 
+Where the path behind a handle is one smooth spiral without end (the coil-in, walked inward), the handles
+behind it are found together instead, by Newton's method on the whole chain (:func:`_whole_chain`): each step
+solves the chain's linearized equations by a recurrence evaluated with cumulative products and sums, so the
+Python work does not grow with the handles. It is used for batches of at most ``_WHOLE_MAX_MOMENTS``
+moments, behind the head bench on the coil-in and behind the first handle at which every moment's is on the
+turn-around's coil-in piece; a handle's value then does not depend on how many handles are solved behind it.
+Where a moment does not settle, the handles go one at a time as before.
+
 Speeds follow from the rigid-bench condition: both handles of a bench have the
 same velocity component along the bench, v_i (t_i . e) = v_{i+1} (t_{i+1} . e),
 with t the unit tangents and e the bench direction.
@@ -19,7 +27,7 @@ import dataclasses
 import numpy as np
 
 from .errors import DragonError
-from .paths import Path
+from .paths import ArchimedeanSpiral, CompositePath, Path, ScaledPath
 
 _MAX_ITER = 40
 _MAX_EXPAND = 60
@@ -45,6 +53,10 @@ _CHORD_TOL = 1e-10
 # (relative to the arc length covered) below which it has arrived.
 _ADVANCE_ITER = 400
 _ADVANCE_TOL = 1e-13
+# Whole-chain Newton (_whole_chain): used for at most this many moments at once (beyond, the handle-by-handle
+# Newton's one step per handle and moment costs less than its two or three), with at most this many steps.
+_WHOLE_MAX_MOMENTS = 48
+_WHOLE_ITER = 12
 
 
 class ChainError(DragonError, RuntimeError):
@@ -259,7 +271,14 @@ def _place_with_frame(path: Path, head_u: np.ndarray, distances_m: np.ndarray):
     u[0] = head_u
     ax, ay, dx, dy = path.frame_at(head_u)
     run = 0  # benches before this one, in the current run of equal distances
+    whole = head_u.size <= _WHOLE_MAX_MOMENTS
     for i, d in enumerate(distances_m):
+        if whole and i > 0 and _spiral_behind(path, u[i]):
+            whole = False      # tried once: where it does not settle, the handles go one at a time
+            rest, ok = _whole_chain(path, u[i], distances_m[i:])
+            if ok.all():
+                u[i + 1:] = rest
+                break
         run = run + 1 if i > 0 and distances_m[i - 1] == d else 0
         if run >= 2:
             coeffs = _EXTRAPOLATE_OLDEST_FIRST[min(run, max(_EXTRAPOLATE))]
@@ -289,6 +308,73 @@ def _place_with_frame(path: Path, head_u: np.ndarray, distances_m: np.ndarray):
             u[:, bad] = place_handles_reference(path, head_u[bad], distances_m)
             frame = _frame_in_blocks(path, u)
     return u, frame
+
+
+def _spiral_behind(path: Path, u: np.ndarray) -> bool:
+    """Whether the path behind every parameter of ``u`` is one Archimedean spiral walked inward (smooth,
+    without end: its radius grows behind)."""
+    if isinstance(path, CompositePath):
+        first = path.pieces[0]
+        first = first.path if isinstance(first, ScaledPath) else first
+        return isinstance(first, ArchimedeanSpiral) and first.sign < 0 and bool(np.all(u <= path.joint_u[0]))
+    return isinstance(path, ArchimedeanSpiral) and path.sign < 0
+
+
+def _whole_chain(path: Path, front_u: np.ndarray, distances_m: np.ndarray):
+    """The handles behind ``front_u`` (shape (T,)) at the chords ``distances_m`` (m), all found together.
+
+    The first guess puts each handle its bench's arc behind the one ahead: on
+    a circle, a chord d whose tangent turns by phi spans the arc d (phi / 2) /
+    sin(phi / 2), phi taken from a guess with arcs equal to chords (its turn
+    capped at 2 rad: only the guess depends on it). Then Newton's
+    method on the whole chain: with g_k = |P(u_(k+1)) - P(u_k)|^2 - d_k^2,
+    the step solves the linearized equations g_k + dg_k/du_k e_k +
+    dg_k/du_(k+1) e_(k+1) = 0 (e_0 = 0), the recurrence e_(k+1) = r_k + m_k
+    e_k, as e_(k+1) = M_k sum_(j <= k) r_j / M_j with M the cumulative
+    products of m (benches along the path: m > 0, M between the handles'
+    parametric speed ratios). A moment's handle is settled, as in
+    :func:`_polish`, once its step and every step ahead of it are below
+    ``_POLISH_TOL``; settled handles no longer move (their r is 0 and m is
+    1 from then on, so a handle's value depends on the handles ahead of it
+    and its own moment only, whatever the chain's length or the other moments).
+
+    Returns (u, ok): the parameters, shape (len(distances_m), T), and for each
+    moment whether every handle settled, behind the one ahead.
+    """
+    d = np.asarray(distances_m, dtype=float)[:, None]
+    fx, fy, fdx, fdy = (value[None] for value in path.frame_at(front_u))
+    front_s = path.arclength(front_u)
+    u = path.param(front_s - np.cumsum(np.broadcast_to(d, (d.size, front_u.size)), axis=0))
+    _, _, dx, dy = path.frame_at(u)
+    tx, ty = np.concatenate((fdx, dx)), np.concatenate((fdy, dy))
+    turn = np.abs(np.arctan2(tx[:-1] * ty[1:] - ty[:-1] * tx[1:], tx[:-1] * tx[1:] + ty[:-1] * ty[1:]))
+    half = 0.5 * np.minimum(turn, 2.0)          # half the turn, kappa a / 2, on a circle: chord = arc sin(half) / half
+    with np.errstate(divide="ignore", invalid="ignore"):
+        arc = np.where(half > 1e-8, d * half / np.sin(half), d)
+    # The arcs' excess over the chords, moved along the path to first order.
+    u = u + np.cumsum(d - arc, axis=0) / np.hypot(dx, dy)
+    settled = np.zeros(front_u.size, dtype=int)           # per moment: the handles settled, from the front
+    rows = np.arange(d.size)[:, None]
+    for _ in range(_WHOLE_ITER):
+        x, y, dx, dy = path.frame_at(u)
+        ax, ay = np.concatenate((fx, x[:-1])), np.concatenate((fy, y[:-1]))
+        adx, ady = np.concatenate((fdx, dx[:-1])), np.concatenate((fdy, dy[:-1]))
+        cx, cy = x - ax, y - ay
+        behind = 2.0 * (cx * dx + cy * dy)                  # dg_k / du_(k+1)
+        ahead = 2.0 * (cx * adx + cy * ady)                 # -dg_k / du_k
+        frozen = rows < settled
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r = np.where(frozen, 0.0, -(cx * cx + cy * cy - d * d) / behind)
+            m = np.where(frozen, 1.0, ahead / behind)
+            gain = np.cumprod(np.concatenate((np.ones((1, u.shape[1])), m[1:])), axis=0)
+            step = gain * np.cumsum(r / gain, axis=0)
+        u = u + step
+        small = np.abs(step) <= _POLISH_TOL
+        settled = np.sum(np.logical_and.accumulate(small | frozen, axis=0), axis=0)
+        if np.all(settled == d.size):
+            break
+    order = np.all(np.diff(np.concatenate((front_u[None], u)), axis=0) < 0, axis=0)
+    return u, (settled == d.size) & order
 
 
 def _nearest_proved(path, u: np.ndarray, distances_m: np.ndarray) -> np.ndarray:

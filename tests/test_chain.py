@@ -1,0 +1,111 @@
+"""The chain solver's whole-chain Newton (dragon_mj.chain._whole_chain) against the safe handle-by-handle
+solver, and the properties that make its answers the same whatever else is solved with them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from dragon_mj import chain
+from dragon_mj.coil import CoilIn
+from dragon_mj.scenario import Scenario
+from dragon_mj.turn import TurnMotion
+
+SCENARIO = Scenario()
+
+
+@pytest.fixture(scope="module")
+def long_distances(geometry):
+    """A 1,000-bench dragon's handle distances (m): the default one with 777 more body benches."""
+    d = geometry.handle_distance_m
+    return np.concatenate((d, np.full(777, d[1])))
+
+
+@pytest.fixture
+def whole_calls(monkeypatch):
+    """Counts of the whole-chain solves, and of those in which every moment settled."""
+    calls = {"solves": 0, "settled": 0}
+    original = chain._whole_chain
+
+    def counted(*args):
+        out = original(*args)
+        calls["solves"] += 1
+        calls["settled"] += int(out[1].all())
+        return out
+
+    monkeypatch.setattr(chain, "_whole_chain", counted)
+    return calls
+
+
+def _head_u(motion, times_s):
+    return motion.path.param(motion.head_s(np.asarray(times_s, dtype=float)))
+
+
+def _coil(geometry):
+    return CoilIn(geometry, SCENARIO)
+
+
+@pytest.mark.parametrize("times_s", [[0.0], [412.0], list(np.linspace(0.0, 412.0, 13))])
+def test_the_coil_in_matches_the_safe_solver(geometry, long_distances, whole_calls, times_s):
+    motion = _coil(geometry)
+    head = _head_u(motion, times_s)
+    for d in (geometry.handle_distance_m, long_distances):
+        u = chain.place_handles(motion.path, head, d)
+        ref = chain.place_handles_reference(motion.path, head, d)
+        assert np.max(np.abs(motion.path.point_at(u) - motion.path.point_at(ref))) <= 1e-9
+        chords = np.linalg.norm(np.diff(motion.path.point_at(u), axis=0), axis=-1)
+        assert np.max(np.abs(chords - d[:, None])) <= 1e-10
+    assert whole_calls == {"solves": 2, "settled": 2}
+
+
+def test_the_turn_around_goes_whole_behind_the_coil_in_joint(geometry, long_distances, whole_calls):
+    motion = TurnMotion(geometry, SCENARIO)
+    # The head before, on and after the S-curve: the handles behind the last one off the coil-in together.
+    head = _head_u(motion, [-100.0, -3.0, 0.0, 6.0, 13.0, 40.0])
+    for d in (geometry.handle_distance_m, long_distances):
+        u = chain.place_handles(motion.path, head, d)
+        ref = chain.place_handles_reference(motion.path, head, d)
+        assert np.max(np.abs(motion.path.point_at(u) - motion.path.point_at(ref))) <= 1e-9
+    assert whole_calls == {"solves": 2, "settled": 2}
+
+
+def test_whole_and_handle_by_handle_agree(geometry, long_distances, monkeypatch):
+    motion = _coil(geometry)
+    head = _head_u(motion, np.linspace(0.0, 412.0, 7))
+    whole = chain.place_handles(motion.path, head, long_distances)
+    monkeypatch.setattr(chain, "_WHOLE_MAX_MOMENTS", 0)
+    one_by_one = chain.place_handles(motion.path, head, long_distances)
+    assert np.max(np.abs(motion.path.point_at(whole) - motion.path.point_at(one_by_one))) <= 1e-12
+
+
+def test_a_handle_does_not_depend_on_the_chain_behind_it(geometry, long_distances):
+    motion = _coil(geometry)
+    head = _head_u(motion, [3.0, 250.0, 411.0])
+    full = chain.place_handles(motion.path, head, long_distances)
+    for benches in (2, 5, 223):
+        np.testing.assert_array_equal(chain.place_handles(motion.path, head, long_distances[:benches]),
+                                      full[:benches + 1])
+
+
+def test_a_moment_does_not_depend_on_the_others_solved_with_it(geometry, long_distances):
+    # To rounding: the handle-by-handle method was not bit for bit across batches either (20 random batches of
+    # 4 moments out of 20 differ from their moments solved alone, by an ulp or so).
+    motion = _coil(geometry)
+    head = _head_u(motion, [3.0, 250.0, 411.0, 100.5])
+    together = motion.path.point_at(chain.place_handles(motion.path, head, long_distances))
+    for k in range(head.size):
+        alone = motion.path.point_at(chain.place_handles(motion.path, head[k:k + 1], long_distances))
+        assert np.max(np.abs(alone[:, 0] - together[:, k])) <= 1e-12
+
+
+def test_an_unsettled_chain_goes_handle_by_handle(geometry, monkeypatch):
+    motion = _coil(geometry)
+    head = _head_u(motion, [0.0, 412.0])
+    d = geometry.handle_distance_m
+    monkeypatch.setattr(chain, "_WHOLE_MAX_MOMENTS", 0)
+    one_by_one = chain.place_handles(motion.path, head, d)
+    monkeypatch.setattr(chain, "_WHOLE_MAX_MOMENTS", 48)
+    monkeypatch.setattr(chain, "_WHOLE_ITER", 1)      # one step settles no handle: the whole chain is refused
+    rest, ok = chain._whole_chain(motion.path, one_by_one[1], d[1:])
+    assert not ok.any()
+    np.testing.assert_array_equal(chain.place_handles(motion.path, head, d), one_by_one)
