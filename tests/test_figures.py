@@ -139,6 +139,26 @@ def test_figures_draw_the_answers(made, answers, dragon):
     np.testing.assert_allclose(lengths, 13.621245, atol=1e-6)
 
 
+def test_the_speed_curve_solves_only_the_handles_that_can_be_fastest(dragon, answers, monkeypatch):
+    from dragon_mj import chain
+    from dragon_mj.search.speed import fastest_handles, unit_speed_motion
+
+    limit = _answer(answers, 5).detail
+    motion = unit_speed_motion(dragon.geometry, SCENARIO)
+    # Fact 1 on every handle at moments through the window: none behind the count is faster than the first.
+    s = np.linspace(limit.scan_window_m[0], limit.scan_window_m[1], 400)
+    ratio = chain.solve(motion.path, s, dragon.geometry.handle_distance_m, 1.0).speed_mps
+    counts = np.array([fastest_handles(motion, float(x)) for x in s])
+    assert counts.min() < 30 and counts.max() == dragon.geometry.handles       # it cuts, where it can
+    for k, count in enumerate(counts):
+        assert ratio[count:, k].max(initial=0.0) <= ratio[:count, k].max()
+    cut = data.ratio_curve(motion, limit.scan_window_m, limit.peak_head_s_m)
+    monkeypatch.setattr(data, "fastest_handles", lambda m, s: m.geometry.handles)
+    every = data.ratio_curve(motion, limit.scan_window_m, limit.peak_head_s_m)
+    np.testing.assert_array_equal(cut.largest, every.largest)
+    np.testing.assert_array_equal(cut.handle, every.handle)
+
+
 def test_pitch_sweep_shows_why_the_final_position_alone_is_wrong(dragon, answers):
     found = _answer(answers, 3).detail
     sweep = data.pitch_sweep(dragon, SCENARIO, found)

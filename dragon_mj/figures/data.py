@@ -1,6 +1,6 @@
 """What the figures compute beyond the answers: clearance against pitch (question 3), speed ratios over the turn (5).
 
-Both are cheap: a few certified coil-in scans, and one vectorized chain solve.
+Both are cheap: a few certified coil-in scans, and vectorized chain solves of the handles that can be the fastest.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from ..scenario import Scenario
 from ..search.clearance import CoilScan
 from ..search.coil_front import coil_scan
 from ..search.pitch import MinPitch
-from ..search.speed import BLOCK_HANDLE_MOMENTS
+from ..search.speed import BLOCK_HANDLE_MOMENTS, fastest_handles
 from ..sim import DragonSim
 from ..turn import TurnMotion
 
@@ -142,7 +142,10 @@ def ratio_curve(motion: TurnMotion, window_m: tuple[float, float], peak_s_m: flo
     largest, handle = np.empty(s.size), np.empty(s.size, dtype=int)
     block = max(1, BLOCK_HANDLE_MOMENTS // (d.size + 1))
     for first in range(0, s.size, block):
-        ratio = chain.solve(motion.path, s[first:first + block], d, 1.0).speed_mps
+        part = s[first:first + block]
+        # The handles behind the first one on the coil-in are no faster (question 5's fact 1).
+        handles = fastest_handles(motion, float(part[-1]))
+        ratio = chain.solve(motion.path, part, d[:handles - 1], 1.0).speed_mps
         largest[first:first + block], handle[first:first + block] = ratio.max(axis=0), ratio.argmax(axis=0)
     peak = chain.solve(motion.path, np.array([peak_s_m]), d, 1.0).speed_mps[:, 0]
     return RatioCurve(s, largest, handle, peak)

@@ -520,6 +520,22 @@ def _first_handle_behind(d: np.ndarray, s_m: float) -> int:
     return int(np.searchsorted(np.cumsum(d), s_m, side="left")) + 1
 
 
+def fastest_handles(motion: TurnMotion, head_s_m: float) -> int:
+    """How many handles, from the head, hold the largest speed ratio at every head arc length up to
+    ``head_s_m`` (m): up to the first one sure to be on the coil-in there (fact 1: no handle behind it is
+    faster), where every bench behind the head meets fact 1's condition on the coil-in; else all of them."""
+    path, d = motion.path, np.asarray(motion.geometry.handle_distance_m, dtype=float)
+    form = path.pieces[0].polar_form() if hasattr(path, "pieces") else None
+    if form is None or not form[3] < 0:
+        return d.size + 1                            # not a spiral walked in
+    entry_u = float(path.joint_u[0])
+    k_in = float(np.max(np.abs(path.curvature_bounds(np.array([entry_u - 1.0]), np.array([entry_u]))[:2])))
+    inside = _arc_bound_m(d[1:], k_in)
+    if inside is None or np.any(k_in * inside >= CONE_LIMIT_RAD):
+        return d.size + 1
+    return min(_first_handle_behind(d, head_s_m - float(path.joint_s[0])) + 1, d.size + 1)
+
+
 def _plan(motion: TurnMotion, s: np.ndarray) -> _Plan | None:
     """The :class:`_Plan` of the reduced proof, or None where one of its conditions fails."""
     path, d = motion.path, np.asarray(motion.geometry.handle_distance_m, dtype=float)
