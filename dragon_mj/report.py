@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import html
+import itertools
 import json
 import math
 import os
@@ -40,6 +41,8 @@ COLOR_BINS = 16
 NEIGHBOUR_DETECTION_M = 0.5
 # Coordinates on the page are rounded to this many decimals (m).
 PAGE_DECIMALS = 3
+# Top-view frames written to one line of the page (each is a script adding them to the view's list).
+FRAMES_PER_LINE = 8
 COLORBAR_RATIOS = (0.5, 0.9, 0.99, 1.0, 1.01, 1.1, 1.5)
 
 _STYLE = """
@@ -195,12 +198,24 @@ def _outlines(corner_m: np.ndarray) -> np.ndarray:
     return out
 
 
+def _frame_names(view: TopView) -> list[str]:
+    return [f"{t:g}" for t in view.times_s]
+
+
+def view_frames(view: TopView, bench_names: list[str]) -> Iterator[dict]:
+    """The plotly frames of one top view, one at a time: each moment's traces (:func:`_frame_traces`)."""
+    dynamic = list(range(1, COLOR_BINS + 2))
+    for k, name in enumerate(_frame_names(view)):
+        yield {"name": name, "traces": dynamic, "data": _frame_traces(view, k, bench_names)}
+
+
 def view_figure(view: TopView, bench_names: list[str]) -> dict:
-    """The plotly figure (a plain dict) of one top view, with its frames and time slider."""
+    """The plotly figure (a plain dict) of one top view at its first moment, with its time slider; its frames,
+    which the slider shows, are :func:`view_frames`."""
     colors = _bin_colors()
     stops = [[float((s + 1) / 2), f"rgb({int(255 * r)},{int(255 * g)},{int(255 * b)})"]
              for s, (r, g, b) in SPEED_COLOR_STOPS]
-    frames = [_frame_traces(view, k, bench_names) for k in range(len(view.times_s))]
+    frames = [_frame_traces(view, 0, bench_names)]
     path = np.round(view.head_path_m, PAGE_DECIMALS)
     data = [{"type": "scatter", "x": path[:, 0].tolist(), "y": path[:, 1].tolist(), "mode": "lines",
              "line": {"color": "#bbbbbb", "width": 1}, "name": "head's path", "hoverinfo": "skip",
@@ -226,9 +241,7 @@ def view_figure(view: TopView, bench_names: list[str]) -> dict:
                                          "ticktext": [f"{r:g}" for r in COLORBAR_RATIOS]}},
                  "hovertemplate": "%{text}<br>speed %{customdata[0]} m/s (%{customdata[1]} of the head's)"
                                   "<br>closest non-neighbour: %{customdata[2]}<extra></extra>"})
-    dynamic = list(range(1, COLOR_BINS + 2))
-    names = [f"{t:g}" for t in view.times_s]
-    frame_dicts = [{"name": n, "traces": dynamic, "data": f} for n, f in zip(names, frames)]
+    names = _frame_names(view)
     steps = [{"label": f"{float(t):.0f} s" if float(t).is_integer() else f"{float(t):.3f} s", "method": "animate",
               "args": [[n], {"mode": "immediate", "frame": {"duration": 0, "redraw": False},
                              "transition": {"duration": 0}}]} for n, t in zip(names, view.times_s)]
@@ -245,7 +258,7 @@ def view_figure(view: TopView, bench_names: list[str]) -> dict:
                                       "args": [None, {"frame": {"duration": 300, "redraw": False},
                                                       "transition": {"duration": 0}, "fromcurrent": True}]}]}],
     }
-    return {"data": data, "layout": layout, "frames": frame_dicts}
+    return {"data": data, "layout": layout}
 
 
 def _answers_html(answers) -> str:
@@ -312,18 +325,28 @@ def report_lines(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, 
 
 
 def _views_html(dragon: DragonSim, scenario: Scenario, answers) -> Iterator[str]:
-    """The top views' heading and one line per view (its plotly div)."""
+    """The top views' heading, then per view its frames (``FRAMES_PER_LINE`` to a script line, kept in
+    ``dragonFrames`` until its figure is drawn) and its plotly div, whose figure adds them once drawn: a frame's
+    Python objects live only until it is written."""
     import plotly.io as pio
+    from plotly.io.json import to_json_plotly
 
     names = _bench_labels(dragon.geometry.benches)
     views = top_views(dragon, scenario, answers)
     if views:
         yield ('<h2 id="top-view">Top view</h2><p>Move the slider to redraw the dragon; hover over a '
                'bench for its speed and its closest non-neighbour bench.</p>')
+        yield "<script>window.dragonFrames = {};</script>"
     for view in views:
+        div_id = f"view-{view.key}"
+        yield f'<script>dragonFrames["{div_id}"] = [];</script>'
+        frames = view_frames(view, names)
+        while chunk := list(itertools.islice(frames, FRAMES_PER_LINE)):
+            yield f'<script>dragonFrames["{div_id}"].push({",".join(map(to_json_plotly, chunk))});</script>'
         div = pio.to_html(view_figure(view, names), include_plotlyjs=False, full_html=False, validate=False,
-                          div_id=f"view-{view.key}", default_width="100%", default_height="760px", auto_play=False,
-                          config={"displaylogo": False, "responsive": True})
+                          div_id=div_id, default_width="100%", default_height="760px", auto_play=False,
+                          config={"displaylogo": False, "responsive": True},
+                          post_script="Plotly.addFrames('{plot_id}', dragonFrames['{plot_id}']);")
         yield f'<div class="view-wrap" data-view="{view.key}">{div}</div>'
 
 
