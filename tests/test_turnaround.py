@@ -54,6 +54,33 @@ def test_default_turn_is_feasible_and_its_clearance_is_the_exact_rectangle_dista
         assert rect_reference.signed_distance(r[i - 1], r[j - 1]) > check.min_clearance_m
 
 
+def test_the_front_clearance_solves_each_moment_as_far_as_its_pairs_reach(dragon, default_check, monkeypatch):
+    """Moments off the grid are solved in groups up to their farthest pair's bench, the boards beyond kept
+    as posed before: the same distances as one solve of every moment up to the farthest pair of all."""
+    from dragon_mj.search import probe
+    from dragon_mj.search.clearance import CoilScan
+    from dragon_mj.search.turnaround import scan_horizon_s
+
+    motion = unit_speed_motion(dragon.geometry, Scenario())
+    start, end = scan_window_m(motion)
+    horizon = scan_horizon_s(motion, start, end)
+    solved, measured = [], []
+    states, distance = type(motion).states, DragonSim.board_distance
+    monkeypatch.setattr(type(motion), "states",
+                        lambda self, t, benches=None: solved.append((np.size(t), benches)) or states(self, t, benches))
+    monkeypatch.setattr(DragonSim, "board_distance",
+                        lambda self, i, j, distmax_m=1.0: measured.append(distance(self, i, j, distmax_m)) or measured[-1])
+    grouped = probe.front_clearance(CoilScan(dragon, motion), start, horizon)
+    groups, grouped_values = len(solved), np.array(measured)
+    monkeypatch.setattr(probe, "NEED_STEP", 10 ** 6)
+    solved.clear(), measured.clear()
+    whole = probe.front_clearance(CoilScan(dragon, motion), start, horizon)
+    assert groups > len(solved) + 5                 # it did group
+    assert grouped_values.size > 10_000
+    np.testing.assert_allclose(grouped_values, measured, rtol=0, atol=1e-12)   # every distance it measured
+    assert grouped == whole and grouped.closest.distance_m == default_check.min_clearance_m
+
+
 def test_default_answers_unchanged_and_summary_gains_feasibility(dragon):
     q4 = api.question4(dragon)
     assert round(q4.summary["turn_length_m"], 6) == 13.621245

@@ -58,6 +58,8 @@ RATE_ALLOWANCE = 0.1
 MIN_STEP_S = 1e-9
 # mj_geomDistance reports distances above this (m) as this: a lower bound.
 DISTMAX_M = 1.0
+# Moments off the grid are solved in groups by the benches their pairs need, in steps of this many.
+NEED_STEP = 16
 # The path's radius is sampled this often (m of arc) for the front benches' reach; the benches behind are
 # looked at this many first, then twice as many, ...
 RADIUS_STEP_M = 0.01
@@ -248,16 +250,23 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
         on_grid = np.searchsorted(grid, unique).clip(0, grid.size - 1)
         on_grid = np.where(grid[on_grid] == unique, on_grid, -1)
         off = np.flatnonzero(on_grid < 0)
-        if off.size:
-            st = motion.states(unique[off], benches=int(pj[pairs].max()) + 1)
-            off_poses = sim.bench_poses(st.xy_m)
-        slot = np.full(unique.size, -1)
-        slot[off] = np.arange(off.size)
+        # The moments off the grid are solved in groups that need about as many benches (each moment up to
+        # its pairs' farthest bench; the groups by that count rounded up to NEED_STEP). A board beyond a
+        # group's keeps an earlier pose, and is not measured then.
+        need = np.zeros(unique.size, dtype=int)
+        np.maximum.at(need, where, pj[pairs] + 1)
+        level = np.minimum(-(-need // NEED_STEP) * NEED_STEP, benches)
+        group, slot, off_poses = np.full(unique.size, -1), np.full(unique.size, -1), []
+        for step in np.unique(level[off]):
+            members = off[level[off] == step]
+            st = motion.states(unique[members], benches=int(need[members].max()))
+            group[members], slot[members] = len(off_poses), np.arange(members.size)
+            off_poses.append(sim.bench_poses(st.xy_m))
         out = np.empty(times.size)
         order = np.argsort(where, kind="stable")
         # Plain Python lists for the loop (numpy scalars cost more to index and convert).
         moment, first, second = where[order].tolist(), pi[pairs[order]].tolist(), pj[pairs[order]].tolist()
-        grid_column, off_column = on_grid.tolist(), slot.tolist()
+        grid_column, off_group, off_column = on_grid.tolist(), group.tolist(), slot.tolist()
         values = []
         posed = -1
         for w, i, j in zip(moment, first, second):
@@ -266,7 +275,7 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
                 if grid_column[w] >= 0:
                     sim.set_board_pose(grid_poses, grid_column[w])
                 else:
-                    sim.set_board_pose(off_poses, off_column[w])
+                    sim.set_board_pose(off_poses[off_group[w]], off_column[w])
             values.append(sim.board_distance(i, j, DISTMAX_M))
         out[order] = values
         counts[0] += times.size
