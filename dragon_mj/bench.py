@@ -3,7 +3,9 @@
 Prints, in seconds: generating the dragon (with ``--benches N``: the model
 text of an N-bench dragon with the default sizes, made in memory), loading it
 (compiling it and building the driver with its collision oracle), each
-question's computation (best of ``--repeats`` runs), writing the result
+question's computation (best of ``--repeats`` runs; questions 4 and 5 each
+with the turn-around's proof, which a run does once for both, and which is
+also timed alone), writing the result
 workbooks (into a temporary folder), and the peak resident memory of the
 process. With ``--json`` the last line is one JSON object of these figures.
 """
@@ -95,6 +97,11 @@ def main(argv: list[str] | None = None) -> int:
                                           args.repeats)
             figures[f"q{q}"] = seconds
             print(f"{'question ' + str(q):>9}: {seconds:10.3f} s (best of {args.repeats})", flush=True)
+        if 4 in questions or 5 in questions:
+            seconds, _ = best_of(lambda: api.turn_check(api.forget_turn_checks(dragon), scenario), args.repeats)
+            figures["turn_proof"] = seconds
+            print(f"{'of which':>9}: {seconds:10.3f} s the turn-around's proof, in each of questions 4 and 5 "
+                  "above (a run proves it once for both)", flush=True)
         with tempfile.TemporaryDirectory() as folder:
             start = time.perf_counter()
             for answer in answers.values():

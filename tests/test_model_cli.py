@@ -94,8 +94,9 @@ def test_timing_prints_every_figure():
 
     figures = json.loads(proc.stdout.splitlines()[-1])
     assert figures["benches"] == 30
-    assert set(figures) == {"benches", "generate", "load", "q1", "q4", "workbooks", "peak_mib"}
+    assert set(figures) == {"benches", "generate", "load", "q1", "q4", "turn_proof", "workbooks", "peak_mib"}
     assert all(v > 0 for v in figures.values())
+    assert "the turn-around's proof" in proc.stdout
 
 
 def test_the_timing_command_is_the_bench_command_under_its_earlier_name():
