@@ -12,7 +12,13 @@ is writing refuses in one line. Errors are one line on stderr and exit status
 
 from __future__ import annotations
 
-import argparse
+from . import startup
+
+if __name__ == "__main__":
+    startup.install()      # a signal during the imports below: one line (dragon_mj.startup)
+    startup.import_mujoco_without_gl()
+
+import argparse  # noqa: E402 (after the signal handlers, on purpose)
 import json
 import re
 import sys
@@ -134,10 +140,11 @@ def answer_all(dragon, scenario: Scenario, questions: list[int]) -> tuple[list[a
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    startup.release()
     results = None
     with sigterm_as_exception():
         try:
+            args = _parser().parse_args(argv)
             questions = parse_questions(args.questions)
             scenario = scenario_from_args(args)
             if not args.out.strip():

@@ -445,3 +445,30 @@ def test_a_signal_that_python_wraps_in_another_error_is_still_one_line(tmp_path,
     assert run.main(["--questions", "1", "--out", str(tmp_path / "o")]) == status
     assert capsys.readouterr().err.splitlines() == [f"error: {words}; no result written"]
     assert not list(tmp_path.iterdir())
+
+
+_SIGNAL_DURING_IMPORT = """
+import builtins, os, runpy, signal, sys
+real_import, signum = builtins.__import__, getattr(signal, sys.argv[1])
+
+def signalling_import(name, *args, **kwargs):
+    if name == "mujoco" and not getattr(signalling_import, "sent", False):
+        signalling_import.sent = True                  # the command is still importing: no handler of its own
+        os.kill(os.getpid(), signum)
+    return real_import(name, *args, **kwargs)
+
+builtins.__import__ = signalling_import
+sys.argv = ["dragon_mj.run", "--out", sys.argv[2]]
+runpy.run_module("dragon_mj.run", run_name="__main__", alter_sys=True)
+"""
+
+
+@pytest.mark.parametrize("signame, status, words", [("SIGINT", 130, "interrupted"),
+                                                    ("SIGTERM", 143, "terminated (SIGTERM)")])
+def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, status, words):
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, "-c", _SIGNAL_DURING_IMPORT, signame, str(out)], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=LIMIT_S)
+    assert proc.returncode == status, proc.stderr
+    assert proc.stderr.splitlines() == [f"error: {words}; no result written"]
+    assert proc.stdout == "" and not out.exists() and os.listdir(tmp_path) == []

@@ -1,0 +1,58 @@
+"""A Ctrl-C or SIGTERM while a command is still importing: one line, and the signal's exit status.
+
+``python -m dragon_mj.run`` imports this first and calls :func:`install`
+before numpy, pandas and MuJoCo are imported (about 0.3 s): until the command
+sets its own handling (:func:`release`, then :func:`dragon_mj.cli.sigterm_as_exception`),
+a signal prints ``error: interrupted; no result written`` (or ``terminated
+(SIGTERM)``) and ends the process at once, with 130 or 143. Nothing has been
+written by then. (Without it, SIGINT there printed a KeyboardInterrupt
+traceback and SIGTERM killed the process by the signal.)
+
+:func:`import_mujoco_without_gl` then imports MuJoCo without its OpenGL
+window library: glfw's import runs a version check in a child process (0.05
+s), which a signal at that moment left writing a BrokenPipeError traceback to
+the command's stderr. The batch command renders in subprocesses of its own.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+
+_HOW = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated (SIGTERM)"}
+
+
+def _exit_now(signum, frame) -> None:
+    try:
+        # On a terminal the line starts after the echoed ^C.
+        sys.stderr.write(("\n" if sys.stderr.isatty() else "") + f"error: {_HOW[signum]}; no result written\n")
+        sys.stderr.flush()
+    finally:
+        os._exit(128 + signum)
+
+
+def install() -> None:
+    """Until :func:`release`, SIGINT and SIGTERM end the process in one line (nothing written)."""
+    for signum in _HOW:
+        signal.signal(signum, _exit_now)
+
+
+def release() -> None:
+    """Python's own SIGINT handling (KeyboardInterrupt) and the default SIGTERM back, where :func:`install`
+    set them (a command called from Python keeps its caller's handlers)."""
+    for signum, default in ((signal.SIGINT, signal.default_int_handler), (signal.SIGTERM, signal.SIG_DFL)):
+        if signal.getsignal(signum) is _exit_now:
+            signal.signal(signum, default)
+
+
+def import_mujoco_without_gl() -> None:
+    """Import MuJoCo with ``MUJOCO_GL=disable`` for the import only (it reads the variable then; the
+    environment is left as it was, for subprocesses), unless MuJoCo is imported or ``MUJOCO_GL`` set already."""
+    if "mujoco" in sys.modules or "MUJOCO_GL" in os.environ:
+        return
+    os.environ["MUJOCO_GL"] = "disable"
+    try:
+        import mujoco  # noqa: F401
+    finally:
+        del os.environ["MUJOCO_GL"]
