@@ -142,8 +142,9 @@ def answer_all(dragon, scenario: Scenario, questions: list[int]) -> tuple[list[a
 def main(argv: list[str] | None = None) -> int:
     startup.release()
     results = None
-    with sigterm_as_exception():
-        try:
+    try:
+        # (Inside the try: a signal as the block ends, on its way out, is still one line.)
+        with sigterm_as_exception():
             args = _parser().parse_args(argv)
             questions = parse_questions(args.questions)
             scenario = scenario_from_args(args)
@@ -175,16 +176,18 @@ def main(argv: list[str] | None = None) -> int:
             if results.moved_to is not None:
                 print(f"moved the earlier results into {results.moved_to}, since this run does not rewrite "
                       f"{', '.join(results.moved)}")
-        except (DragonError, OSError) as err:
-            print(f"error: {err}", file=sys.stderr)
-            return EXIT_BAD_INPUT
-        except (KeyboardInterrupt, Terminated, Exception) as err:
-            signalled = signal_behind(err)
-            if signalled is None:
-                raise
-            if isinstance(signalled, Terminated):
-                return _stopped("terminated (SIGTERM)", results, EXIT_TERMINATED)
-            return _stopped("interrupted", results, EXIT_INTERRUPTED)
+            # Freed here, where a signal is still one line: freeing the dragon and its answers takes a moment.
+            del dragon, answers
+    except (DragonError, OSError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except (KeyboardInterrupt, Terminated, Exception) as err:
+        signalled = signal_behind(err)
+        if signalled is None:
+            raise
+        if isinstance(signalled, Terminated):
+            return _stopped("terminated (SIGTERM)", results, EXIT_TERMINATED)
+        return _stopped("interrupted", results, EXIT_INTERRUPTED)
     return status
 
 
@@ -228,4 +231,6 @@ def render_default_clips(model_path: Path, scenario: Scenario, clips: list[Path]
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    exit_status = main()
+    startup.ignore_signals()      # the run has ended: it exits with its status (teardown takes a moment)
+    sys.exit(exit_status)

@@ -56,3 +56,10 @@ def import_mujoco_without_gl() -> None:
         import mujoco  # noqa: F401
     finally:
         del os.environ["MUJOCO_GL"]
+
+
+def ignore_signals() -> None:
+    """From here on SIGINT and SIGTERM are ignored: for a command that has ended (its lines printed, its
+    status known) and only exits, so that a late signal does not turn its status into a kill."""
+    for signum in _HOW:
+        signal.signal(signum, signal.SIG_IGN)

@@ -472,3 +472,17 @@ def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, statu
     assert proc.returncode == status, proc.stderr
     assert proc.stderr.splitlines() == [f"error: {words}; no result written"]
     assert proc.stdout == "" and not out.exists() and os.listdir(tmp_path) == []
+
+
+def test_a_signal_after_the_last_line_does_not_turn_the_status_into_a_kill(tmp_path):
+    out = tmp_path / "out"
+    proc = subprocess.Popen([*COMMAND, "--questions", "1", "--out", str(out)], cwd=tmp_path,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    for line in proc.stdout:                      # the run's last line: the files it wrote
+        if line.startswith("wrote "):
+            break
+    proc.send_signal(signal.SIGTERM)              # while it tears down (or prints its very last line)
+    _, err = proc.communicate(timeout=LIMIT_S)
+    assert proc.returncode in (0, 143), (proc.returncode, err)
+    assert err.splitlines() in ([], [f"error: terminated (SIGTERM) after the results were written into {out}"])
+    assert_one_complete_set(out)
