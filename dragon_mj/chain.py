@@ -12,7 +12,8 @@ behind it are found together instead, by Newton's method on the whole chain (:fu
 solves the chain's linearized equations by a recurrence evaluated with cumulative products and sums, so the
 Python work does not grow with the handles. It is used for batches of at most ``_WHOLE_MAX_MOMENTS``
 moments, behind the head bench on the coil-in and behind the first handle at which every moment's is on the
-turn-around's coil-in piece; a handle's value then does not depend on how many handles are solved behind it.
+turn-around's coil-in piece; a handle's value then does not depend on how many handles are solved behind it
+(nor, on the coil-in, on the other moments solved with it).
 Where a moment does not settle, the handles go one at a time as before.
 
 Speeds follow from the rigid-bench condition: both handles of a bench have the

@@ -79,15 +79,19 @@ def spiral_theta(b: float, s: np.ndarray) -> np.ndarray:
 
     Newton's method from theta0 = sqrt(2 s / b), an upper bound (S(theta) >= b
     theta^2 / 2); S is convex, so the iterates decrease monotonically to the root.
+    Each element stops at its own converged step, so its value does not depend
+    on the others computed with it.
     """
     s = np.asarray(s, dtype=float)
     if np.any(s < 0):
         raise ValueError("spiral arc length must be >= 0 (the centre is at s = 0)")
     theta = np.sqrt(2.0 * s / b)
+    moving = np.ones(theta.shape, dtype=bool)
     for _ in range(_NEWTON_MAX_ITER):
-        step = (spiral_arclength(b, theta) - s) / (b * np.sqrt(1.0 + theta * theta))
+        step = np.where(moving, (spiral_arclength(b, theta) - s) / (b * np.sqrt(1.0 + theta * theta)), 0.0)
         theta = theta - step
-        if np.all(np.abs(step) <= 1e-15 * np.maximum(theta, 1.0)):
+        moving &= np.abs(step) > 1e-15 * np.maximum(theta, 1.0)
+        if not moving.any():
             break
     return theta
 

@@ -88,14 +88,26 @@ def test_a_handle_does_not_depend_on_the_chain_behind_it(geometry, long_distance
 
 
 def test_a_moment_does_not_depend_on_the_others_solved_with_it(geometry, long_distances):
-    # To rounding: the handle-by-handle method was not bit for bit across batches either (20 random batches of
-    # 4 moments out of 20 differ from their moments solved alone, by an ulp or so).
+    # Bit for bit on the coil-in, where the whole chain is solved (the handle-by-handle method is not: 20 random
+    # batches of 4 moments out of 20 differed from their moments solved alone there, by an ulp or so).
     motion = _coil(geometry)
-    head = _head_u(motion, [3.0, 250.0, 411.0, 100.5])
-    together = motion.path.point_at(chain.place_handles(motion.path, head, long_distances))
-    for k in range(head.size):
-        alone = motion.path.point_at(chain.place_handles(motion.path, head[k:k + 1], long_distances))
-        assert np.max(np.abs(alone[:, 0] - together[:, k])) <= 1e-12
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        head = _head_u(motion, rng.uniform(0.0, 412.0, 5))
+        together = chain.place_handles(motion.path, head, long_distances)
+        for k in range(head.size):
+            np.testing.assert_array_equal(chain.place_handles(motion.path, head[k:k + 1], long_distances)[:, 0],
+                                          together[:, k])
+
+
+def test_the_spiral_arc_length_inverts_each_element_on_its_own():
+    from dragon_mj.paths import spiral_arclength, spiral_theta
+
+    b = 0.55 / (2.0 * np.pi)
+    s = np.random.default_rng(2).uniform(0.0, 400.0, 200)
+    theta = spiral_theta(b, s)
+    np.testing.assert_array_equal(theta, [spiral_theta(b, np.array(x)) for x in s])
+    np.testing.assert_allclose(spiral_arclength(b, theta), s, rtol=1e-14, atol=1e-12)
 
 
 def test_an_unsettled_chain_goes_handle_by_handle(geometry, monkeypatch):
