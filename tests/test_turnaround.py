@@ -54,7 +54,8 @@ def test_default_turn_is_feasible_and_its_clearance_is_the_exact_rectangle_dista
         assert rect_reference.signed_distance(r[i - 1], r[j - 1]) > check.min_clearance_m
 
 
-def test_the_front_clearance_solves_each_moment_as_far_as_its_pairs_reach(dragon, default_check, monkeypatch):
+def test_the_front_clearance_solves_each_moment_as_far_as_its_pairs_reach_and_measures_once(dragon, default_check,
+                                                                                           monkeypatch):
     """Moments off the grid are solved in groups up to their farthest pair's bench, the boards beyond kept
     as posed before: the same distances as one solve of every moment up to the farthest pair of all."""
     from dragon_mj.search import probe
@@ -64,14 +65,24 @@ def test_the_front_clearance_solves_each_moment_as_far_as_its_pairs_reach(dragon
     motion = unit_speed_motion(dragon.geometry, Scenario())
     start, end = scan_window_m(motion)
     horizon = scan_horizon_s(motion, start, end)
-    solved, measured = [], []
-    states, distance = type(motion).states, DragonSim.board_distance
+    solved, measured, posed, keys = [], [], [None], []
+    states, distance, pose = type(motion).states, DragonSim.board_distance, DragonSim.set_board_pose
     monkeypatch.setattr(type(motion), "states",
                         lambda self, t, benches=None: solved.append((np.size(t), benches)) or states(self, t, benches))
-    monkeypatch.setattr(DragonSim, "board_distance",
-                        lambda self, i, j, distmax_m=1.0: measured.append(distance(self, i, j, distmax_m)) or measured[-1])
+    monkeypatch.setattr(DragonSim, "set_board_pose",
+                        lambda self, poses, column=0: posed.__setitem__(0, poses.free_qpos[column][0].tobytes())
+                        or pose(self, poses, column))
+
+    def measure(self, i, j, distmax_m=1.0):
+        keys.append((posed[0], i, j))
+        measured.append(distance(self, i, j, distmax_m))
+        return measured[-1]
+
+    monkeypatch.setattr(DragonSim, "board_distance", measure)
     grouped = probe.front_clearance(CoilScan(dragon, motion), start, horizon)
     groups, grouped_values = len(solved), np.array(measured)
+    proof = keys[:grouped.evaluations]              # (then the local minimisation's own)
+    assert len(set(proof)) == len(proof) > 10_000   # each pair once at each moment (a grid moment ends two items)
     monkeypatch.setattr(probe, "NEED_STEP", 10 ** 6)
     solved.clear(), measured.clear()
     whole = probe.front_clearance(CoilScan(dragon, motion), start, horizon)

@@ -243,8 +243,26 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     counts = [0, 0]                    # evaluations, moments
 
     grid_poses = sim.bench_poses(state.xy_m)
+    at_grid = np.full((pi.size, grid.size), np.nan)      # the distances measured at the grid's moments
 
     def exact(times: np.ndarray, pairs: np.ndarray) -> np.ndarray:
+        """mj_geomDistance of pairs[n] at times[n] (each moment solved and posed once, each pair measured
+        once at a moment of the grid: an end of two items)."""
+        column = np.searchsorted(grid, times).clip(0, grid.size - 1)
+        column = np.where(grid[column] == times, column, -1)
+        out = np.where(column >= 0, at_grid[pairs, column], np.nan)
+        todo = np.flatnonzero(np.isnan(out))
+        if todo.size:
+            # Each (moment, pair) once.
+            _, first, back = np.unique(np.stack((times[todo], pairs[todo].astype(float))), axis=1,
+                                       return_index=True, return_inverse=True)
+            fresh = measure(times[todo][first], pairs[todo][first])
+            out[todo] = fresh[back.ravel()]
+            on = column[todo][first] >= 0
+            at_grid[pairs[todo][first][on], column[todo][first][on]] = fresh[on]
+        return out
+
+    def measure(times: np.ndarray, pairs: np.ndarray) -> np.ndarray:
         """mj_geomDistance of pairs[n] at times[n] (each moment solved and posed once; the grid's are)."""
         unique, where = np.unique(times, return_inverse=True)
         on_grid = np.searchsorted(grid, unique).clip(0, grid.size - 1)
