@@ -73,8 +73,9 @@ def scenario_argv(scenario: Scenario, fields: Iterable[str] | None = None) -> li
     return argv
 
 
-class Terminated(BaseException):
-    """SIGTERM arrived: raised in the main thread like KeyboardInterrupt is for SIGINT."""
+class Terminated(KeyboardInterrupt):
+    """SIGTERM arrived: raised in the main thread as KeyboardInterrupt is for SIGINT, and one (whatever cleans up
+    after a Ctrl-C cleans up after it), with its own exit status."""
 
 
 def signal_behind(err: BaseException) -> BaseException | None:

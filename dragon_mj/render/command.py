@@ -15,12 +15,13 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
-from ..cli import EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_argv, scenario_from_args, signal_behind
+from ..cli import (EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, Terminated, scenario_argv, scenario_from_args,
+                   signal_behind)
 from ..errors import DragonError
 from ..scenario import Scenario
 from .cameras import CAMERAS
 from .clip import render_clip
-from .encode import EncodeError, Terminated
+from .encode import EncodeError
 from .gl import GLUnavailable
 from .scenes import SCENES
 from .spec import DEFAULT_FPS, DEFAULT_HEIGHT, DEFAULT_SPEEDUP, DEFAULT_WIDTH, ClipSpec

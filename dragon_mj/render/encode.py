@@ -35,10 +35,6 @@ class EncodeError(RuntimeError):
     """ffmpeg failed while writing the MP4 (a full disk, say); nothing was left at the output path."""
 
 
-class Terminated(KeyboardInterrupt):
-    """SIGTERM arrived; handled like Ctrl-C (no file left), with its own exit status."""
-
-
 @dataclasses.dataclass
 class LoopTimes:
     """Where the frame loop's time went (s). Pose, scene update and renderer are on the render thread, overlay
