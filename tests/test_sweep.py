@@ -273,3 +273,25 @@ def test_the_default_configuration_is_the_default_model():
     assert swept[2]["summary"]["benches"] == q2["benches"]
     assert swept[2]["summary"]["termination_time_s"] == pytest.approx(q2["termination_time_s"], abs=1e-9)
     assert swept[5]["summary"]["max_head_speed_mps"] == pytest.approx(q5["max_head_speed_mps"], abs=1e-9)
+
+
+@pytest.mark.parametrize("signame, status, words", [("SIGTERM", 143, "terminated (SIGTERM)"),
+                                                    ("SIGINT", 130, "interrupted")])
+def test_a_signalled_sweep_is_one_line_and_keeps_its_parts(tmp_path, signame, status, words):
+    import subprocess
+    import sys
+
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "dragon_mj.sweep", "--out", str(out), "--pitch", "0.45:0.56:0.002"],
+                            cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.monotonic() + 60
+    while not list((out / "parts").glob("*.json")):          # the cluster is up and has saved a configuration
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        time.sleep(0.05)
+    proc.send_signal(getattr(signal, signame))
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == status, err
+    assert err.splitlines()[1:] == [f"{words}: the results so far are in {out / 'parts'}; run the same command "
+                                    "again to finish"]
+    assert list((out / "parts").glob("*.json")) and not (out / "sweep.parquet").exists()

@@ -11,7 +11,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..cli import EXIT_BAD_INPUT, OneLineParser
+from ..cli import EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_TERMINATED, OneLineParser, Terminated, sigterm_as_exception
 from ..errors import DragonError
 from .axes import parameters
 from .engine import MAX_CONFIGURATIONS, SweepError, default_workers, plan, run_sweep
@@ -55,20 +55,22 @@ def main(argv: list[str] | None = None) -> int:
     axes = {flag: getattr(args, f"axis_{p.column}") for flag, p in parameters().items()
             if getattr(args, f"axis_{p.column}") is not None}
     try:
-        _, questions, configs = plan(axes, args.questions, args.yes)
-        if args.workers is not None and args.workers < 1:
-            raise SweepError(f"--workers must be at least 1, got {args.workers}")
-        result = run_sweep(axes, questions, out=args.out, workers=args.workers, scheduler=args.scheduler,
-                           confirm=args.yes, progress=None, figures=not args.no_figures,
-                           log=lambda line: print(line, file=sys.stderr))
+        with sigterm_as_exception():         # SIGTERM as Ctrl-C: the cluster is shut down, the parts kept
+            _, questions, configs = plan(axes, args.questions, args.yes)
+            if args.workers is not None and args.workers < 1:
+                raise SweepError(f"--workers must be at least 1, got {args.workers}")
+            result = run_sweep(axes, questions, out=args.out, workers=args.workers, scheduler=args.scheduler,
+                               confirm=args.yes, progress=None, figures=not args.no_figures,
+                               log=lambda line: print(line, file=sys.stderr))
     except (DragonError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as err:
+        how = "terminated (SIGTERM)" if isinstance(err, Terminated) else "interrupted"
         print(("\n" if sys.stderr.isatty() else "")  # end the progress bar's line
-              + f"interrupted: the results so far are in {args.out / 'parts'}; run the same command again to finish",
+              + f"{how}: the results so far are in {args.out / 'parts'}; run the same command again to finish",
               file=sys.stderr)
-        return 130
+        return EXIT_TERMINATED if isinstance(err, Terminated) else EXIT_INTERRUPTED
     frame = result.table
     ok = int((frame["status"] == "ok").sum())
     if result.computed == 0:
