@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 from . import api
-from .cli import EXIT_BAD_INPUT, OneLineParser
+from .cli import EXIT_BAD_INPUT, OneLineParser, signal_exit, sigterm_as_exception
 from .errors import DragonError
 from .loading import model_from_text
 from .model import FLAGS, MAX_BENCHES, DragonDesign, default_model_path, model_text
@@ -70,50 +70,58 @@ def _questions(text: str) -> list[int]:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        if args.repeats < 1:
-            raise ValueError("--repeats must be at least 1")
-        questions = _questions(args.questions)
-        figures: dict[str, float] = {}
-        if args.benches is not None:
-            design = DragonDesign(benches=args.benches)
-            design.validate(FLAGS)
-            start = time.perf_counter()
-            text = model_text(design)
-            figures["generate"] = time.perf_counter() - start
-            start = time.perf_counter()
-            dragon = DragonSim(model_from_text(text))
-        else:
-            path = default_model_path() if args.model is None else args.model
-            start = time.perf_counter()
-            dragon = DragonSim(load_model(path))
-        figures["load"] = time.perf_counter() - start
-        label = f"{dragon.geometry.benches} benches"
-        for key in figures:
-            print(f"{key:>9}: {figures[key]:10.3f} s ({label})", flush=True)
-        scenario = Scenario()
-        answers = {}
-        for q in questions:
-            seconds, answers[q] = best_of(lambda: api.QUESTIONS[q](api.forget_turn_checks(dragon), scenario),
-                                          args.repeats)
-            figures[f"q{q}"] = seconds
-            print(f"{'question ' + str(q):>9}: {seconds:10.3f} s (best of {args.repeats})", flush=True)
-        if 4 in questions or 5 in questions:
-            seconds, _ = best_of(lambda: api.turn_check(api.forget_turn_checks(dragon), scenario), args.repeats)
-            figures["turn_proof"] = seconds
-            print(f"{'of which':>9}: {seconds:10.3f} s the turn-around's proof, in each of questions 4 and 5 "
-                  "above (a run proves it once for both)", flush=True)
-        with tempfile.TemporaryDirectory() as folder:
-            start = time.perf_counter()
-            for answer in answers.values():
-                if answer.workbook:
-                    write_workbook(Path(folder) / answer.workbook, answer.tables)
-            figures["workbooks"] = time.perf_counter() - start
-        print(f"{'workbooks':>9}: {figures['workbooks']:10.3f} s (questions {', '.join(map(str, questions))})")
-        figures["peak_mib"] = peak_memory_mib()
-        print(f"{'memory':>9}: {figures['peak_mib']:10.0f} MiB peak resident")
+        with sigterm_as_exception():
+            return _bench(args)
     except (DragonError, ValueError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt as err:          # Ctrl-C, or SIGTERM (cli.Terminated)
+        return signal_exit(err, "the figures so far are above")
+
+
+def _bench(args) -> int:
+    """The timings of ``args`` (see the module), printed; the exit status."""
+    if args.repeats < 1:
+        raise ValueError("--repeats must be at least 1")
+    questions = _questions(args.questions)
+    figures: dict[str, float] = {}
+    if args.benches is not None:
+        design = DragonDesign(benches=args.benches)
+        design.validate(FLAGS)
+        start = time.perf_counter()
+        text = model_text(design)
+        figures["generate"] = time.perf_counter() - start
+        start = time.perf_counter()
+        dragon = DragonSim(model_from_text(text))
+    else:
+        path = default_model_path() if args.model is None else args.model
+        start = time.perf_counter()
+        dragon = DragonSim(load_model(path))
+    figures["load"] = time.perf_counter() - start
+    label = f"{dragon.geometry.benches} benches"
+    for key in figures:
+        print(f"{key:>9}: {figures[key]:10.3f} s ({label})", flush=True)
+    scenario = Scenario()
+    answers = {}
+    for q in questions:
+        seconds, answers[q] = best_of(lambda: api.QUESTIONS[q](api.forget_turn_checks(dragon), scenario),
+                                      args.repeats)
+        figures[f"q{q}"] = seconds
+        print(f"{'question ' + str(q):>9}: {seconds:10.3f} s (best of {args.repeats})", flush=True)
+    if 4 in questions or 5 in questions:
+        seconds, _ = best_of(lambda: api.turn_check(api.forget_turn_checks(dragon), scenario), args.repeats)
+        figures["turn_proof"] = seconds
+        print(f"{'of which':>9}: {seconds:10.3f} s the turn-around's proof, in each of questions 4 and 5 "
+              "above (a run proves it once for both)", flush=True)
+    with tempfile.TemporaryDirectory() as folder:
+        start = time.perf_counter()
+        for answer in answers.values():
+            if answer.workbook:
+                write_workbook(Path(folder) / answer.workbook, answer.tables)
+        figures["workbooks"] = time.perf_counter() - start
+    print(f"{'workbooks':>9}: {figures['workbooks']:10.3f} s (questions {', '.join(map(str, questions))})")
+    figures["peak_mib"] = peak_memory_mib()
+    print(f"{'memory':>9}: {figures['peak_mib']:10.0f} MiB peak resident")
     if args.json:
         print(json.dumps({"benches": dragon.geometry.benches, **figures}))
     return 0

@@ -97,6 +97,16 @@ def _raise_terminated(signum, frame):
     raise Terminated()
 
 
+def signal_exit(err: BaseException, outcome: str) -> int:
+    """Print the one line of a Ctrl-C or SIGTERM (``err``, a KeyboardInterrupt or :class:`Terminated`) and return
+    its exit status; ``outcome`` says what the command leaves, e.g. ``"nothing written"``."""
+    terminated = isinstance(err, Terminated)
+    # On a terminal the line starts after the echoed ^C.
+    print(("\n" if sys.stderr.isatty() else "") + f"error: {'terminated (SIGTERM)' if terminated else 'interrupted'}; "
+          f"{outcome}", file=sys.stderr)
+    return EXIT_TERMINATED if terminated else EXIT_INTERRUPTED
+
+
 @contextlib.contextmanager
 def sigterm_as_exception() -> Iterator[None]:
     """While inside, SIGTERM raises :class:`Terminated` (so ``finally`` blocks and cleanups run)."""

@@ -10,7 +10,12 @@ Run ``python -m dragon_mj.model --help`` for the command line.
 
 from __future__ import annotations
 
-import copy as copy_module
+from . import startup
+
+if __name__ == "__main__":
+    startup.install()      # a signal during the imports below: one line (dragon_mj.startup)
+
+import copy as copy_module  # noqa: E402 (after the signal handlers, on purpose)
 import dataclasses
 import math
 import sys
@@ -20,7 +25,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from .cli import OneLineParser
+from .cli import OneLineParser, signal_exit, sigterm_as_exception
 from .copies import add_bodies, remembered
 from .files import write_text_atomic
 
@@ -456,30 +461,39 @@ def _parser() -> OneLineParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
-    design = DragonDesign(benches=args.benches, head_length_m=args.head_length, body_length_m=args.body_length,
-                          tail_length_m=args.tail_length, width_m=args.width, hole_offset_m=args.hole_offset)
+    startup.release()
+    written = None
     try:
-        design.validate(FLAGS)
-        if args.out is None and not args.overwrite:
-            raise ValueError(f"give --out FILE, or --overwrite to rewrite the shipped model {REPO_MODEL_PATH}")
-        out = REPO_MODEL_PATH if args.out is None else args.out
-        if str(out) == "" or out.is_dir():
-            raise ValueError(f"--out {str(out)!r} is not a file name; give one ending in .xml")
-        text = model_text(design)
-        if out.exists() and not args.overwrite:
-            if not out.is_file():
-                raise ValueError(f"--out {out} is not a regular file")
-            if out.read_bytes() != text.encode("utf-8"):
-                raise ValueError(f"{out} exists and differs from the generated model (hand edits?); "
-                                 "pass --overwrite to replace it, or choose another --out")
-        write_text_atomic(out, text)
+        with sigterm_as_exception():
+            args = _parser().parse_args(argv)
+            design = DragonDesign(benches=args.benches, head_length_m=args.head_length,
+                                  body_length_m=args.body_length, tail_length_m=args.tail_length,
+                                  width_m=args.width, hole_offset_m=args.hole_offset)
+            design.validate(FLAGS)
+            if args.out is None and not args.overwrite:
+                raise ValueError(f"give --out FILE, or --overwrite to rewrite the shipped model {REPO_MODEL_PATH}")
+            out = REPO_MODEL_PATH if args.out is None else args.out
+            if str(out) == "" or out.is_dir():
+                raise ValueError(f"--out {str(out)!r} is not a file name; give one ending in .xml")
+            text = model_text(design)
+            if out.exists() and not args.overwrite:
+                if not out.is_file():
+                    raise ValueError(f"--out {out} is not a regular file")
+                if out.read_bytes() != text.encode("utf-8"):
+                    raise ValueError(f"{out} exists and differs from the generated model (hand edits?); "
+                                     "pass --overwrite to replace it, or choose another --out")
+            write_text_atomic(out, text)
+            written = out
+            print(f"wrote {out} ({design.benches} benches)")
     except (ValueError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    print(f"wrote {out} ({design.benches} benches)")
+    except KeyboardInterrupt as err:          # Ctrl-C, or SIGTERM (cli.Terminated)
+        return signal_exit(err, "nothing written" if written is None else f"{written} was written")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    exit_status = main()
+    startup.ignore_signals()      # the command has ended: it exits with its status
+    sys.exit(exit_status)

@@ -15,7 +15,7 @@ from __future__ import annotations
 from . import startup
 
 if __name__ == "__main__":
-    startup.install()      # a signal during the imports below: one line (dragon_mj.startup)
+    startup.install("no result written")      # a signal during the imports below: one line (dragon_mj.startup)
     startup.import_mujoco_without_gl()
 
 import argparse  # noqa: E402 (after the signal handlers, on purpose)

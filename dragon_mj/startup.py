@@ -1,6 +1,6 @@
 """A Ctrl-C or SIGTERM while a command is still importing: one line, and the signal's exit status.
 
-``python -m dragon_mj.run`` imports this first and calls :func:`install`
+``python -m dragon_mj.run`` (and ``dragon_mj.model``) imports this first and calls :func:`install`
 before numpy, pandas and MuJoCo are imported (about 0.3 s): until the command
 sets its own handling (:func:`release`, then :func:`dragon_mj.cli.sigterm_as_exception`),
 a signal prints ``error: interrupted; no result written`` (or ``terminated
@@ -21,19 +21,22 @@ import signal
 import sys
 
 _HOW = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated (SIGTERM)"}
+_OUTCOME = ["nothing written"]
 
 
 def _exit_now(signum, frame) -> None:
     try:
         # On a terminal the line starts after the echoed ^C.
-        sys.stderr.write(("\n" if sys.stderr.isatty() else "") + f"error: {_HOW[signum]}; no result written\n")
+        sys.stderr.write(("\n" if sys.stderr.isatty() else "") + f"error: {_HOW[signum]}; {_OUTCOME[0]}\n")
         sys.stderr.flush()
     finally:
         os._exit(128 + signum)
 
 
-def install() -> None:
-    """Until :func:`release`, SIGINT and SIGTERM end the process in one line (nothing written)."""
+def install(outcome: str = "nothing written") -> None:
+    """Until :func:`release`, SIGINT and SIGTERM end the process in one line, ``error: interrupted;
+    <outcome>`` (nothing has been written then)."""
+    _OUTCOME[0] = outcome
     for signum in _HOW:
         signal.signal(signum, _exit_now)
 
