@@ -270,6 +270,11 @@ class CollisionOracle:
         return float(mujoco.mj_geomDistance(self.boards, self.boards_data, int(self._boards[i]),
                                             int(self._boards[j]), distmax_m, self._distance_buf))
 
+    @property
+    def last_fromto(self) -> np.ndarray:
+        """The witness segment of the last :meth:`board_distance` (m), from board i to board j, shape (6,)."""
+        return self._distance_buf
+
     def collide(self, free_qpos: np.ndarray, exact_below_m: float = np.inf) -> Contacts:
         """Every non-neighbour pair closer than the detection distance, with its signed distance.
 

@@ -353,6 +353,12 @@ class DragonSim:
         """Like :meth:`pair_distance`, on the oracle's boards posed by :meth:`set_board_pose` (m)."""
         return self.oracle.board_distance(i, j, distmax_m)
 
+    @property
+    def board_fromto(self) -> np.ndarray:
+        """The last :meth:`board_distance`'s witness segment (m): a point on board i, then one on board j (shape
+        (6,), overwritten by the next call; meaningful where the distance was below its ``distmax_m``)."""
+        return self.oracle.last_fromto
+
     def pair_distance(self, i: int, j: int, distmax_m: float = 1.0) -> float:
         """Signed distance (m) between the boards of benches ``i`` and ``j`` (0-based), by ``mj_geomDistance``.
 

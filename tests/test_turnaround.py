@@ -82,12 +82,12 @@ def test_the_front_clearance_solves_each_moment_as_far_as_its_pairs_reach_and_me
     grouped = probe.front_clearance(CoilScan(dragon, motion), start, horizon)
     groups, grouped_values = len(solved), np.array(measured)
     proof = keys[:grouped.evaluations]              # (then the local minimisation's own)
-    assert len(set(proof)) == len(proof) > 10_000   # each pair once at each moment (a grid moment ends two items)
+    assert len(set(proof)) == len(proof) > 5_000   # each pair once at each moment (a grid moment ends two items)
     monkeypatch.setattr(probe, "NEED_STEP", 10 ** 6)
     solved.clear(), measured.clear()
     whole = probe.front_clearance(CoilScan(dragon, motion), start, horizon)
     assert groups > len(solved) + 5                 # it did group
-    assert grouped_values.size > 10_000
+    assert grouped_values.size > 5_000
     np.testing.assert_allclose(grouped_values, measured, rtol=0, atol=1e-12)   # every distance it measured
     assert grouped == whole and grouped.closest.distance_m == default_check.min_clearance_m
 

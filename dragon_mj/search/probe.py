@@ -150,6 +150,24 @@ class _Kinematics:
         d = _segment_distance(self.tail[i, t], self.tip[i, t], self.tail[j, t], self.tip[j, t])
         return d - self.half_width[i, t] - self.half_width[j, t]
 
+    def rate_parts(self, i, j, t) -> np.ndarray:
+        """Per frame board b and moving board a, (a, b) = (i, j) then (j, i): bounds (m/s) on the components,
+        along b's axis and across it, of the velocity of a's points in b's frame, and on its size:
+        |e . V| + |omega_a - omega_b| r_a, V the relative velocity at a's centre, r_a its half diagonal.
+        Shape (6, ...): (i in j) along, across, whole; (j in i) along, across, whole."""
+        dw = np.abs(self.omega[i, t] - self.omega[j, t])
+        out = []
+        for a, b in ((i, j), (j, i)):
+            o = self.centre[a, t]
+            dv = self.velocity_at(a, t, o) - self.velocity_at(b, t, o)
+            axis = self.tip[b, t] - self.tail[b, t]
+            axis = axis / np.hypot(axis[..., 0], axis[..., 1])[..., None]
+            spin = dw * self.half_diagonal[a, t]
+            along = axis[..., 0] * dv[..., 0] + axis[..., 1] * dv[..., 1]
+            across = axis[..., 0] * dv[..., 1] - axis[..., 1] * dv[..., 0]
+            out += [np.abs(along) + spin, np.abs(across) + spin, np.hypot(dv[..., 0], dv[..., 1]) + spin]
+        return np.stack(out)
+
     def rate(self, i, j, t) -> np.ndarray:
         """Bound (m/s) on the rate of change of the distance of boards i and j at moment t."""
         dw = np.abs(self.omega[i, t] - self.omega[j, t])
@@ -201,6 +219,48 @@ def benches_near_fronts(motion, start_s: float, end_s: float, fronts: int = 2, w
         k = min(2 * k, g.benches)
 
 
+def _cones(s_lo, r_lo, s_hi, r_hi, h) -> np.ndarray:
+    """min over [0, h] of max(s_lo - r_lo t, s_hi - r_hi (h - t)): the distance's lower bound on an interval of
+    length h (s) from the cones at its ends (separations s in m, slopes r in m/s; -inf or inf where an end
+    has none)."""
+    big = 1e30                                            # an end without a cone: its slope is as good as infinite
+    r_lo, r_hi = np.minimum(r_lo, big), np.minimum(r_hi, big)
+    s_lo, s_hi = np.maximum(s_lo, -big), np.maximum(s_hi, -big)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        x = np.clip((s_lo - s_hi + r_hi * h) / (r_lo + r_hi), 0.0, h)
+    return np.where(np.isfinite(x), np.maximum(s_lo - r_lo * x, s_hi - r_hi * (h - x)), np.minimum(s_lo, s_hi))
+
+
+def _separation(geometry, i: np.ndarray, j: np.ndarray, handles: np.ndarray, fromto: np.ndarray,
+                distance_m: np.ndarray) -> np.ndarray:
+    """For boards i and j with handles (4, n, 2: i's front and rear, j's front and rear; m) and MuJoCo's
+    witness segments ``fromto`` (n, 6, from board i to board j): the separation (m) of the two rectangles
+    along u, the segment's direction (min over j's corners of u . x minus max over i's of u . x, less 1e-9 m:
+    a lower bound of their distance for any unit u), and |u . e| along and across board i, then board j.
+    Shape (5, n); NaN (separation -inf) where the distance is not below ``DISTMAX_M`` or not positive."""
+    u = fromto[:, 3:5] - fromto[:, 0:2]
+    norm = np.hypot(u[:, 0], u[:, 1])
+    valid = (distance_m > 0) & (distance_m < DISTMAX_M) & (norm > 1e-12)
+    u = u / np.where(valid, norm, 1.0)[:, None]
+    out = np.full((5, len(norm)), np.nan)
+    out[0] = -np.inf
+    extent = []
+    for n, (bench, front, rear) in enumerate(((i, handles[0], handles[1]), (j, handles[2], handles[3]))):
+        axis = front - rear
+        axis = axis / np.hypot(axis[:, 0], axis[:, 1])[:, None]
+        across = np.stack((-axis[:, 1], axis[:, 0]), axis=1)
+        tip = front + geometry.front_reach_m[bench][:, None] * axis
+        tail = rear - geometry.rear_reach_m[bench][:, None] * axis
+        hw = geometry.half_width_m[bench]
+        centre_u = np.sum(0.5 * (tip + tail) * u, axis=1)
+        half_u = (0.5 * np.abs(np.sum((tip - tail) * u, axis=1)) + hw * np.abs(np.sum(across * u, axis=1)))
+        extent.append((centre_u - half_u, centre_u + half_u))
+        out[1 + 2 * n] = np.where(valid, np.abs(np.sum(axis * u, axis=1)), np.nan)
+        out[2 + 2 * n] = np.where(valid, np.abs(np.sum(across * u, axis=1)), np.nan)
+    out[0] = np.where(valid, extent[1][0] - extent[0][1] - 1e-9, -np.inf)
+    return out
+
+
 def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 2) -> FrontClearance:
     """The smallest distance, over [start_s, end_s], between each of the first ``fronts`` benches and every
     non-neighbour bench behind it, proved to ``TOL_M`` then minimised locally.
@@ -233,37 +293,52 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     bound[near_p, near_t] = kin.capsule_bound(pi[near_p], pj[near_p], near_t)
     rate[near_p, near_t] = np.minimum(rate[near_p, near_t], kin.rate(pi[near_p], pj[near_p], near_t))
     grow = 1.0 + RATE_ALLOWANCE
+    # The relative velocity's components along and across each board of a near pair (inf elsewhere), for
+    # the directional cones.
+    parts = np.full((6,) + bound.shape, np.inf)
+    parts[:, near_p, near_t] = kin.rate_parts(pi[near_p], pj[near_p], near_t)
     # Items: every pair on every grid interval.
     p = np.repeat(np.arange(pi.size), grid.size - 1)
     k = np.tile(np.arange(grid.size - 1), pi.size)
+    ends = np.maximum(parts[:, p, k], parts[:, p, k + 1])
+    slack = RATE_ALLOWANCE * ends[[2, 2, 5, 5]]         # the same allowance as the whole rate's, in m/s
+    comp = ends[[0, 1, 3, 4]] + slack
     items = dict(p=p, lo=grid[k], hi=grid[k + 1], d_lo=bound[p, k], d_hi=bound[p, k + 1],
                  x_lo=np.zeros(p.size, bool), x_hi=np.zeros(p.size, bool),
-                 rate=grow * np.maximum(rate[p, k], rate[p, k + 1]))
+                 rate=grow * np.maximum(rate[p, k], rate[p, k + 1]),
+                 c_il=comp[0], c_ia=comp[1], c_jl=comp[2], c_ja=comp[3],
+                 s_lo=np.full(p.size, -np.inf), s_hi=np.full(p.size, -np.inf),
+                 r_lo=np.full(p.size, np.inf), r_hi=np.full(p.size, np.inf))
     best = [np.inf, 0.0, 0]            # value, time, pair
     counts = [0, 0]                    # evaluations, moments
 
     grid_poses = sim.bench_poses(state.xy_m)
-    at_grid = np.full((pi.size, grid.size), np.nan)      # the distances measured at the grid's moments
+    # What was measured at the grid's moments: the distance, the separation along the witness direction and
+    # that direction's components along and across both boards.
+    at_grid = np.full((6, pi.size, grid.size), np.nan)
 
     def exact(times: np.ndarray, pairs: np.ndarray) -> np.ndarray:
-        """mj_geomDistance of pairs[n] at times[n] (each moment solved and posed once, each pair measured
-        once at a moment of the grid: an end of two items)."""
+        """:func:`measure` of pairs[n] at times[n], shape (6, n), each pair measured once at a moment of the
+        grid (an end of two items)."""
         column = np.searchsorted(grid, times).clip(0, grid.size - 1)
         column = np.where(grid[column] == times, column, -1)
-        out = np.where(column >= 0, at_grid[pairs, column], np.nan)
-        todo = np.flatnonzero(np.isnan(out))
+        out = np.where(column >= 0, at_grid[:, pairs, column], np.nan)
+        todo = np.flatnonzero(np.isnan(out[0]))
         if todo.size:
             # Each (moment, pair) once.
             _, first, back = np.unique(np.stack((times[todo], pairs[todo].astype(float))), axis=1,
                                        return_index=True, return_inverse=True)
             fresh = measure(times[todo][first], pairs[todo][first])
-            out[todo] = fresh[back.ravel()]
+            out[:, todo] = fresh[:, back.ravel()]
             on = column[todo][first] >= 0
-            at_grid[pairs[todo][first][on], column[todo][first][on]] = fresh[on]
+            at_grid[:, pairs[todo][first][on], column[todo][first][on]] = fresh[:, on]
         return out
 
     def measure(times: np.ndarray, pairs: np.ndarray) -> np.ndarray:
-        """mj_geomDistance of pairs[n] at times[n] (each moment solved and posed once; the grid's are)."""
+        """mj_geomDistance of pairs[n] at times[n] (each moment solved and posed once; the grid's are), with
+        the separation of the two boards' rectangles along its witness direction u (a lower bound of the
+        distance whatever u is), and u's components along and across board i, then board j: shape (6, n)
+        (the last five NaN where MuJoCo gives no witness)."""
         unique, where = np.unique(times, return_inverse=True)
         on_grid = np.searchsorted(grid, unique).clip(0, grid.size - 1)
         on_grid = np.where(grid[on_grid] == unique, on_grid, -1)
@@ -274,18 +349,19 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
         need = np.zeros(unique.size, dtype=int)
         np.maximum.at(need, where, pj[pairs] + 1)
         level = np.minimum(-(-need // NEED_STEP) * NEED_STEP, benches)
-        group, slot, off_poses = np.full(unique.size, -1), np.full(unique.size, -1), []
+        group, slot, off_poses, off_xy = np.full(unique.size, -1), np.full(unique.size, -1), [], []
         for step in np.unique(level[off]):
             members = off[level[off] == step]
             st = motion.states(unique[members], benches=int(need[members].max()))
             group[members], slot[members] = len(off_poses), np.arange(members.size)
             off_poses.append(sim.bench_poses(st.xy_m))
-        out = np.empty(times.size)
+            off_xy.append(st.xy_m)
         order = np.argsort(where, kind="stable")
         # Plain Python lists for the loop (numpy scalars cost more to index and convert).
         moment, first, second = where[order].tolist(), pi[pairs[order]].tolist(), pj[pairs[order]].tolist()
         grid_column, off_group, off_column = on_grid.tolist(), group.tolist(), slot.tolist()
-        values = []
+        values, witness = [], []
+        fromto = sim.board_fromto
         posed = -1
         for w, i, j in zip(moment, first, second):
             if w != posed:
@@ -295,15 +371,39 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
                 else:
                     sim.set_board_pose(off_poses[off_group[w]], off_column[w])
             values.append(sim.board_distance(i, j, DISTMAX_M))
-        out[order] = values
+            witness.append(fromto.tolist())
+        out = np.empty((6, times.size))
+        out[0, order] = values
+        seg = np.empty((times.size, 6))
+        seg[order] = witness
+        # The boards' handles at each evaluation, from the grid's chain or its group's.
+        i, j = pi[pairs], pj[pairs]
+        handles = np.empty((4, times.size, 2))          # i's front and rear, j's front and rear
+        col = on_grid[where]
+        on = col >= 0
+        for n, bench in enumerate((i, i + 1, j, j + 1)):
+            handles[n, on] = state.xy_m[bench[on], col[on]]
+        for g, xy in enumerate(off_xy):
+            mine = group[where] == g
+            for n, bench in enumerate((i, i + 1, j, j + 1)):
+                handles[n, mine] = xy[bench[mine], slot[where][mine]]
+        out[1:] = _separation(geometry, i, j, handles, seg, out[0])
         counts[0] += times.size
         counts[1] += unique.size
-        below = out < DISTMAX_M
+        below = out[0] < DISTMAX_M
         if np.any(below):
-            m = int(np.flatnonzero(below)[np.argmin(out[below])])
-            if out[m] < best[0]:
-                best[:] = [float(out[m]), float(times[m]), int(pairs[m])]
+            m = int(np.flatnonzero(below)[np.argmin(out[0, below])])
+            if out[0, m] < best[0]:
+                best[:] = [float(out[0, m]), float(times[m]), int(pairs[m])]
         return out
+
+    def cone_slopes(sub, q: np.ndarray) -> np.ndarray:
+        """The directional cones' slopes (m/s) at ends whose witness components are ``q`` (4, n) for the items
+        ``sub`` (a mask or indices): the smaller of board j's frame (i's points) and board i's (j's points)."""
+        with np.errstate(invalid="ignore"):
+            in_j = items["c_il"][sub] * q[2] + items["c_ia"][sub] * q[3]
+            in_i = items["c_jl"][sub] * q[0] + items["c_ja"][sub] * q[1]
+        return np.fmin(np.fmin(in_j, in_i), np.inf)       # NaN (no witness, or inf * 0) counts as no cone
 
     # A first upper bound: the exact distances of the pairs whose capsules come near (and of the nearest),
     # at the grid's moments.
@@ -313,7 +413,8 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     exact(grid[near[:, 1]], near[:, 0])
     for _ in range(MAX_ROUNDS):
         h = items["hi"] - items["lo"]
-        lower = 0.5 * (items["d_lo"] + items["d_hi"] - items["rate"] * h)
+        lower = np.maximum(0.5 * (items["d_lo"] + items["d_hi"] - items["rate"] * h),
+                           _cones(items["s_lo"], items["r_lo"], items["s_hi"], items["r_hi"], h))
         live = (lower < best[0] - TOL_M) & (h > MIN_STEP_S)
         if best[0] < 0:
             break
@@ -329,8 +430,11 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
             pairs = np.concatenate((items["p"][todo_lo], items["p"][todo_hi]))
             values = exact(times, pairs)
             n_lo = int(np.count_nonzero(todo_lo))
-            items["d_lo"][todo_lo] = np.maximum(items["d_lo"][todo_lo], values[:n_lo])
-            items["d_hi"][todo_hi] = np.maximum(items["d_hi"][todo_hi], values[n_lo:])
+            lo_part, hi_part = values[:, :n_lo], values[:, n_lo:]
+            items["d_lo"][todo_lo] = np.maximum(items["d_lo"][todo_lo], lo_part[0])
+            items["d_hi"][todo_hi] = np.maximum(items["d_hi"][todo_hi], hi_part[0])
+            items["s_lo"][todo_lo], items["r_lo"][todo_lo] = lo_part[1], cone_slopes(todo_lo, lo_part[2:])
+            items["s_hi"][todo_hi], items["r_hi"][todo_hi] = hi_part[1], cone_slopes(todo_hi, hi_part[2:])
             items["x_lo"][:] = True
             items["x_hi"][:] = True
             continue
@@ -338,26 +442,33 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
         target = best[0] - TOL_M
         room = np.minimum(items["d_lo"], items["d_hi"]) - target
         h = items["hi"] - items["lo"]
-        want = np.where(room > 0, np.ceil(items["rate"] * h / np.maximum(2.0 * room, 1e-300)), 2.0)
-        parts = np.clip(want, 2, MAX_PARTS).astype(int)
-        inner = parts - 1
-        owner = np.repeat(np.arange(parts.size), inner)
+        slope = np.minimum(items["rate"], np.maximum(items["r_lo"], items["r_hi"]))
+        want = np.where(room > 0, np.ceil(slope * h / np.maximum(2.0 * room, 1e-300)), 2.0)
+        parts_of = np.clip(want, 2, MAX_PARTS).astype(int)
+        inner = parts_of - 1
+        owner = np.repeat(np.arange(parts_of.size), inner)
         rank = np.arange(owner.size) - np.repeat(np.cumsum(inner) - inner, inner) + 1
-        times = items["lo"][owner] + h[owner] * rank / parts[owner]
+        times = items["lo"][owner] + h[owner] * rank / parts_of[owner]
         values = exact(times, items["p"][owner])
         # Each item's points in order: lo, the interior ones, hi.
-        first = np.cumsum(parts + 1) - (parts + 1)
-        total = int(np.sum(parts + 1))
-        t_all, d_all = np.empty(total), np.empty(total)
+        first = np.cumsum(parts_of + 1) - (parts_of + 1)
+        total = int(np.sum(parts_of + 1))
+        t_all, d_all, s_all, r_all = np.empty(total), np.empty(total), np.empty(total), np.empty(total)
         t_all[first], d_all[first] = items["lo"], items["d_lo"]
-        t_all[first + parts], d_all[first + parts] = items["hi"], items["d_hi"]
+        s_all[first], r_all[first] = items["s_lo"], items["r_lo"]
+        t_all[first + parts_of], d_all[first + parts_of] = items["hi"], items["d_hi"]
+        s_all[first + parts_of], r_all[first + parts_of] = items["s_hi"], items["r_hi"]
         inside = np.repeat(first, inner) + rank
-        t_all[inside], d_all[inside] = times, values
-        item_of = np.repeat(np.arange(parts.size), parts)
-        left = np.repeat(first, parts) + (np.arange(item_of.size) - np.repeat(np.cumsum(parts) - parts, parts))
+        t_all[inside], d_all[inside], s_all[inside] = times, values[0], values[1]
+        r_all[inside] = cone_slopes(owner, values[2:])
+        item_of = np.repeat(np.arange(parts_of.size), parts_of)
+        left = np.repeat(first, parts_of) + (np.arange(item_of.size) - np.repeat(np.cumsum(parts_of) - parts_of,
+                                                                                 parts_of))
         items = dict(p=items["p"][item_of], lo=t_all[left], hi=t_all[left + 1], d_lo=d_all[left],
                      d_hi=d_all[left + 1], x_lo=np.ones(item_of.size, bool), x_hi=np.ones(item_of.size, bool),
-                     rate=items["rate"][item_of])
+                     rate=items["rate"][item_of], c_il=items["c_il"][item_of], c_ia=items["c_ia"][item_of],
+                     c_jl=items["c_jl"][item_of], c_ja=items["c_ja"][item_of], s_lo=s_all[left],
+                     s_hi=s_all[left + 1], r_lo=r_all[left], r_hi=r_all[left + 1])
     else:
         raise ScanError("the front benches' clearance did not converge")
     if not np.isfinite(best[0]):
