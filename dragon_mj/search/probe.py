@@ -17,6 +17,20 @@ The proof is a branch and bound over (pair, interval) items, in time:
   |omega_i - omega_j| r_i, r_i the half diagonal of bench i (or the same with
   i and j swapped, whichever is smaller). Over an interval it is the larger of
   the two ends' bounds, widened by ``RATE_ALLOWANCE`` (as the clearance scan's).
+* **Directional cones.** At a measured end t0 of an interval, with u the
+  direction of MuJoCo's witness segment from board i to board j: in board
+  b's frame the other board's points move by at most C_along (t - t0) along
+  b's axis and C_across (t - t0) across it (C: the relative velocity's
+  components there plus |omega_i - omega_j| times the moving board's half
+  diagonal, the larger of the grid interval's two ends, plus
+  ``RATE_ALLOWANCE`` times the whole relative velocity bound), so the moving
+  board stays inside itself grown by that box, and the distance is at least
+  s(u) - (C_along |u . e_along| + C_across |u . e_across|) (t - t0), s(u) the
+  boards' separation along u (exact for the witness direction, a lower bound
+  for any). Taken in both frames, the smaller slope; the interval's bound is
+  the larger of the two ends' cones' meeting point and the whole rate's bound.
+  Across neighbouring windings the relative velocity runs along the gap, so
+  these slopes are about a third of the whole rate's.
 * **Lower bounds first.** The boards' enclosing capsules (the axis, reaches
   included, thickened by the half width) give lower bounds of every pair at
   every moment of a grid; ``mj_geomDistance`` gives the distance where needed.
