@@ -311,18 +311,6 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     # the directional cones.
     parts = np.full((6,) + bound.shape, np.inf)
     parts[:, near_p, near_t] = kin.rate_parts(pi[near_p], pj[near_p], near_t)
-    # Items: every pair on every grid interval.
-    p = np.repeat(np.arange(pi.size), grid.size - 1)
-    k = np.tile(np.arange(grid.size - 1), pi.size)
-    ends = np.maximum(parts[:, p, k], parts[:, p, k + 1])
-    slack = RATE_ALLOWANCE * ends[[2, 2, 5, 5]]         # the same allowance as the whole rate's, in m/s
-    comp = ends[[0, 1, 3, 4]] + slack
-    items = dict(p=p, lo=grid[k], hi=grid[k + 1], d_lo=bound[p, k], d_hi=bound[p, k + 1],
-                 x_lo=np.zeros(p.size, bool), x_hi=np.zeros(p.size, bool),
-                 rate=grow * np.maximum(rate[p, k], rate[p, k + 1]),
-                 c_il=comp[0], c_ia=comp[1], c_jl=comp[2], c_ja=comp[3],
-                 s_lo=np.full(p.size, -np.inf), s_hi=np.full(p.size, -np.inf),
-                 r_lo=np.full(p.size, np.inf), r_hi=np.full(p.size, np.inf))
     best = [np.inf, 0.0, 0]            # value, time, pair
     counts = [0, 0]                    # evaluations, moments
 
@@ -425,6 +413,20 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
     near[np.argmin(bound, axis=0), np.arange(grid.size)] = True     # and each moment's nearest pair
     near = np.argwhere(near)
     exact(grid[near[:, 1]], near[:, 0])
+    # Items: every pair on every grid interval whose bound does not clear that first upper bound already.
+    p = np.repeat(np.arange(pi.size), grid.size - 1)
+    k = np.tile(np.arange(grid.size - 1), pi.size)
+    whole_rate = grow * np.maximum(rate[p, k], rate[p, k + 1])
+    keep = 0.5 * (bound[p, k] + bound[p, k + 1] - whole_rate * (grid[k + 1] - grid[k])) < best[0] - TOL_M
+    p, k, whole_rate = p[keep], k[keep], whole_rate[keep]
+    ends = np.maximum(parts[:, p, k], parts[:, p, k + 1])
+    slack = RATE_ALLOWANCE * ends[[2, 2, 5, 5]]         # the same allowance as the whole rate's, in m/s
+    comp = ends[[0, 1, 3, 4]] + slack
+    items = dict(p=p, lo=grid[k], hi=grid[k + 1], d_lo=bound[p, k], d_hi=bound[p, k + 1],
+                 x_lo=np.zeros(p.size, bool), x_hi=np.zeros(p.size, bool), rate=whole_rate,
+                 c_il=comp[0], c_ia=comp[1], c_jl=comp[2], c_ja=comp[3],
+                 s_lo=np.full(p.size, -np.inf), s_hi=np.full(p.size, -np.inf),
+                 r_lo=np.full(p.size, np.inf), r_hi=np.full(p.size, np.inf))
     for _ in range(MAX_ROUNDS):
         h = items["hi"] - items["lo"]
         lower = np.maximum(0.5 * (items["d_lo"] + items["d_hi"] - items["rate"] * h),
