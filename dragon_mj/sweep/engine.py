@@ -108,8 +108,10 @@ def dask_client(workers: int | None = None, scheduler: str | None = None) -> Ite
     n = default_workers() if workers is None else workers
     if n < 1:
         raise SweepError(f"--workers must be at least 1, got {n}")
+    # Its processes log only what is critical: a failed configuration is a row with its reason, and a Ctrl-C or
+    # SIGTERM closes the cluster while workers may still be sending heartbeats (ERROR lines and tracebacks).
     with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
-                      silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+                      silence_logs=logging.CRITICAL) as cluster, Client(cluster) as client:
         yield client
 
 
