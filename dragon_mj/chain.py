@@ -340,7 +340,8 @@ def _whole_chain(path: Path, front_u: np.ndarray, distances_m: np.ndarray):
     and its own moment only, whatever the chain's length or the other moments).
 
     Returns (u, ok): the parameters, shape (len(distances_m), T), and for each
-    moment whether every handle settled, behind the one ahead.
+    moment whether every handle settled, behind the one ahead and proved the
+    nearest root there.
     """
     d = np.asarray(distances_m, dtype=float)[:, None]
     fx, fy, fdx, fdy = (value[None] for value in path.frame_at(front_u))
@@ -374,8 +375,37 @@ def _whole_chain(path: Path, front_u: np.ndarray, distances_m: np.ndarray):
         settled = np.sum(np.logical_and.accumulate(small | frozen, axis=0), axis=0)
         if np.all(settled == d.size):
             break
-    order = np.all(np.diff(np.concatenate((front_u[None], u)), axis=0) < 0, axis=0)
-    return u, (settled == d.size) & order
+    chain_u = np.concatenate((front_u[None], u))
+    order = np.all(np.diff(chain_u, axis=0) < 0, axis=0)
+    return u, (settled == d.size) & order & _nearest_on_spiral(path, chain_u, distances_m)
+
+
+def _nearest_on_spiral(path: Path, u: np.ndarray, distances_m: np.ndarray) -> np.ndarray:
+    """For each moment (column of the handles' parameters ``u``, shape (H, T), on the inward spiral of
+    :func:`_spiral_behind`), whether every rear handle is proved the nearest root behind its front one.
+
+    The spiral's curvature falls outward, so along a bench it is at most k, its value at the front handle; a
+    curve that curved has its arc under a chord d at most 2 asin(k d / 2) / k (Schur), and over that arc (a
+    total turn of at most pi) the chord from the front handle grows strictly: no nearer root. (Newton from a
+    poor guess on a tight spiral can reach a root a winding further on.)
+    """
+    d = np.asarray(distances_m, dtype=float)[:, None]
+    kappa = _spiral_curvature(path, u[:-1])
+    half = 0.5 * kappa * d
+    with np.errstate(invalid="ignore", divide="ignore"):
+        longest = np.where(half < 1.0, 2.0 * np.arcsin(np.minimum(half, 1.0)) / kappa, -np.inf)
+    s = path.arclength(u)
+    return np.all(s[:-1] - s[1:] <= longest * (1.0 + 1e-9) + 1e-12, axis=0)
+
+
+def _spiral_curvature(path: Path, u: np.ndarray) -> np.ndarray:
+    """Curvature (1/m) of the inward spiral of :func:`_spiral_behind` at ``u`` (at the turn-around's first
+    joint itself, the next piece's, larger)."""
+    if isinstance(path, CompositePath):
+        return np.abs(path.curvature(u))
+    _, _, r0, r1, _, p1 = path.polar_form()
+    rho, a2 = r0 + r1 * np.asarray(u, dtype=float), (r1 / p1) ** 2
+    return (rho * rho + 2.0 * a2) / (rho * rho + a2) ** 1.5
 
 
 def _nearest_proved(path, u: np.ndarray, distances_m: np.ndarray) -> np.ndarray:

@@ -121,3 +121,24 @@ def test_an_unsettled_chain_goes_handle_by_handle(geometry, monkeypatch):
     rest, ok = chain._whole_chain(motion.path, one_by_one[1], d[1:])
     assert not ok.any()
     np.testing.assert_array_equal(chain.place_handles(motion.path, head, d), one_by_one)
+
+
+def test_a_root_a_winding_further_on_is_not_taken_for_the_nearest(geometry):
+    motion = _coil(geometry)
+    d = geometry.handle_distance_m
+    head = _head_u(motion, [0.0, 250.0])
+    u = chain.place_handles(motion.path, head, d)
+    assert chain._nearest_on_spiral(motion.path, u, d).all()
+    # Bench 50's rear handle moved to the chord's root on the next winding out (the spiral is 0.55 m from
+    # itself there, so the chord comes back to 1.65 m a turn later).
+    front = motion.path.point_at(u[50, 1])
+    chord = lambda x: float(np.hypot(*(motion.path.point_at(np.array(x)) - front))) - d[50]
+    lo, hi = u[51, 1] - 2.0 * np.pi, u[51, 1] - 2.0 * np.pi + 0.25     # the next winding, in u (inward: u = -theta)
+    assert chord(lo) * chord(hi) < 0
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if chord(mid) * chord(hi) > 0 else (mid, hi)
+    moved = u.copy()
+    moved[51, 1] = 0.5 * (lo + hi)
+    assert abs(chord(moved[51, 1])) < 1e-9                            # a root, as the chain's equations see it
+    np.testing.assert_array_equal(chain._nearest_on_spiral(motion.path, moved, d), [True, False])
