@@ -12,7 +12,13 @@ process. With ``--json`` the last line is one JSON object of these figures.
 
 from __future__ import annotations
 
-import json
+from . import startup
+
+if __name__ == "__main__":
+    startup.install("nothing written")      # a signal during the imports below: one line (dragon_mj.startup)
+    startup.import_mujoco_without_gl()
+
+import json  # noqa: E402 (after the signal handlers, on purpose)
 import resource
 import sys
 import tempfile
@@ -68,6 +74,7 @@ def _questions(text: str) -> list[int]:
 
 
 def main(argv: list[str] | None = None) -> int:
+    startup.release()
     args = _parser().parse_args(argv)
     try:
         with sigterm_as_exception():
@@ -128,4 +135,6 @@ def _bench(args) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    exit_status = main()
+    startup.ignore_signals()      # the command has ended: it exits with its status
+    sys.exit(exit_status)

@@ -14,6 +14,7 @@ from . import startup
 
 if __name__ == "__main__":
     startup.install()      # a signal during the imports below: one line (dragon_mj.startup)
+    startup.import_mujoco_without_gl()
 
 import copy as copy_module  # noqa: E402 (after the signal handlers, on purpose)
 import dataclasses

@@ -1,6 +1,6 @@
 """A Ctrl-C or SIGTERM while a command is still importing: one line, and the signal's exit status.
 
-``python -m dragon_mj.run`` (and ``dragon_mj.model``) imports this first and calls :func:`install`
+``python -m dragon_mj.run`` (and ``dragon_mj.model``, ``dragon_mj.bench``) imports this first and calls :func:`install`
 before numpy, pandas and MuJoCo are imported (about 0.3 s): until the command
 sets its own handling (:func:`release`, then :func:`dragon_mj.cli.sigterm_as_exception`),
 a signal prints ``error: interrupted; no result written`` (or ``terminated
@@ -11,7 +11,8 @@ traceback and SIGTERM killed the process by the signal.)
 :func:`import_mujoco_without_gl` then imports MuJoCo without its OpenGL
 window library: glfw's import runs a version check in a child process (0.05
 s), which a signal at that moment left writing a BrokenPipeError traceback to
-the command's stderr. The batch command renders in subprocesses of its own.
+the command's stderr. The batch command renders in subprocesses of its own; the
+model and bench commands do not render.
 """
 
 from __future__ import annotations

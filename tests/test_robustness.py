@@ -466,7 +466,8 @@ runpy.run_module(module, run_name="__main__", alter_sys=True)
 @pytest.mark.parametrize("signame, status, words", [("SIGINT", 130, "interrupted"),
                                                     ("SIGTERM", 143, "terminated (SIGTERM)")])
 @pytest.mark.parametrize("module, args, outcome", [("dragon_mj.run", ["--out", "out"], "no result written"),
-                                                   ("dragon_mj.model", ["--out", "out.xml"], "nothing written")])
+                                                   ("dragon_mj.model", ["--out", "out.xml"], "nothing written"),
+                                                   ("dragon_mj.bench", ["--questions", "1"], "nothing written")])
 def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, status, words, module, args, outcome):
     proc = subprocess.run([sys.executable, "-c", _SIGNAL_DURING_IMPORT, signame, module, *args], cwd=tmp_path,
                           capture_output=True, text=True, timeout=LIMIT_S)
@@ -475,21 +476,29 @@ def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, statu
     assert proc.stdout == "" and os.listdir(tmp_path) == []
 
 
-@pytest.mark.parametrize("signum, status, words", [(signal.SIGINT, 130, "interrupted"),
-                                                   (signal.SIGTERM, 143, "terminated (SIGTERM)")])
-def test_a_signal_while_the_model_is_generated_is_one_line(tmp_path, signum, status, words):
-    proc = subprocess.Popen([sys.executable, "-m", "dragon_mj.model", "--benches", "5000", "--out", "big.xml"],
-                            cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    time.sleep(0.35)                              # generating (5,000 benches take about 0.6 s here)
-    proc.send_signal(signum)
-    out, err = proc.communicate(timeout=LIMIT_S)
-    if proc.returncode == 0:                      # a faster machine: it had finished
-        assert out.startswith("wrote ") and (tmp_path / "big.xml").is_file()
-        return
-    assert proc.returncode == status, err
-    assert err.splitlines() == [f"error: {words}; nothing written"]
-    assert os.listdir(tmp_path) == []
+_SIGNAL_BEFORE_WRITING = """
+import os, runpy, signal, sys
+import dragon_mj.files as files
+real_write, signum = files.write_text_atomic, getattr(signal, sys.argv[1])
+
+def signalling_write(*args, **kwargs):             # the model is generated: the signal comes before it is written
+    os.kill(os.getpid(), signum)
+    return real_write(*args, **kwargs)
+
+files.write_text_atomic = signalling_write
+sys.argv = ["dragon_mj.model", *sys.argv[2:]]
+runpy.run_module("dragon_mj.model", run_name="__main__", alter_sys=True)
+"""
+
+
+@pytest.mark.parametrize("signame, status, words", [("SIGINT", 130, "interrupted"),
+                                                    ("SIGTERM", 143, "terminated (SIGTERM)")])
+def test_a_signal_while_the_model_is_generated_is_one_line(tmp_path, signame, status, words):
+    proc = subprocess.run([sys.executable, "-c", _SIGNAL_BEFORE_WRITING, signame, "--benches", "50", "--out",
+                           "model.xml"], cwd=tmp_path, capture_output=True, text=True, timeout=LIMIT_S)
+    assert proc.returncode == status, proc.stderr
+    assert proc.stderr.splitlines() == [f"error: {words}; nothing written"]
+    assert proc.stdout == "" and os.listdir(tmp_path) == []
 
 
 def test_a_signal_after_the_last_line_does_not_turn_the_status_into_a_kill(tmp_path):
