@@ -15,8 +15,7 @@ from __future__ import annotations
 from . import startup
 
 if __name__ == "__main__":
-    startup.install("nothing written")      # a signal during the imports below: one line (dragon_mj.startup)
-    startup.import_mujoco_without_gl()
+    startup.prepare("nothing written")      # a signal during the imports below: one line (dragon_mj.startup)
 
 import json  # noqa: E402 (after the signal handlers, on purpose)
 import resource
@@ -135,6 +134,4 @@ def _bench(args) -> int:
 
 
 if __name__ == "__main__":
-    exit_status = main()
-    startup.ignore_signals()      # the command has ended: it exits with its status
-    sys.exit(exit_status)
+    startup.finish(main())

@@ -14,6 +14,7 @@ import sys
 from typing import Iterable, Iterator
 
 from .scenario import Scenario, flag_fields
+from .startup import SIGNAL_WORDS
 
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT
@@ -86,7 +87,7 @@ def signal_behind(err: BaseException) -> BaseException | None:
     """
     seen = set()
     while err is not None and id(err) not in seen:
-        if isinstance(err, (KeyboardInterrupt, Terminated)):
+        if isinstance(err, KeyboardInterrupt):          # Terminated is one too
             return err
         seen.add(id(err))
         err = err.__cause__ or err.__context__
@@ -97,14 +98,22 @@ def _raise_terminated(signum, frame):
     raise Terminated()
 
 
-def signal_exit(err: BaseException, outcome: str) -> int:
-    """Print the one line of a Ctrl-C or SIGTERM (``err``, a KeyboardInterrupt or :class:`Terminated`) and return
-    its exit status; ``outcome`` says what the command leaves, e.g. ``"nothing written"``."""
-    terminated = isinstance(err, Terminated)
+def signal_words(err: BaseException) -> str:
+    """What the one line calls a Ctrl-C or SIGTERM (``err``, a KeyboardInterrupt or :class:`Terminated`)."""
+    return SIGNAL_WORDS[signal.SIGTERM if isinstance(err, Terminated) else signal.SIGINT]
+
+
+def signal_status(err: BaseException) -> int:
+    """The exit status of a Ctrl-C (130) or SIGTERM (:class:`Terminated`, 143)."""
+    return EXIT_TERMINATED if isinstance(err, Terminated) else EXIT_INTERRUPTED
+
+
+def signal_exit(err: BaseException, outcome: str, separator: str = "; ") -> int:
+    """Print the one line of a Ctrl-C or SIGTERM (``err``), ``error: interrupted; <outcome>``, and return its exit
+    status; ``outcome`` says what the command leaves, e.g. ``"nothing written"``."""
     # On a terminal the line starts after the echoed ^C.
-    print(("\n" if sys.stderr.isatty() else "") + f"error: {'terminated (SIGTERM)' if terminated else 'interrupted'}; "
-          f"{outcome}", file=sys.stderr)
-    return EXIT_TERMINATED if terminated else EXIT_INTERRUPTED
+    print(("\n" if sys.stderr.isatty() else "") + f"error: {signal_words(err)}{separator}{outcome}", file=sys.stderr)
+    return signal_status(err)
 
 
 @contextlib.contextmanager

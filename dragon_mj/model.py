@@ -13,8 +13,7 @@ from __future__ import annotations
 from . import startup
 
 if __name__ == "__main__":
-    startup.install()      # a signal during the imports below: one line (dragon_mj.startup)
-    startup.import_mujoco_without_gl()
+    startup.prepare()      # a signal during the imports below: one line (dragon_mj.startup)
 
 import copy as copy_module  # noqa: E402 (after the signal handlers, on purpose)
 import dataclasses
@@ -495,6 +494,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    exit_status = main()
-    startup.ignore_signals()      # the command has ended: it exits with its status
-    sys.exit(exit_status)
+    startup.finish(main())

@@ -15,8 +15,7 @@ from __future__ import annotations
 from . import startup
 
 if __name__ == "__main__":
-    startup.install("no result written")      # a signal during the imports below: one line (dragon_mj.startup)
-    startup.import_mujoco_without_gl()
+    startup.prepare("no result written")      # a signal during the imports below: one line (dragon_mj.startup)
 
 import argparse  # noqa: E402 (after the signal handlers, on purpose)
 import json
@@ -26,8 +25,8 @@ import time
 from pathlib import Path
 
 from . import api
-from .cli import (EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_TERMINATED, OneLineParser, Terminated, add_scenario_flags,
-                  scenario_from_args, signal_behind, sigterm_as_exception)
+from .cli import (EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args, signal_behind, signal_exit,
+                  sigterm_as_exception)
 from .errors import DragonError
 from .files import ResultSet, publish_set
 from .geometry import ignored_collision_geoms
@@ -181,13 +180,13 @@ def main(argv: list[str] | None = None) -> int:
     except (DragonError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except (KeyboardInterrupt, Terminated, Exception) as err:
+    except (KeyboardInterrupt, Exception) as err:       # KeyboardInterrupt: Ctrl-C, or SIGTERM (cli.Terminated)
         signalled = signal_behind(err)
         if signalled is None:
             raise
-        if isinstance(signalled, Terminated):
-            return _stopped("terminated (SIGTERM)", results, EXIT_TERMINATED)
-        return _stopped("interrupted", results, EXIT_INTERRUPTED)
+        if results is not None and results.published:
+            return signal_exit(signalled, f"after the results were written into {results.out}", separator=" ")
+        return signal_exit(signalled, "no result written")
     return status
 
 
@@ -199,17 +198,6 @@ def write_figures(results: ResultSet, answers, dragon, scenario: Scenario, lang:
 
     for path in write_figures_and_report(results.staging, answers, dragon, scenario, lang, videos, model_path):
         results.path(Path(path).relative_to(results.staging).as_posix())
-
-
-def _stopped(how: str, results: ResultSet | None, status: int) -> int:
-    """Report a signal in one line; the exit status."""
-    if results is not None and results.published:
-        message = f"error: {how} after the results were written into {results.out}"
-    else:
-        message = f"error: {how}; no result written"
-    # On a terminal the line starts after the echoed ^C.
-    print(("\n" if sys.stderr.isatty() else "") + message, file=sys.stderr)
-    return status
 
 
 def render_default_clips(model_path: Path, scenario: Scenario, clips: list[Path] | None = None) -> int:
@@ -231,6 +219,4 @@ def render_default_clips(model_path: Path, scenario: Scenario, clips: list[Path]
 
 
 if __name__ == "__main__":
-    exit_status = main()
-    startup.ignore_signals()      # the run has ended: it exits with its status (teardown takes a moment)
-    sys.exit(exit_status)
+    startup.finish(main())

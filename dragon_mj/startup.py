@@ -1,7 +1,8 @@
 """A Ctrl-C or SIGTERM while a command is still importing: one line, and the signal's exit status.
 
-``python -m dragon_mj.run`` (and ``dragon_mj.model``, ``dragon_mj.bench``) imports this first and calls :func:`install`
-before numpy, pandas and MuJoCo are imported (about 0.3 s): until the command
+``python -m dragon_mj.run`` (and ``dragon_mj.model``, ``dragon_mj.bench``) imports this first and calls
+:func:`prepare` before numpy, pandas and MuJoCo are imported (about 0.3 s), and :func:`finish` at the end
+(:func:`ignore_signals`: a late signal does not turn its status into a kill). Until the command
 sets its own handling (:func:`release`, then :func:`dragon_mj.cli.sigterm_as_exception`),
 a signal prints ``error: interrupted; no result written`` (or ``terminated
 (SIGTERM)``) and ends the process at once, with 130 or 143. Nothing has been
@@ -21,14 +22,15 @@ import os
 import signal
 import sys
 
-_HOW = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated (SIGTERM)"}
+# What each signal's one line calls it (dragon_mj.cli's lines too).
+SIGNAL_WORDS = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated (SIGTERM)"}
 _OUTCOME = ["nothing written"]
 
 
 def _exit_now(signum, frame) -> None:
     try:
         # On a terminal the line starts after the echoed ^C.
-        sys.stderr.write(("\n" if sys.stderr.isatty() else "") + f"error: {_HOW[signum]}; {_OUTCOME[0]}\n")
+        sys.stderr.write(("\n" if sys.stderr.isatty() else "") + f"error: {SIGNAL_WORDS[signum]}; {_OUTCOME[0]}\n")
         sys.stderr.flush()
     finally:
         os._exit(128 + signum)
@@ -38,8 +40,14 @@ def install(outcome: str = "nothing written") -> None:
     """Until :func:`release`, SIGINT and SIGTERM end the process in one line, ``error: interrupted;
     <outcome>`` (nothing has been written then)."""
     _OUTCOME[0] = outcome
-    for signum in _HOW:
+    for signum in SIGNAL_WORDS:
         signal.signal(signum, _exit_now)
+
+
+def prepare(outcome: str = "nothing written") -> None:
+    """A command's first step as ``__main__``: :func:`install`, then :func:`import_mujoco_without_gl`."""
+    install(outcome)
+    import_mujoco_without_gl()
 
 
 def release() -> None:
@@ -65,5 +73,12 @@ def import_mujoco_without_gl() -> None:
 def ignore_signals() -> None:
     """From here on SIGINT and SIGTERM are ignored: for a command that has ended (its lines printed, its
     status known) and only exits, so that a late signal does not turn its status into a kill."""
-    for signum in _HOW:
+    for signum in SIGNAL_WORDS:
         signal.signal(signum, signal.SIG_IGN)
+
+
+def finish(status: int) -> None:
+    """A command's last step as ``__main__``: :func:`ignore_signals` (its teardown takes a moment), then exit
+    with ``status``."""
+    ignore_signals()
+    sys.exit(status)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..cli import EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_TERMINATED, OneLineParser, Terminated, sigterm_as_exception
+from ..cli import EXIT_BAD_INPUT, OneLineParser, signal_status, signal_words, sigterm_as_exception
 from ..errors import DragonError
 from .axes import parameters
 from .engine import MAX_CONFIGURATIONS, SweepError, default_workers, plan, run_sweep
@@ -65,12 +65,11 @@ def main(argv: list[str] | None = None) -> int:
     except (DragonError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except KeyboardInterrupt as err:
-        how = "terminated (SIGTERM)" if isinstance(err, Terminated) else "interrupted"
+    except KeyboardInterrupt as err:          # Ctrl-C, or SIGTERM (cli.Terminated)
         print(("\n" if sys.stderr.isatty() else "")  # end the progress bar's line
-              + f"{how}: the results so far are in {args.out / 'parts'}; run the same command again to finish",
-              file=sys.stderr)
-        return EXIT_TERMINATED if isinstance(err, Terminated) else EXIT_INTERRUPTED
+              + f"{signal_words(err)}: the results so far are in {args.out / 'parts'}; run the same command again "
+              "to finish", file=sys.stderr)
+        return signal_status(err)
     frame = result.table
     ok = int((frame["status"] == "ok").sum())
     if result.computed == 0:
