@@ -215,7 +215,7 @@ def view_figure(view: TopView, bench_names: list[str]) -> dict:
     colors = _bin_colors()
     stops = [[float((s + 1) / 2), f"rgb({int(255 * r)},{int(255 * g)},{int(255 * b)})"]
              for s, (r, g, b) in SPEED_COLOR_STOPS]
-    frames = [_frame_traces(view, 0, bench_names)]
+    first = _frame_traces(view, 0, bench_names)        # the page opens at the first moment
     path = np.round(view.head_path_m, PAGE_DECIMALS)
     data = [{"type": "scatter", "x": path[:, 0].tolist(), "y": path[:, 1].tolist(), "mode": "lines",
              "line": {"color": "#bbbbbb", "width": 1}, "name": "head's path", "hoverinfo": "skip",
@@ -230,8 +230,8 @@ def view_figure(view: TopView, bench_names: list[str]) -> dict:
     for b in range(COLOR_BINS):
         data.append({"type": "scatter", "mode": "lines", "fill": "toself", "fillcolor": colors[b],
                      "line": {"color": "#333333", "width": 0.5}, "hoverinfo": "skip", "showlegend": False,
-                     **frames[0][b]})
-    hover = frames[0][COLOR_BINS]
+                     **first[b]})
+    hover = first[COLOR_BINS]
     data.append({"type": "scatter", "mode": "markers", "x": hover["x"], "y": hover["y"],
                  "customdata": hover["customdata"], "text": bench_names, "showlegend": False,
                  "marker": {"size": 7, "opacity": 0.0, "color": hover["marker.color"], "cmin": -1, "cmax": 1,

@@ -103,7 +103,7 @@ def test_a_moment_does_not_depend_on_the_others_solved_with_it(geometry, long_di
 def test_the_spiral_arc_length_inverts_each_element_on_its_own():
     from dragon_mj.paths import spiral_arclength, spiral_theta
 
-    b = 0.55 / (2.0 * np.pi)
+    b = SCENARIO.pitch_m / (2.0 * np.pi)
     s = np.random.default_rng(2).uniform(0.0, 400.0, 200)
     theta = spiral_theta(b, s)
     np.testing.assert_array_equal(theta, [spiral_theta(b, np.array(x)) for x in s])

@@ -95,8 +95,8 @@ def test_between_two_measured_moments_the_distance_stays_above_the_cones(dragon,
 
 
 def test_the_cones_lower_bound_formula():
-    # Two ends 1 s apart, separations 0.3 and 0.2 m, slopes 0.1 and 0.2 m/s: the cones cross 0.1 - 0.3 + 0.2 =
-    # 0 ... at x = (0.3 - 0.2 + 0.2) / 0.3 = 1 s: the bound is 0.3 - 0.1 = 0.2 m, at the far end.
+    # Two ends 1 s apart, separations 0.3 and 0.2 m, slopes 0.1 and 0.2 m/s: the cones would cross at
+    # x = (0.3 - 0.2 + 0.2) / 0.3 = 1 s, the far end, so the bound is 0.3 - 0.1 * 1 = 0.2 m.
     assert float(probe._cones(np.array(0.3), np.array(0.1), np.array(0.2), np.array(0.2), np.array(1.0))) == \
         pytest.approx(0.2)
     # Equal slopes: the old symmetric formula, (d_lo + d_hi - R h) / 2.

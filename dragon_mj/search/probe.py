@@ -127,6 +127,16 @@ def _segment_distance(p0, p1, q0, q1) -> np.ndarray:
     return np.where(crossing, 0.0, d)
 
 
+def _board_ends(front: np.ndarray, rear: np.ndarray, front_reach_m, rear_reach_m):
+    """A board's tip and tail (m) from its handles (last axis x, y), its unit axis and its handle distance
+    (m): the board reaches ``front_reach_m`` beyond the front handle and ``rear_reach_m`` beyond the rear one
+    (broadcast against the handles' leading axes)."""
+    axis = front - rear
+    length = np.hypot(axis[..., 0], axis[..., 1])
+    unit = axis / length[..., None]
+    return front + front_reach_m * unit, rear - rear_reach_m * unit, unit, length
+
+
 class _Kinematics:
     """Board axes, centres and twists of the first benches at some moments (from the chain)."""
 
@@ -134,13 +144,8 @@ class _Kinematics:
         k = state.xy_m.shape[0] - 1
         front, rear = state.xy_m[:-1], state.xy_m[1:]
         vf = state.velocity_mps[:-1]
-        axis = front - rear
-        length = np.hypot(axis[..., 0], axis[..., 1])
-        unit = axis / length[..., None]
-        fr = geometry.front_reach_m[:k, None, None]
-        rr = geometry.rear_reach_m[:k, None, None]
-        self.tip = front + fr * unit
-        self.tail = rear - rr * unit
+        self.tip, self.tail, _, length = _board_ends(front, rear, geometry.front_reach_m[:k, None, None],
+                                                     geometry.rear_reach_m[:k, None, None])
         self.centre = 0.5 * (self.tip + self.tail)
         self.front, self.front_velocity = front, vf
         self.omega, self.point_speed = board_twists(geometry, state.xy_m, state.velocity_mps)
@@ -260,11 +265,9 @@ def _separation(geometry, i: np.ndarray, j: np.ndarray, handles: np.ndarray, fro
     out[0] = -np.inf
     extent = []
     for n, (bench, front, rear) in enumerate(((i, handles[0], handles[1]), (j, handles[2], handles[3]))):
-        axis = front - rear
-        axis = axis / np.hypot(axis[:, 0], axis[:, 1])[:, None]
+        tip, tail, axis, _ = _board_ends(front, rear, geometry.front_reach_m[bench][:, None],
+                                         geometry.rear_reach_m[bench][:, None])
         across = np.stack((-axis[:, 1], axis[:, 0]), axis=1)
-        tip = front + geometry.front_reach_m[bench][:, None] * axis
-        tail = rear - geometry.rear_reach_m[bench][:, None] * axis
         hw = geometry.half_width_m[bench]
         centre_u = np.sum(0.5 * (tip + tail) * u, axis=1)
         half_u = (0.5 * np.abs(np.sum((tip - tail) * u, axis=1)) + hw * np.abs(np.sum(across * u, axis=1)))

@@ -520,6 +520,12 @@ def _first_handle_behind(d: np.ndarray, s_m: float) -> int:
     return int(np.searchsorted(np.cumsum(d), s_m, side="left")) + 1
 
 
+def _entry_curvature(path) -> float:
+    """k_in: the coil-in spiral's largest curvature (1/m), at the turn's entry (it falls outward)."""
+    entry_u = float(path.joint_u[0])
+    return float(np.max(np.abs(path.curvature_bounds(np.array([entry_u - 1.0]), np.array([entry_u]))[:2])))
+
+
 def fastest_handles(motion: TurnMotion, head_s_m: float) -> int:
     """How many handles, from the head, hold the largest speed ratio at every head arc length up to
     ``head_s_m`` (m): up to the first one sure to be on the coil-in there (fact 1: no handle behind it is
@@ -528,8 +534,7 @@ def fastest_handles(motion: TurnMotion, head_s_m: float) -> int:
     form = path.pieces[0].polar_form() if hasattr(path, "pieces") else None
     if form is None or not form[3] < 0:
         return d.size + 1                            # not a spiral walked in
-    entry_u = float(path.joint_u[0])
-    k_in = float(np.max(np.abs(path.curvature_bounds(np.array([entry_u - 1.0]), np.array([entry_u]))[:2])))
+    k_in = _entry_curvature(path)
     inside = _arc_bound_m(d[1:], k_in)
     if inside is None or np.any(k_in * inside >= CONE_LIMIT_RAD):
         return d.size + 1
@@ -545,8 +550,8 @@ def _plan(motion: TurnMotion, s: np.ndarray) -> _Plan | None:
     slope = [piece.polar_form() for piece in (path.pieces[0], path.pieces[-1])]
     if slope[0] is None or slope[1] is None or not (slope[0][3] < 0 < slope[1][3]):
         return None                                  # not a spiral in, then a spiral out
-    entry_u, exit_u = float(path.joint_u[0]), float(path.joint_u[-1])
-    k_in = float(np.max(np.abs(path.curvature_bounds(np.array([entry_u - 1.0]), np.array([entry_u]))[:2])))
+    exit_u = float(path.joint_u[-1])
+    k_in = _entry_curvature(path)
     k_out = float(np.max(np.abs(path.curvature_bounds(np.array([exit_u]), np.array([exit_u + 1.0]))[:2])))
     inside = _arc_bound_m(d[1:2], k_in)                  # a body bench on the coil-in (fact 1)
     outside = _arc_bound_m(d[:2], k_out)                 # the head bench and a body bench on the coil-out (fact 2)
