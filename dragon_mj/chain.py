@@ -7,14 +7,15 @@ bench i's handle distance. Work is vectorized over time: the loop runs over
 handles, each step solving all times together by a safeguarded Newton
 iteration in the path parameter ``u``.
 
-Where the path behind a handle is one smooth spiral without end (the coil-in, walked inward), the handles
-behind it are found together instead, by Newton's method on the whole chain (:func:`_whole_chain`): each step
-solves the chain's linearized equations by a recurrence evaluated with cumulative products and sums, so the
-Python work does not grow with the handles. It is used for batches of at most ``_WHOLE_MAX_MOMENTS``
-moments, behind the head bench on the coil-in and behind the first handle at which every moment's is on the
-turn-around's coil-in piece; a handle's value then does not depend on how many handles are solved behind it
-(nor, on the coil-in, on the other moments solved with it).
-Where a moment does not settle, the handles go one at a time as before.
+For batches of at most ``_WHOLE_MAX_MOMENTS`` moments the handles are found together instead, by Newton's
+method on the whole chain (:func:`_whole_chain`): each step solves the chain's linearized equations by a
+recurrence evaluated with cumulative products and sums, so the Python work does not grow with the handles,
+and only the moments not yet settled are iterated. On the coil-in (one smooth spiral without end, walked
+inward) it is used behind the head bench, and each rear handle is proved the nearest root there; on the
+turn-around from the head, where the composite path's own proof of the nearest roots follows (as for
+every solve on it). A handle's value then does not depend on how many handles are solved behind it (nor, on
+the coil-in, on the other moments solved with it). Where a moment does not settle, the handles go one at a
+time as before.
 
 Speeds follow from the rigid-bench condition: both handles of a bench have the
 same velocity component along the bench, v_i (t_i . e) = v_{i+1} (t_{i+1} . e),
@@ -28,7 +29,7 @@ import dataclasses
 import numpy as np
 
 from .errors import DragonError
-from .paths import ArchimedeanSpiral, CompositePath, Path, ScaledPath
+from .paths import ArchimedeanSpiral, CompositePath, Path
 
 _MAX_ITER = 40
 _MAX_EXPAND = 60
@@ -273,10 +274,12 @@ def _place_with_frame(path: Path, head_u: np.ndarray, distances_m: np.ndarray):
     ax, ay, dx, dy = path.frame_at(head_u)
     run = 0  # benches before this one, in the current run of equal distances
     whole = head_u.size <= _WHOLE_MAX_MOMENTS
+    composite = isinstance(path, CompositePath)
     for i, d in enumerate(distances_m):
-        if whole and i > 0 and _spiral_behind(path, u[i]):
+        # The turn-around from the head (its roots are proved the nearest below), the coil-in behind the head bench.
+        if whole and (composite or (i > 0 and _inward_spiral(path))):
             whole = False      # tried once: where it does not settle, the handles go one at a time
-            rest, ok = _whole_chain(path, u[i], distances_m[i:])
+            rest, ok = _whole_chain(path, u[i], distances_m[i:], spiral=not composite)
             if ok.all():
                 u[i + 1:] = rest
                 break
@@ -311,18 +314,15 @@ def _place_with_frame(path: Path, head_u: np.ndarray, distances_m: np.ndarray):
     return u, frame
 
 
-def _spiral_behind(path: Path, u: np.ndarray) -> bool:
-    """Whether the path behind every parameter of ``u`` is one Archimedean spiral walked inward (smooth,
-    without end: its radius grows behind)."""
-    if isinstance(path, CompositePath):
-        first = path.pieces[0]
-        first = first.path if isinstance(first, ScaledPath) else first
-        return isinstance(first, ArchimedeanSpiral) and first.sign < 0 and bool(np.all(u <= path.joint_u[0]))
+def _inward_spiral(path: Path) -> bool:
+    """Whether ``path`` is one Archimedean spiral walked inward (smooth, without end: its radius grows behind)."""
     return isinstance(path, ArchimedeanSpiral) and path.sign < 0
 
 
-def _whole_chain(path: Path, front_u: np.ndarray, distances_m: np.ndarray):
-    """The handles behind ``front_u`` (shape (T,)) at the chords ``distances_m`` (m), all found together.
+def _whole_chain(path: Path, front_u: np.ndarray, distances_m: np.ndarray, spiral: bool = True):
+    """The handles behind ``front_u`` (shape (T,)) at the chords ``distances_m`` (m), all found together;
+    ``spiral``: ``path`` is the inward spiral of :func:`_inward_spiral` (else a composite path, whose nearest
+    roots its caller proves).
 
     The first guess puts each handle its bench's arc behind the one ahead: on
     a circle, a chord d whose tangent turns by phi spans the arc d (phi / 2) /
@@ -340,8 +340,8 @@ def _whole_chain(path: Path, front_u: np.ndarray, distances_m: np.ndarray):
     and its own moment only, whatever the chain's length or the other moments).
 
     Returns (u, ok): the parameters, shape (len(distances_m), T), and for each
-    moment whether every handle settled, behind the one ahead and proved the
-    nearest root there.
+    moment whether every handle settled, behind the one ahead and (on the
+    spiral) proved the nearest root there.
     """
     d = np.asarray(distances_m, dtype=float)[:, None]
     fx, fy, fdx, fdy = (value[None] for value in path.frame_at(front_u))
@@ -356,33 +356,45 @@ def _whole_chain(path: Path, front_u: np.ndarray, distances_m: np.ndarray):
     # The arcs' excess over the chords, moved along the path to first order.
     u = u + np.cumsum(d - arc, axis=0) / np.hypot(dx, dy)
     settled = np.zeros(front_u.size, dtype=int)           # per moment: the handles settled, from the front
+    active = np.arange(front_u.size)                       # the moments with a handle not yet settled
     rows = np.arange(d.size)[:, None]
     for _ in range(_WHOLE_ITER):
-        x, y, dx, dy = path.frame_at(u)
-        ax, ay = np.concatenate((fx, x[:-1])), np.concatenate((fy, y[:-1]))
-        adx, ady = np.concatenate((fdx, dx[:-1])), np.concatenate((fdy, dy[:-1]))
+        # Only the active moments, from one settled row above their first unsettled one (that row's r = 0
+        # and m = 1 keep every sum and product as over the whole chain, to the bit).
+        top = max(int(settled[active].min()) - 1, 0)
+        block = u[top:, active]
+        x, y, dx, dy = path.frame_at(block)
+        if top == 0:
+            first = fx[:, active], fy[:, active], fdx[:, active], fdy[:, active]
+        else:
+            first = tuple(value[None] for value in path.frame_at(u[top - 1, active]))
+        ax, ay = np.concatenate((first[0], x[:-1])), np.concatenate((first[1], y[:-1]))
+        adx, ady = np.concatenate((first[2], dx[:-1])), np.concatenate((first[3], dy[:-1]))
         cx, cy = x - ax, y - ay
         behind = 2.0 * (cx * dx + cy * dy)                  # dg_k / du_(k+1)
         ahead = 2.0 * (cx * adx + cy * ady)                 # -dg_k / du_k
-        frozen = rows < settled
+        frozen = rows[top:] < settled[active]
+        dk = d[top:]
         with np.errstate(divide="ignore", invalid="ignore"):
-            r = np.where(frozen, 0.0, -(cx * cx + cy * cy - d * d) / behind)
+            r = np.where(frozen, 0.0, -(cx * cx + cy * cy - dk * dk) / behind)
             m = np.where(frozen, 1.0, ahead / behind)
-            gain = np.cumprod(np.concatenate((np.ones((1, u.shape[1])), m[1:])), axis=0)
+            gain = np.cumprod(np.concatenate((np.ones((1, active.size)), m[1:])), axis=0)
             step = gain * np.cumsum(r / gain, axis=0)
-        u = u + step
+        u[top:, active] = block + step
         small = np.abs(step) <= _POLISH_TOL
-        settled = np.sum(np.logical_and.accumulate(small | frozen, axis=0), axis=0)
-        if np.all(settled == d.size):
+        settled[active] = top + np.sum(np.logical_and.accumulate(small | frozen, axis=0), axis=0)
+        active = active[settled[active] < d.size]
+        if active.size == 0:
             break
     chain_u = np.concatenate((front_u[None], u))
     order = np.all(np.diff(chain_u, axis=0) < 0, axis=0)
-    return u, (settled == d.size) & order & _nearest_on_spiral(path, chain_u, distances_m)
+    ok = (settled == d.size) & order
+    return u, (ok & _nearest_on_spiral(path, chain_u, distances_m)) if spiral else ok
 
 
 def _nearest_on_spiral(path: Path, u: np.ndarray, distances_m: np.ndarray) -> np.ndarray:
     """For each moment (column of the handles' parameters ``u``, shape (H, T), on the inward spiral of
-    :func:`_spiral_behind`), whether every rear handle is proved the nearest root behind its front one.
+    :func:`_inward_spiral`), whether every rear handle is proved the nearest root behind its front one.
 
     The spiral's curvature falls outward, so along a bench it is at most k, its value at the front handle; a
     curve that curved has its arc under a chord d at most 2 asin(k d / 2) / k (Schur), and over that arc (a
@@ -399,10 +411,7 @@ def _nearest_on_spiral(path: Path, u: np.ndarray, distances_m: np.ndarray) -> np
 
 
 def _spiral_curvature(path: Path, u: np.ndarray) -> np.ndarray:
-    """Curvature (1/m) of the inward spiral of :func:`_spiral_behind` at ``u`` (at the turn-around's first
-    joint itself, the next piece's, larger)."""
-    if isinstance(path, CompositePath):
-        return np.abs(path.curvature(u))
+    """Curvature (1/m) of the inward spiral of :func:`_inward_spiral` at ``u``."""
     _, _, r0, r1, _, p1 = path.polar_form()
     rho, a2 = r0 + r1 * np.asarray(u, dtype=float), (r1 / p1) ** 2
     return (rho * rho + 2.0 * a2) / (rho * rho + a2) ** 1.5

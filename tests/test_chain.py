@@ -27,8 +27,8 @@ def whole_calls(monkeypatch):
     calls = {"solves": 0, "settled": 0}
     original = chain._whole_chain
 
-    def counted(*args):
-        out = original(*args)
+    def counted(*args, **kwargs):
+        out = original(*args, **kwargs)
         calls["solves"] += 1
         calls["settled"] += int(out[1].all())
         return out
@@ -58,9 +58,10 @@ def test_the_coil_in_matches_the_safe_solver(geometry, long_distances, whole_cal
     assert whole_calls == {"solves": 2, "settled": 2}
 
 
-def test_the_turn_around_goes_whole_behind_the_coil_in_joint(geometry, long_distances, whole_calls):
+def test_the_turn_around_goes_whole_from_the_head(geometry, long_distances, whole_calls):
     motion = TurnMotion(geometry, SCENARIO)
-    # The head before, on and after the S-curve: the handles behind the last one off the coil-in together.
+    # The head before, on and after the S-curve (benches across its joints and on its tight arcs): every
+    # handle together, as the safe solver places it.
     head = _head_u(motion, [-100.0, -3.0, 0.0, 6.0, 13.0, 40.0])
     for d in (geometry.handle_distance_m, long_distances):
         u = chain.place_handles(motion.path, head, d)
