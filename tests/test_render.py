@@ -20,7 +20,7 @@ import pytest
 
 from dragon_mj import render
 from dragon_mj.render import colors, command, gl
-from dragon_mj.render.default_clips import default_clip_specs
+from dragon_mj.render.batch_clips import default_clip_specs
 from dragon_mj.render.spec import frame_times
 from dragon_mj.scenario import Scenario
 
@@ -406,7 +406,7 @@ def test_sigterm_leaves_no_file_and_exits_143(tmp_path):
     _, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 143, stderr
     errors = [line for line in stderr.strip().splitlines() if line.strip()][1:]  # after "render: OpenGL through"
-    assert errors == ["error: terminated; no file written"], stderr
+    assert errors == ["error: terminated (SIGTERM); no file written"], stderr
     assert list(tmp_path.iterdir()) == []
 
 

@@ -449,28 +449,32 @@ def test_a_signal_that_python_wraps_in_another_error_is_still_one_line(tmp_path,
 
 _SIGNAL_DURING_IMPORT = """
 import builtins, os, runpy, signal, sys
-real_import, signum = builtins.__import__, getattr(signal, sys.argv[1])
+real_import, signum, trigger = builtins.__import__, getattr(signal, sys.argv[1]), sys.argv[2]
 
 def signalling_import(name, *args, **kwargs):
-    if name == "mujoco" and not getattr(signalling_import, "sent", False):
+    if name == trigger and not getattr(signalling_import, "sent", False):
         signalling_import.sent = True                  # the command is still importing: no handler of its own
         os.kill(os.getpid(), signum)
     return real_import(name, *args, **kwargs)
 
 builtins.__import__ = signalling_import
-module, sys.argv = sys.argv[2], sys.argv[2:]
+module, sys.argv = sys.argv[3], sys.argv[3:]
 runpy.run_module(module, run_name="__main__", alter_sys=True)
 """
 
 
 @pytest.mark.parametrize("signame, status, words", [("SIGINT", 130, "interrupted"),
                                                     ("SIGTERM", 143, "terminated (SIGTERM)")])
-@pytest.mark.parametrize("module, args, outcome", [("dragon_mj.run", ["--out", "out"], "no result written"),
-                                                   ("dragon_mj.model", ["--out", "out.xml"], "nothing written"),
-                                                   ("dragon_mj.bench", ["--questions", "1"], "nothing written")])
-def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, status, words, module, args, outcome):
-    proc = subprocess.run([sys.executable, "-c", _SIGNAL_DURING_IMPORT, signame, module, *args], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=LIMIT_S)
+@pytest.mark.parametrize("module, trigger, args, outcome", [
+    ("dragon_mj.run", "mujoco", ["--out", "out"], "no result written"),
+    ("dragon_mj.model", "mujoco", ["--out", "out.xml"], "nothing written"),
+    ("dragon_mj.bench", "mujoco", ["--questions", "1"], "nothing written"),
+    # (The render command imports MuJoCo only once it has chosen its OpenGL backend: numpy comes first.)
+    ("dragon_mj.render", "numpy", ["--out", "out.mp4"], "no file written")])
+def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, status, words, module, trigger, args,
+                                                        outcome):
+    proc = subprocess.run([sys.executable, "-c", _SIGNAL_DURING_IMPORT, signame, trigger, module, *args],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=LIMIT_S)
     assert proc.returncode == status, proc.stderr
     assert proc.stderr.splitlines() == [f"error: {words}; {outcome}"]
     assert proc.stdout == "" and os.listdir(tmp_path) == []

@@ -34,22 +34,32 @@ Modules, one job each:
 - :mod:`.poser`: posing the dragon frame by frame.
 - :mod:`.encode`: the frame loop (render here, overlay and encode on a worker thread), atomically to an MP4.
 - :mod:`.clip`: :func:`prepare_clip` and :func:`render_clip`.
-- :mod:`.default_clips`: the clips of ``python -m dragon_mj.run --render``.
+- :mod:`.batch_clips`: the clips of ``python -m dragon_mj.run --render``.
 - :mod:`.command`: the command line (flags, :func:`main`, exit statuses).
 - :mod:`.timing`: ``python -m dragon_mj.render.timing``, where a frame's time goes (figures only).
 """
 
 from __future__ import annotations
 
-from .cameras import CAMERAS
-from .clip import ClipResult, prepare_clip, render_clip
-from .command import EXIT_CANNOT_RENDER, main
-from .default_clips import default_clips
-from .encode import EncodeError
-from .errors import RenderError
-from .gl import GLUnavailable
-from .scenes import SCENES
-from .spec import ClipSpec
+import importlib
 
-__all__ = ["CAMERAS", "EXIT_CANNOT_RENDER", "SCENES", "ClipResult", "ClipSpec", "EncodeError", "GLUnavailable",
-           "RenderError", "default_clips", "main", "prepare_clip", "render_clip"]
+# What the package offers, and the module each comes from: imported when first asked for (PEP 562), so that
+# ``python -m dragon_mj.render`` sets its signal lines before numpy and Pillow are imported.
+_EXPORTS = {"CAMERAS": "cameras", "ClipResult": "clip", "prepare_clip": "clip", "render_clip": "clip",
+            "EXIT_CANNOT_RENDER": "command", "main": "command", "default_clips": "batch_clips",
+            "EncodeError": "encode", "RenderError": "errors", "GLUnavailable": "gl", "SCENES": "scenes",
+            "ClipSpec": "spec"}
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

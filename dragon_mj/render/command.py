@@ -10,13 +10,13 @@ output path, not even a temporary one.
 from __future__ import annotations
 
 import argparse
-import signal
 import sys
 from pathlib import Path
 from typing import Sequence
 
-from ..cli import (EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, Terminated, scenario_argv, scenario_from_args,
-                   signal_behind)
+from .. import startup
+from ..cli import (EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_argv, scenario_from_args, signal_behind,
+                   signal_exit, sigterm_as_exception)
 from ..errors import DragonError
 from ..scenario import Scenario
 from .cameras import CAMERAS
@@ -28,8 +28,6 @@ from .spec import DEFAULT_FPS, DEFAULT_HEIGHT, DEFAULT_SPEEDUP, DEFAULT_WIDTH, C
 
 EXIT_OK = 0
 EXIT_CANNOT_RENDER = 1
-EXIT_INTERRUPTED = 130
-EXIT_TERMINATED = 143  # 128 + SIGTERM, as a shell reports a process SIGTERM ended
 # Scenario flags that change nothing in a picture (question 5's speed limit), not offered by the render commands.
 UNUSED_SCENARIO_FLAGS = ("--speed-limit",)
 
@@ -131,37 +129,29 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def _terminate(signum, frame):  # noqa: ARG001 (signal handler signature)
-    raise Terminated()
-
-
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command on ``argv`` (default: ``sys.argv[1:]``); return its exit status (EXIT_*)."""
+    startup.release()
     args = build_parser().parse_args(argv)
-    previous = signal.signal(signal.SIGTERM, _terminate)
     spec = clip_spec(args, out=args.out, hold_s=args.hold)
     try:
-        scenario = scenario_from_args(args)
-        try:
-            result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
-        except Exception as err:
-            # A signal can surface wrapped (ctypes converting a GL call's arguments under EGL, say).
-            signalled = signal_behind(err)
-            if signalled is None:
-                raise
-            raise signalled from None
+        with sigterm_as_exception():
+            scenario = scenario_from_args(args)
+            try:
+                result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
+            except Exception as err:
+                # A signal can surface wrapped (ctypes converting a GL call's arguments under EGL, say).
+                signalled = signal_behind(err)
+                if signalled is None:
+                    raise
+                raise signalled from None
     except (GLUnavailable, EncodeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_CANNOT_RENDER
-    except KeyboardInterrupt as err:
-        terminated = isinstance(err, Terminated)
-        newline = "\n" if sys.stderr.isatty() else ""  # after a progress bar
-        print(f"{newline}error: {'terminated' if terminated else 'interrupted'}; no file written", file=sys.stderr)
-        return EXIT_TERMINATED if terminated else EXIT_INTERRUPTED
+    except KeyboardInterrupt as err:      # Ctrl-C, or SIGTERM (cli.Terminated): the one line, after a progress bar
+        return signal_exit(err, "no file written")
     except (DragonError, OSError) as err:  # bad input: the model, the scenario, the flags, the times
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    finally:
-        signal.signal(signal.SIGTERM, previous)
     print(result.summary_line())
     return EXIT_OK
