@@ -18,7 +18,13 @@ bad input (one line on stderr), 1 when no window can open.
 
 from __future__ import annotations
 
-import argparse
+from . import startup
+
+if __name__ == "__main__":
+    # A signal during the imports below: one line (dragon_mj.startup); MuJoCo keeps its window library here.
+    startup.install("nothing shown")
+
+import argparse  # noqa: E402 (after the signal handlers, on purpose)
 import dataclasses
 import math
 import os
@@ -226,6 +232,7 @@ def run(args: argparse.Namespace) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command on ``argv`` (default: ``sys.argv[1:]``); return its exit status."""
+    startup.release()
     args = build_parser().parse_args(argv)
     try:
         return run(args)
@@ -241,4 +248,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    startup.finish(main())

@@ -469,8 +469,12 @@ runpy.run_module(module, run_name="__main__", alter_sys=True)
     ("dragon_mj.run", "mujoco", ["--out", "out"], "no result written"),
     ("dragon_mj.model", "mujoco", ["--out", "out.xml"], "nothing written"),
     ("dragon_mj.bench", "mujoco", ["--questions", "1"], "nothing written"),
-    # (The render command imports MuJoCo only once it has chosen its OpenGL backend: numpy comes first.)
-    ("dragon_mj.render", "numpy", ["--out", "out.mp4"], "no file written")])
+    ("dragon_mj.timing", "mujoco", ["--questions", "1"], "nothing written"),
+    ("dragon_mj.sweep", "pandas", ["--out", "out", "--pitch", "0.5,0.55"], "nothing written"),
+    # (The render command imports MuJoCo only once it has chosen its OpenGL backend, the viewer with its
+    # window library: numpy comes first.)
+    ("dragon_mj.render", "numpy", ["--out", "out.mp4"], "no file written"),
+    ("dragon_mj.view", "numpy", ["--exit-after", "1"], "nothing shown")])
 def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, status, words, module, trigger, args,
                                                         outcome):
     proc = subprocess.run([sys.executable, "-c", _SIGNAL_DURING_IMPORT, signame, trigger, module, *args],

@@ -8,7 +8,12 @@ its traceback is printed, and it is not saved, so a rerun tries it again).
 
 from __future__ import annotations
 
-import sys
+from .. import startup
+
+if __name__ == "__main__":
+    startup.prepare("nothing written")      # a signal during the imports below: one line (dragon_mj.startup)
+
+import sys  # noqa: E402 (after the signal handlers, on purpose)
 from pathlib import Path
 
 from ..cli import EXIT_BAD_INPUT, OneLineParser, signal_status, signal_words, sigterm_as_exception
@@ -51,6 +56,7 @@ def _count(n: int, noun: str) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    startup.release()
     args = _parser().parse_args(argv)
     axes = {flag: getattr(args, f"axis_{p.column}") for flag, p in parameters().items()
             if getattr(args, f"axis_{p.column}") is not None}
@@ -92,4 +98,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    startup.finish(main())
