@@ -1,8 +1,11 @@
-"""The dragon's geometry, read back from a compiled MuJoCo model.
+"""The dragon's geometry, read back from a compiled MuJoCo model, and a board's rectangle from its handles.
 
 Nothing downstream types in a bench size: handle distances, board reaches and
 widths all come from the model's sites and board geoms through
-:func:`read_geometry`.
+:func:`read_geometry`. A board reaches ``front_reach_m`` beyond its front
+handle and ``rear_reach_m`` beyond its rear one along its axis, and
+``half_width_m`` to each side: :func:`board_frame` and :func:`board_corners`
+(the figures, the page and the scans' bounds all take its outline from them).
 """
 
 from __future__ import annotations
@@ -228,6 +231,28 @@ def _checked_geometry(model: mujoco.MjModel, names: list[str]) -> DragonGeometry
     return DragonGeometry(tuple(names), np.array(ids), np.array(dist), np.array(front_reach),
                           np.array(rear_reach), np.array(half_width))
 
+
+
+def board_frame(front_m: np.ndarray, rear_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Boards' unit axes (rear to front handle) and handle distances (m), from their handles (m, last axis
+    x, y): shapes (..., 2) and (...)."""
+    axis = front_m - rear_m
+    length = np.hypot(axis[..., 0], axis[..., 1])
+    return axis / length[..., None], length
+
+
+def board_corners(front_m: np.ndarray, rear_m: np.ndarray, unit: np.ndarray, front_reach_m, rear_reach_m,
+                  half_width_m) -> np.ndarray:
+    """Corners (m) of boards' rectangles, counter-clockwise from the rear right one, shape (..., 4, 2).
+
+    Args:
+      front_m, rear_m: the handles (m), shape (..., 2); unit: :func:`board_frame`'s axes.
+      front_reach_m, rear_reach_m, half_width_m: the boards' sizes (m), broadcast against the leading axes.
+    """
+    fr, rr, hw = (np.asarray(v, dtype=float)[..., None] for v in (front_reach_m, rear_reach_m, half_width_m))
+    normal = np.stack((-unit[..., 1], unit[..., 0]), axis=-1)
+    tip, back = front_m + fr * unit, rear_m - rr * unit
+    return np.stack((back - hw * normal, tip - hw * normal, tip + hw * normal, back + hw * normal), axis=-2)
 
 
 def _to_frame(vec: np.ndarray, quat: np.ndarray) -> np.ndarray:

@@ -85,3 +85,22 @@ def test_all_benches_at_once_read_the_bench_by_bench_numbers(edit):
     if fast is not None:
         _same_geometry(fast, checked)
     np.testing.assert_allclose(checked.handle_distance_m[5:7], 1.65, atol=1e-12)
+
+
+def test_a_board_rectangle_from_its_handles_is_the_rotated_board():
+    from dragon_mj.geometry import board_corners, board_frame
+
+    rng = np.random.default_rng(3)
+    front = rng.uniform(-5.0, 5.0, (50, 2))
+    angle = rng.uniform(-np.pi, np.pi, 50)
+    d, fr, rr, hw = 1.65, 0.275, 0.3, 0.15
+    rear = front - d * np.column_stack((np.cos(angle), np.sin(angle)))
+    unit, length = board_frame(front, rear)
+    np.testing.assert_allclose(length, d, rtol=1e-14)
+    corners = board_corners(front, rear, unit, fr, rr, hw)
+    # The same rectangle built in the board's own frame (rear handle at the origin, axis along x), then turned.
+    local = np.array([[-rr, -hw], [d + fr, -hw], [d + fr, hw], [-rr, hw]])
+    c, s = np.cos(angle)[:, None], np.sin(angle)[:, None]
+    expected = np.stack((rear[:, None, 0] + c * local[:, 0] - s * local[:, 1],
+                         rear[:, None, 1] + s * local[:, 0] + c * local[:, 1]), axis=-1)
+    np.testing.assert_allclose(corners, expected, atol=1e-12)

@@ -1,9 +1,5 @@
-"""Drawing the dragon from above: bench rectangles from handle positions, the spirals, zoom insets.
-
-A bench is the rectangle that reaches ``front_reach_m`` beyond its front
-handle and ``rear_reach_m`` beyond its rear one along its axis, and
-``half_width_m`` to each side (the geometry read back from the model).
-"""
+"""Drawing the dragon from above: bench rectangles from handle positions (:func:`dragon_mj.geometry.board_corners`),
+the spirals, zoom insets."""
 
 from __future__ import annotations
 
@@ -11,7 +7,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.collections import PolyCollection
 
-from ..geometry import DragonGeometry
+from ..geometry import DragonGeometry, board_corners, board_frame
 from .colormap import CONTACT_RGBA as COLLISION_RGBA, bench_speed_ratios, speed_colors
 
 EDGE_RGBA = (0.15, 0.15, 0.15, 0.9)
@@ -28,12 +24,8 @@ def bench_corners(geometry: DragonGeometry, xy_m: np.ndarray) -> np.ndarray:
       xy_m: handle centres at one moment (m), shape (handles, 2).
     """
     front, rear = xy_m[:-1], xy_m[1:]
-    axis = front - rear
-    u = axis / np.hypot(axis[:, 0], axis[:, 1])[:, None]
-    n = np.column_stack((-u[:, 1], u[:, 0]))
-    fr, rr, hw = (v[:, None] for v in (geometry.front_reach_m, geometry.rear_reach_m, geometry.half_width_m))
-    tip, back = front + fr * u, rear - rr * u
-    return np.stack((back - hw * n, tip - hw * n, tip + hw * n, back + hw * n), axis=1)
+    unit, _ = board_frame(front, rear)
+    return board_corners(front, rear, unit, geometry.front_reach_m, geometry.rear_reach_m, geometry.half_width_m)
 
 
 def closest_points(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry import board_corners, board_frame
 from ..sim import BenchPoses
 
 
@@ -28,18 +29,13 @@ def bench_extents(geometry, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """
     k = xy_m.shape[0] - 1
     front, rear = xy_m[:-1], xy_m[1:]
-    axis = front - rear
-    length = np.hypot(axis[..., 0], axis[..., 1])
-    ux, uy = axis[..., 0] / length, axis[..., 1] / length
+    unit, length = board_frame(front, rear)
+    ux, uy = unit[..., 0], unit[..., 1]
     fr = geometry.front_reach_m[:k, None]
     rr = geometry.rear_reach_m[:k, None]
     hw = geometry.half_width_m[:k, None]
-    rho_max = np.zeros(length.shape)
-    for base, reach in ((front, fr), (rear, -rr)):
-        for side in (hw, -hw):
-            x = base[..., 0] + reach * ux - side * uy
-            y = base[..., 1] + reach * uy + side * ux
-            np.maximum(rho_max, np.hypot(x, y), out=rho_max)
+    corners = board_corners(front, rear, unit, fr, rr, hw)
+    rho_max = np.max(np.hypot(corners[..., 0], corners[..., 1]), axis=-1)
     # The centre in the bench's frame (from the rear handle, along and across the axis).
     ox, oy = -rear[..., 0], -rear[..., 1]
     along = ox * ux + oy * uy

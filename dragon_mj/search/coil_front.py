@@ -36,6 +36,7 @@ from ..chain import ChainError
 from ..coil import CoilIn
 from ..sim import DragonSim
 from .clearance import CoilScan
+from .numerics import round_up
 from .probe import benches_near_fronts
 from .strands import alike_behind_head
 from .walk import WALK_BENCHES, certify_coil_walk
@@ -66,7 +67,7 @@ def coil_scan(sim: DragonSim, coil: CoilIn, start_s: float, end_s: float, keep_m
         return CoilScan(sim, coil)          # every bench is near: the whole dragon, and no walk needed
     if not certify_coil_walk(geometry, coil, keep_m, start_s).proved:
         return CoilScan(sim, coil)
-    front = sim.front(min(geometry.benches, -(-near // FRONT_STEP) * FRONT_STEP))
+    front = sim.front(min(geometry.benches, round_up(near, FRONT_STEP)))
     motion = coil if front is sim else CoilIn(front.geometry, coil.scenario)
     return CoilScan(front, motion, FRONTS if fronts_only else None)
 

@@ -1,4 +1,5 @@
-"""Root finding and maximisation for the searches: Brent's root and a vectorized golden section."""
+"""Root finding and maximisation for the searches: Brent's root and a vectorized golden section; rounding a
+bench count up to a step."""
 
 from __future__ import annotations
 
@@ -14,6 +15,11 @@ MAX_GOLDEN = 200
 # Brent's method: iterations at most, and its relative tolerance (four machine epsilons).
 MAX_BRENT = 200
 BRENT_RTOL = 4 * float(np.finfo(float).eps)
+
+
+def round_up(count, step: int):
+    """``count`` (an int or an int array) rounded up to a multiple of ``step``."""
+    return -(-count // step) * step
 
 
 def brent_root(f, a: float, b: float, fa: float, fb: float, tol: float) -> float:

@@ -51,9 +51,11 @@ import dataclasses
 
 import numpy as np
 
+from ..geometry import board_frame
 from .bounds import board_twists
 from .certify import Event, ScanError
 from .clearance import CoilScan
+from .numerics import round_up
 from .spiral import coil_in_end_u
 from .strands import alike_behind_head
 
@@ -131,9 +133,7 @@ def _board_ends(front: np.ndarray, rear: np.ndarray, front_reach_m, rear_reach_m
     """A board's tip and tail (m) from its handles (last axis x, y), its unit axis and its handle distance
     (m): the board reaches ``front_reach_m`` beyond the front handle and ``rear_reach_m`` beyond the rear one
     (broadcast against the handles' leading axes)."""
-    axis = front - rear
-    length = np.hypot(axis[..., 0], axis[..., 1])
-    unit = axis / length[..., None]
+    unit, length = board_frame(front, rear)
     return front + front_reach_m * unit, rear - rear_reach_m * unit, unit, length
 
 
@@ -353,7 +353,7 @@ def front_clearance(scan: CoilScan, start_s: float, end_s: float, fronts: int = 
         # group's keeps an earlier pose, and is not measured then.
         need = np.zeros(unique.size, dtype=int)
         np.maximum.at(need, where, pj[pairs] + 1)
-        level = np.minimum(-(-need // NEED_STEP) * NEED_STEP, benches)
+        level = np.minimum(round_up(need, NEED_STEP), benches)
         group, slot, off_poses, off_xy = np.full(unique.size, -1), np.full(unique.size, -1), [], []
         for step in np.unique(level[off]):
             members = off[level[off] == step]

@@ -46,6 +46,7 @@ import dataclasses
 
 import numpy as np
 
+from ..geometry import board_frame
 from .bounds import bench_extents, board_twists
 
 # Boards whose outline comes nearer the centre than this (m), or whose eta range spans half a pitch
@@ -92,9 +93,8 @@ def _outline(geometry, xy_m: np.ndarray):
     and the longest gap between two points along an edge (m), shape (K, 1)."""
     k = xy_m.shape[0] - 1
     front, rear = xy_m[:-1], xy_m[1:]
-    axis = front - rear
-    length = np.hypot(axis[..., 0], axis[..., 1])
-    ux, uy = axis[..., 0] / length, axis[..., 1] / length
+    unit, length = board_frame(front, rear)
+    ux, uy = unit[..., 0], unit[..., 1]
     fr = geometry.front_reach_m[:k, None, None]
     rr = geometry.rear_reach_m[:k, None, None]
     hw = geometry.half_width_m[:k, None, None]
