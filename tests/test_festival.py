@@ -66,3 +66,23 @@ def test_speed_limit_is_the_same(long_dragon, answers):
     assert long_answer.detail.method == answers(5).detail.method == "reduced"
     # Where the peak is, found by a bracketing search over a window that spans the whole dragon: to 1e-6 s.
     assert long["peak_time_s_at_1_mps"] == pytest.approx(ours["peak_time_s_at_1_mps"], abs=1e-6)
+
+
+def test_the_speed_curve_of_a_long_dragon_keeps_to_its_budget(long_dragon):
+    from dragon_mj.figures import data
+    from dragon_mj.search.speed import fastest_handles, scan_window_m, unit_speed_motion
+
+    motion = unit_speed_motion(long_dragon.geometry, Scenario())
+    lo, hi = scan_window_m(motion)
+    step = max(data.RATIO_STEP_M, (hi - lo) / data.RATIO_MOMENTS)
+    grid = np.arange(lo, hi + step, step)
+    kept = data._thinned(motion, grid)
+    counts = np.array([fastest_handles(motion, float(s)) for s in kept])
+    # The window's ends, points of the grid, denser where few handles can be the fastest (near the head's
+    # entry, where the peak is), and the budget's handle-moments in all (and the last two samples' handles;
+    # every grid point would be 798,000 of them here).
+    assert kept[0] == grid[0] and kept[-1] == grid[-1] and np.all(np.isin(kept, grid))
+    assert np.all(kept[1:] - kept[:-1] >= step * (1 - 1e-9))
+    assert counts.sum() <= data.RATIO_HANDLE_MOMENTS + 2 * counts.max() and kept.size < grid.size / 2
+    early = kept < lo + 50.0
+    assert np.array_equal(kept[early], grid[grid < lo + 50.0])

@@ -32,9 +32,13 @@ SWEEP_KEEP_M = 0.05
 # Detection distance (m) of the final-position samples (larger clearances read as this).
 FINAL_DETECTION_M = 0.3
 # Step of the head's arc length (m) in the speed-ratio curve over the turn, widened so that the window has
-# at most RATIO_MOMENTS (a long dragon's window is long: the curve would cost handles x moments).
+# at most RATIO_MOMENTS (a long dragon's window is long: the curve would cost handles x moments) ...
 RATIO_STEP_M = 0.5
 RATIO_MOMENTS = 1500
+# ... and, where a moment needs many handles (late in a long dragon's window, most of them are off the
+# coil-in), widened to a whole number of steps so that the curve solves at most about this many
+# handle-moments in all (at 223 benches it needs about 83,000: every step is kept).
+RATIO_HANDLE_MOMENTS = 300_000
 # ... and around the peak: this step (m) over PEAK_SPAN_M either side.
 PEAK_STEP_M = 0.01
 PEAK_SPAN_M = 3.0
@@ -135,7 +139,7 @@ class RatioCurve:
 def ratio_curve(motion: TurnMotion, window_m: tuple[float, float], peak_s_m: float) -> RatioCurve:
     """The speed ratios over ``window_m`` (m of the head's arc length) and along the dragon at ``peak_s_m``."""
     step = max(RATIO_STEP_M, (window_m[1] - window_m[0]) / RATIO_MOMENTS)
-    s = np.arange(window_m[0], window_m[1] + step, step)
+    s = _thinned(motion, np.arange(window_m[0], window_m[1] + step, step))
     fine = np.arange(peak_s_m - PEAK_SPAN_M, peak_s_m + PEAK_SPAN_M, PEAK_STEP_M)
     s = np.unique(np.concatenate((s, fine[(fine >= window_m[0]) & (fine <= window_m[1])], [peak_s_m])))
     d = motion.geometry.handle_distance_m
@@ -149,3 +153,20 @@ def ratio_curve(motion: TurnMotion, window_m: tuple[float, float], peak_s_m: flo
         largest[first:first + block], handle[first:first + block] = ratio.max(axis=0), ratio.argmax(axis=0)
     peak = chain.solve(motion.path, np.array([peak_s_m]), d, 1.0).speed_mps[:, 0]
     return RatioCurve(s, largest, handle, peak)
+
+
+def _thinned(motion: TurnMotion, grid_m: np.ndarray) -> np.ndarray:
+    """The head arc lengths (m) of ``grid_m`` (evenly spaced) the curve samples: from each one kept, the next
+    is as many grid steps on as its handle count over the density RATIO_HANDLE_MOMENTS / window allows
+    (at least one); the first and the last are kept."""
+    if grid_m.size < 3:
+        return grid_m
+    step = float(grid_m[1] - grid_m[0])
+    density = RATIO_HANDLE_MOMENTS / (float(grid_m[-1] - grid_m[0]) + step)     # handle-moments per metre
+    kept, k = [], 0
+    while k < grid_m.size - 1:
+        kept.append(k)
+        k += max(1, int(np.ceil(fastest_handles(motion, float(grid_m[k])) / (density * step))))
+    kept.append(grid_m.size - 1)
+    return grid_m[kept]
+

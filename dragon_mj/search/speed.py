@@ -297,9 +297,14 @@ def _may_keep(value: np.ndarray, best_so_far: float) -> np.ndarray:
 
 
 def _coarse_grid(motion: TurnMotion, start: float, end: float) -> np.ndarray:
-    """The coarse samples over [start, end] (m): evenly spaced, at most a quarter of the shortest bench apart."""
+    """The coarse samples over [start, end] (m): a quarter of the shortest bench apart from ``start``, and
+    ``end`` (nearer). So the samples before the end do not depend on where the window ends: a longer dragon
+    (a later end) has the same samples where its first benches are the same, the same candidates, and the
+    same peak, to the bit."""
     step = float(np.min(motion.geometry.handle_distance_m)) * _SCAN_STEP_FRACTION
-    return np.linspace(start, end, int(math.ceil((end - start) / step)) + 1)
+    grid = start + step * np.arange(int(math.ceil((end - start) / step)) + 1)
+    grid[-1] = end
+    return grid
 
 
 class _Coarse:
