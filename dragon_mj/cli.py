@@ -13,6 +13,7 @@ import signal
 import sys
 from typing import Iterable, Iterator
 
+from . import startup
 from .scenario import Scenario, flag_fields
 from .startup import SIGNAL_WORDS
 
@@ -123,4 +124,5 @@ def sigterm_as_exception() -> Iterator[None]:
     try:
         yield
     finally:
+        startup.hold_late_signals()     # a command's process: held until startup.finish discards them
         signal.signal(signal.SIGTERM, previous)

@@ -24,7 +24,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import api
+from . import api, forked
 from .cli import (EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args, signal_behind, signal_exit,
                   sigterm_as_exception)
 from .errors import DragonError
@@ -112,30 +112,85 @@ class QuestionFailed(DragonError):
     """A question cannot be answered for this input; the message names the question."""
 
 
-def answer_all(dragon, scenario: Scenario, questions: list[int]) -> tuple[list[api.Answer], dict[int, float]]:
-    """Compute the answers in order; return them and each one's time (s).
+# The question answered in a second process beside the others (dragon_mj.forked), where there are two
+# cores: the longest one.
+BESIDE = 3
 
-    Progress goes to stderr only on a terminal (and a failed question's line is erased there), so that
-    on error stderr holds only the one error line.
+
+def start_beside(dragon, scenario: Scenario, questions: list[int]) -> forked.Forked | None:
+    """Question ``BESIDE`` started in a forked second process, where :func:`dragon_mj.forked.available` and
+    there are other questions to answer meanwhile; else None. (Started before the output folder is locked:
+    the second process holds no file of the run.)"""
+    if BESIDE in questions and len(questions) > 1 and forked.available():
+        return forked.Forked(_timed, BESIDE, dragon, scenario)
+    return None
+
+
+def answer_all(dragon, scenario: Scenario, questions: list[int],
+               beside: forked.Forked | None = None) -> tuple[list[api.Answer], dict[int, float]]:
+    """Compute the answers; return them in question order, and each one's time (s).
+
+    ``beside``: question ``BESIDE`` already started in a second process (:func:`start_beside`), whose answer
+    is collected here; the caller cancels it on its way out. Errors are those of the serial order: when
+    questions fail, the first one's. Progress goes to stderr only on a terminal (and a failed question's
+    line is erased there), so that on error stderr holds only the one error line.
     """
-    answers, seconds = [], {}
     tty = sys.stderr.isatty()
+    answers, seconds = {}, {}
     for q in questions:
-        start = time.perf_counter()
-        if tty:
-            print(f"question {q} ...", end="", file=sys.stderr, flush=True)
+        if q == BESIDE and beside is not None:
+            continue
+        if q > BESIDE and beside is not None and BESIDE not in answers and beside.ready():
+            _collect(beside, answers, seconds, tty)     # done already: its error, if any, comes first
         try:
-            answers.append(api.QUESTIONS[q](dragon, scenario))
-        except BaseException as err:
-            if tty:
-                print("\r\033[K", end="", file=sys.stderr, flush=True)
-            if isinstance(err, DragonError):
-                raise QuestionFailed(f"question {q}: {err}") from err
+            answers[q], seconds[q] = _answer(q, dragon, scenario, tty)
+        except QuestionFailed:
+            if q > BESIDE and beside is not None and BESIDE not in answers:
+                _collect(beside, answers, seconds, tty)   # the serial order: question BESIDE's error first
             raise
-        seconds[q] = time.perf_counter() - start
+    if beside is not None and BESIDE not in answers:
+        _collect(beside, answers, seconds, tty)
+    return [answers[q] for q in questions], {q: seconds[q] for q in questions}
+
+
+def _timed(q: int, dragon, scenario: Scenario) -> tuple[api.Answer, float]:
+    """Question ``q``'s answer and its time (s)."""
+    start = time.perf_counter()
+    answer = api.QUESTIONS[q](dragon, scenario)
+    return answer, time.perf_counter() - start
+
+
+def _answer(q: int, dragon, scenario: Scenario, tty: bool) -> tuple[api.Answer, float]:
+    """Question ``q`` here, with its progress line on a terminal."""
+    if tty:
+        print(f"question {q} ...", end="", file=sys.stderr, flush=True)
+    try:
+        answer, seconds = _timed(q, dragon, scenario)
+    except BaseException as err:
         if tty:
-            print(f" done in {seconds[q]:.3f} s", file=sys.stderr)
-    return answers, seconds
+            print("\r\033[K", end="", file=sys.stderr, flush=True)
+        if isinstance(err, DragonError):
+            raise QuestionFailed(f"question {q}: {err}") from err
+        raise
+    if tty:
+        print(f" done in {seconds:.3f} s", file=sys.stderr)
+    return answer, seconds
+
+
+def _collect(background: forked.Forked, answers: dict, seconds: dict, tty: bool) -> None:
+    """Question ``BESIDE``'s answer from the second process, with its progress line on a terminal."""
+    if tty:
+        print(f"question {BESIDE} (in a second process) ...", end="", file=sys.stderr, flush=True)
+    try:
+        answers[BESIDE], seconds[BESIDE] = background.result()
+    except BaseException as err:
+        if tty:
+            print("\r\033[K", end="", file=sys.stderr, flush=True)
+        if isinstance(err, DragonError):
+            raise QuestionFailed(f"question {BESIDE}: {err}") from err
+        raise
+    if tty:
+        print(f" done in {seconds[BESIDE]:.3f} s", file=sys.stderr)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -160,13 +215,18 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"warning: {ignored}", file=sys.stderr)
             videos: list[Path] = []
             status = 0
-            with publish_set(Path(args.out)) as results:
-                answers, seconds = answer_all(dragon, scenario, questions)
-                write_results(results, model_path, dragon.geometry.benches, answers)
-                if args.render:
-                    status = render_default_clips(model_path, scenario, videos)
-                if not args.no_figures:
-                    write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
+            beside = start_beside(dragon, scenario, questions)
+            try:
+                with publish_set(Path(args.out)) as results:
+                    answers, seconds = answer_all(dragon, scenario, questions, beside)
+                    write_results(results, model_path, dragon.geometry.benches, answers)
+                    if args.render:
+                        status = render_default_clips(model_path, scenario, videos)
+                    if not args.no_figures:
+                        write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
+            finally:
+                if beside is not None:
+                    beside.cancel()
             print(f"model: {model_path} ({dragon.geometry.benches} benches)")
             for answer in answers:
                 print_report(answer)

@@ -25,6 +25,7 @@ import sys
 # What each signal's one line calls it (dragon_mj.cli's lines too).
 SIGNAL_WORDS = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated (SIGTERM)"}
 _OUTCOME = ["nothing written"]
+_COMMAND = [False]          # whether install() made this process a command's
 
 
 def _exit_now(signum, frame) -> None:
@@ -38,10 +39,20 @@ def _exit_now(signum, frame) -> None:
 
 def install(outcome: str = "nothing written") -> None:
     """Until :func:`release`, SIGINT and SIGTERM end the process in one line, ``error: interrupted;
-    <outcome>`` (nothing has been written then)."""
+    <outcome>`` (nothing has been written then). Marks this process a command's (:func:`hold_late_signals`)."""
     _OUTCOME[0] = outcome
+    _COMMAND[0] = True
     for signum in SIGNAL_WORDS:
         signal.signal(signum, _exit_now)
+
+
+def hold_late_signals() -> None:
+    """In a command's process (:func:`install`): from here on SIGINT and SIGTERM are blocked, and
+    :func:`finish` discards them. For the end of the command's own handling (its
+    :func:`dragon_mj.cli.sigterm_as_exception` block), which gives SIGTERM its default action back: a signal
+    between there and :func:`finish` would otherwise kill the process, its status lost. Nothing elsewhere."""
+    if _COMMAND[0]:
+        signal.pthread_sigmask(signal.SIG_BLOCK, set(SIGNAL_WORDS))
 
 
 def prepare(outcome: str = "nothing written") -> None:
@@ -71,8 +82,9 @@ def import_mujoco_without_gl() -> None:
 
 
 def ignore_signals() -> None:
-    """From here on SIGINT and SIGTERM are ignored: for a command that has ended (its lines printed, its
-    status known) and only exits, so that a late signal does not turn its status into a kill."""
+    """From here on SIGINT and SIGTERM are ignored (and discarded, if :func:`hold_late_signals` held one): for
+    a command that has ended (its lines printed, its status known) and only exits, so that a late signal does
+    not turn its status into a kill."""
     for signum in SIGNAL_WORDS:
         signal.signal(signum, signal.SIG_IGN)
 

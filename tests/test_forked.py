@@ -1,0 +1,103 @@
+"""Question 3 in a second process beside the others (dragon_mj.forked, dragon_mj.run.answer_all): the same
+answers as one process, the serial order's errors, and no process left behind however the run ends."""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from dragon_mj import forked, run
+from dragon_mj.errors import DragonError
+from dragon_mj.scenario import Scenario
+
+pytestmark = pytest.mark.skipif(not forked.available(), reason="needs fork and two cores")
+
+
+def _gone(pid: int) -> bool:
+    """Whether process ``pid`` has ended: it no longer exists, or it is a zombie its new parent has not
+    reaped yet."""
+    try:
+        with open(f"/proc/{pid}/stat") as stat:
+            return stat.read().rsplit(")", 1)[1].split()[0] in ("Z", "X")
+    except FileNotFoundError:
+        return True
+
+
+def _fails(message):
+    raise DragonError(message)
+
+
+def _crashes():
+    return 1 / 0
+
+
+def test_a_result_an_error_and_a_bug_come_back_from_the_second_process():
+    job = forked.Forked(sum, [1.5, 2.5])
+    pid = job._pid
+    assert job.result() == 4.0 and _gone(pid)
+    with pytest.raises(DragonError, match="^no answer here$"):
+        forked.Forked(_fails, "no answer here").result()
+    with pytest.raises(forked.ForkedError, match="ZeroDivisionError"):
+        forked.Forked(_crashes).result()
+
+
+def test_cancel_kills_and_reaps_a_child_that_still_computes():
+    job = forked.Forked(time.sleep, 60)
+    pid = job._pid
+    assert not job.ready()
+    job.cancel()
+    assert _gone(pid)
+    with pytest.raises(ChildProcessError):
+        os.waitpid(pid, 0)
+    job.cancel()                                 # twice: nothing more to do
+
+
+def test_the_answers_beside_are_the_answers_in_one_process(dragon, answers):
+    got, seconds = run.answer_all(dragon, Scenario(), [1, 2, 3, 4, 5], run.start_beside(dragon, Scenario(),
+                                                                                       [1, 2, 3, 4, 5]))
+    assert [a.question for a in got] == [1, 2, 3, 4, 5] and sorted(seconds) == [1, 2, 3, 4, 5]
+    for a in got:
+        assert a.summary == answers(a.question).summary, a.question      # to the bit
+    assert got[2].detail.pitch_m == answers(3).detail.pitch_m
+
+
+@pytest.mark.parametrize("change, first", [({"turn_diameter_m": 30.0}, 3),      # 3 and 4 fail: 3's error
+                                           ({"head_speed_mps": 50.0}, 1),       # 1 fails, 3 is still computing
+                                           ({"radius_ratio": 20.0}, 4)])        # only 4 fails
+def test_the_error_is_the_first_failing_questions_as_in_one_process(dragon, change, first):
+    scenario = dataclasses.replace(Scenario(), **change)
+    questions = [1, 2, 3, 4, 5]
+    with pytest.raises(run.QuestionFailed) as alone:
+        run.answer_all(dragon, scenario, questions)
+    beside = run.start_beside(dragon, scenario, questions)
+    try:
+        with pytest.raises(run.QuestionFailed) as together:
+            run.answer_all(dragon, scenario, questions, beside)
+    finally:
+        beside.cancel()
+    assert str(together.value) == str(alone.value) and str(alone.value).startswith(f"question {first}: ")
+
+
+def test_a_run_killed_outright_takes_its_second_process_with_it(tmp_path):
+    # The run's parent is killed by SIGKILL (no cleanup of its own): the second process ends with it (Linux's
+    # parent-death signal) instead of computing on, and holds none of the run's pipes.
+    proc = subprocess.Popen([sys.executable, "-m", "dragon_mj.run", "--no-figures", "--out", str(tmp_path / "o")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+    deadline = time.monotonic() + 60
+    children = []
+    while not children and time.monotonic() < deadline and proc.poll() is None:
+        children = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True).stdout.split()
+        time.sleep(0.01)
+    assert children, "the run started no second process"
+    proc.send_signal(signal.SIGKILL)
+    proc.communicate(timeout=10)                 # the pipes end with the parent: the child holds none
+    deadline = time.monotonic() + 0.5            # (question 3 alone would take it a second more)
+    while not all(_gone(int(c)) for c in children) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert all(_gone(int(c)) for c in children)
