@@ -369,24 +369,43 @@ def write_report(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, 
 
 
 def write_figures_and_report(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, lang: str = "en",
-                             videos: list[Path] = (), model_path: str | None = None) -> list[Path]:
+                             videos: list[Path] = (), model_path: str | None = None,
+                             beside: bool | None = None) -> list[Path]:
     """The batch command's figures and page: ``out_dir/figures/*.png|svg``, then ``out_dir/report.html``.
 
-    Returns the paths written.
+    With ``beside`` (default: where :func:`dragon_mj.forked.available`), the figures of ``BESIDE_FIGURES``
+    are made and written by a forked second process while this one makes the others (the same files).
+
+    Returns the paths written, the figures' in :data:`dragon_mj.figures.FIGURES` order.
 
     Raises:
       FontMissing: for ``lang="zh"`` without a CJK font (check first with
         :func:`dragon_mj.figures.check_language`, before anything is written).
     """
-    from . import figures
+    from . import figures, forked
 
-    made = figures.make_figures(dragon, answers, scenario, lang)
-    written = figures.write_figures(Path(out_dir) / FIGURES_DIR, made, lang)
-    for fig in made.values():
-        fig.clear()
-    written.append(write_report(out_dir, answers, dragon, scenario, written, videos, model_path))
-    return written
+    figures.check_language(lang)
+    folder = Path(out_dir) / FIGURES_DIR
+    names = figures.figure_names(answers)
+    if beside is None:
+        beside = forked.available()
+    theirs = [n for n in names if n in BESIDE_FIGURES] if beside and len(names) > 1 else []
+    job = forked.Forked(figures.make_and_write, theirs, folder, dragon, answers, scenario, lang) if theirs else None
+    try:
+        figures.make_and_write([n for n in names if n not in theirs], folder, dragon, answers, scenario, lang)
+        # The page links the figures' files by name: it is written while the second process still draws.
+        written = [path for name in names for path in figures.figure_files(folder / name)]
+        page = write_report(out_dir, answers, dragon, scenario, written, videos, model_path)
+        if job is not None:
+            job.result()
+    finally:
+        if job is not None:
+            job.cancel()                        # (on the way out of an error or a signal: before the set is dropped)
+    return written + [page]
 
 
+# The figures a second process makes and writes beside the others (about half of the figures' time at 223
+# benches: 1.2 s of 2.0 s here, the clearance against pitch its largest part).
+BESIDE_FIGURES = ("q1_coil_in", "q3_min_pitch", "q4_turn")
 # The figures' folder inside the output folder.
 FIGURES_DIR = "figures"

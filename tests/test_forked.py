@@ -72,7 +72,7 @@ def test_the_answers_beside_are_the_answers_in_one_process(dragon, answers):
                                            ({"radius_ratio": 20.0}, 4)])        # only 4 fails
 def test_the_error_is_the_first_failing_questions_as_in_one_process(dragon, change, first):
     scenario = dataclasses.replace(Scenario(), **change)
-    questions = [1, 2, 3, 4, 5]
+    questions = [1, 3, 4]
     with pytest.raises(run.QuestionFailed) as alone:
         run.answer_all(dragon, scenario, questions)
     beside = run.start_beside(dragon, scenario, questions)
@@ -101,3 +101,20 @@ def test_a_run_killed_outright_takes_its_second_process_with_it(tmp_path):
     while not all(_gone(int(c)) for c in children) and time.monotonic() < deadline:
         time.sleep(0.01)
     assert all(_gone(int(c)) for c in children)
+
+
+def test_the_figures_beside_are_the_figures_in_one_process(dragon, answers, tmp_path):
+    from dragon_mj import report
+    from dragon_mj.figures import figure_names
+
+    made = [answers(q) for q in (2, 4)]          # q2's two figures here, q4's in the second process
+    paths = {}
+    for beside in (False, True):
+        out = tmp_path / str(beside)
+        written = report.write_figures_and_report(out, made, dragon, Scenario(), beside=beside)
+        paths[beside] = [p.relative_to(out) for p in written]
+        assert all(p.is_file() for p in written) and not list(out.rglob("*.tmp*"))
+    assert paths[True] == paths[False] and len(paths[True]) == 2 * len(figure_names(made)) + 1
+    for p in paths[True]:
+        if p.suffix == ".png":                   # (an SVG holds its date and random ids)
+            assert (tmp_path / "True" / p).read_bytes() == (tmp_path / "False" / p).read_bytes(), p

@@ -28,7 +28,7 @@ from matplotlib.figure import Figure
 
 from . import plots
 from .labels import LANGUAGES
-from .style import FontMissing, cjk_font_family, language, save
+from .style import FontMissing, cjk_font_family, figure_files, language, save
 
 FIGURES: dict[str, tuple[int, Callable[..., Figure]]] = {
     "q1_coil_in": (1, plots.coil_in),
@@ -39,7 +39,8 @@ FIGURES: dict[str, tuple[int, Callable[..., Figure]]] = {
     "q5_speed_ratio": (5, plots.speed_ratio),
 }
 
-__all__ = ["FIGURES", "LANGUAGES", "FontMissing", "check_language", "make_figures", "write_figures"]
+__all__ = ["FIGURES", "LANGUAGES", "FontMissing", "check_language", "figure_files", "figure_names", "make_and_write",
+           "make_figures", "write_figures"]
 
 
 def check_language(lang: str) -> None:
@@ -72,4 +73,23 @@ def write_figures(folder: Path, figures: dict[str, Figure], lang: str = "en") ->
     with language(lang):
         for name, fig in figures.items():
             written += save(fig, Path(folder) / name)
+    return written
+
+
+def figure_names(answers) -> list[str]:
+    """The names of the figures of ``answers`` (a list of :class:`dragon_mj.api.Answer`), in FIGURES order."""
+    asked = {a.question for a in answers}
+    return [name for name, (question, _) in FIGURES.items() if question in asked]
+
+
+def make_and_write(names: list[str], folder: Path, dragon, answers, scenario, lang: str = "en") -> dict[str, list[Path]]:
+    """Make and write the figures ``names`` one at a time (each freed once written); their paths by name."""
+    by_question = {a.question: a for a in answers}
+    written = {}
+    with language(lang):
+        for name in names:
+            question, make = FIGURES[name]
+            fig = make(by_question[question], dragon, scenario, lang)
+            written[name] = save(fig, Path(folder) / name)
+            fig.clear()
     return written

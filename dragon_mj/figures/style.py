@@ -84,13 +84,17 @@ def new_figure(width_in: float, height_in: float, margins: tuple[float, float, f
     return fig
 
 
+def figure_files(stem: Path) -> list[Path]:
+    """The files a figure is written as: ``stem.png`` and ``stem.svg``."""
+    return [Path(stem).with_suffix(".png"), Path(stem).with_suffix(".svg")]
+
+
 def save(fig: Figure, stem: Path) -> list[Path]:
-    """Write ``fig`` as ``stem.png`` (at :data:`PNG_DPI`) and ``stem.svg``, each atomically; return both paths."""
+    """Write ``fig`` as :func:`figure_files` (the PNG at :data:`PNG_DPI`), each atomically; return their paths."""
     written = []
-    for suffix, options in ((".png", {"dpi": PNG_DPI, "pil_kwargs": {"compress_level": PNG_COMPRESSION}}),
-                            (".svg", {})):
-        path = stem.with_suffix(suffix)
+    for path in figure_files(stem):
+        options = {"dpi": PNG_DPI, "pil_kwargs": {"compress_level": PNG_COMPRESSION}} if path.suffix == ".png" else {}
         with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=suffix[1:], **options)
+            fig.savefig(tmp, format=path.suffix[1:], **options)
         written.append(path)
     return written
