@@ -6,7 +6,8 @@ its result back pickled through a pipe and ends with ``os._exit`` (no cleanup of
 
 * a result: returned by :meth:`Forked.result`;
 * a :class:`~dragon_mj.errors.DragonError` (an input with no answer): raised again in the caller as a
-  DragonError with the same message;
+  DragonError with the same message; an OSError (a file that cannot be written) as an OSError with the same
+  errno, words and file;
 * anything else (a bug): raised in the caller as :class:`ForkedError` holding the child's traceback.
 
 Ctrl-C and SIGTERM: the child takes the default action (it ends at once, silently; a Ctrl-C reaches the
@@ -70,6 +71,8 @@ class Forked:
             return value
         if kind == "dragon":
             raise DragonError(value)
+        if kind == "oserror":
+            raise OSError(*value) if value[0] is not None else OSError(value[1])
         raise ForkedError(f"in the second process:\n{value}")
 
     def cancel(self) -> None:
@@ -111,6 +114,8 @@ def _child(parent: int, read: int, write: int, fn: Callable[..., Any], args: tup
             payload = pickle.dumps(("ok", fn(*args)))
         except DragonError as err:
             payload = pickle.dumps(("dragon", str(err)))
+        except OSError as err:
+            payload = pickle.dumps(("oserror", (err.errno, err.strerror, err.filename)))
         except BaseException:  # noqa: BLE001 (a bug: its traceback goes to the caller)
             payload = pickle.dumps(("bug", traceback.format_exc()))
         view = memoryview(payload)

@@ -97,15 +97,28 @@ def workbook_properties(question: int, run_id: str) -> dict:
             "keywords": f"run_id={run_id}", "comments": f"written by dragon_mj.run, run {run_id}"}
 
 
-def write_results(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer]) -> None:
-    """Write every answer's workbook and summary.json (this run's answers only) into the set."""
-    for a in answers:
-        if a.workbook:
-            write_workbook(results.path(a.workbook), a.tables, properties=workbook_properties(a.question,
-                                                                                               results.run_id))
+def write_results(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer],
+                  beside: bool = False) -> forked.Forked | None:
+    """Write every answer's workbook and summary.json (this run's answers only) into the set.
+
+    With ``beside``, the workbooks are written by a forked second process, returned (the caller collects it
+    with ``result()`` and cancels it on its way out); else here, and None is returned.
+    """
+    books = [(results.path(a.workbook), a.tables, workbook_properties(a.question, results.run_id))
+             for a in answers if a.workbook]
     summary = {"run_id": results.run_id, "model": str(model_path), "benches": benches}
     summary.update({f"q{a.question}": a.summary for a in answers})
     results.write_text("summary.json", json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
+    if beside and books:
+        return forked.Forked(_write_workbooks, books)
+    _write_workbooks(books)
+    return None
+
+
+def _write_workbooks(books: list) -> None:
+    """Write each (path, sheets, properties) workbook."""
+    for path, sheets, properties in books:
+        write_workbook(path, sheets, properties=properties)
 
 
 class QuestionFailed(DragonError):
@@ -219,11 +232,19 @@ def main(argv: list[str] | None = None) -> int:
             try:
                 with publish_set(Path(args.out)) as results:
                     answers, seconds = answer_all(dragon, scenario, questions, beside)
-                    write_results(results, model_path, dragon.geometry.benches, answers)
-                    if args.render:
-                        status = render_default_clips(model_path, scenario, videos)
-                    if not args.no_figures:
-                        write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
+                    # The workbooks in a second process while the figures are made, where there are two cores.
+                    books = write_results(results, model_path, dragon.geometry.benches, answers,
+                                          beside=not args.no_figures and forked.available())
+                    try:
+                        if args.render:
+                            status = render_default_clips(model_path, scenario, videos)
+                        if not args.no_figures:
+                            write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
+                        if books is not None:
+                            books.result()
+                    finally:
+                        if books is not None:
+                            books.cancel()      # (on the way out of an error or a signal: before the set is dropped)
             finally:
                 if beside is not None:
                     beside.cancel()

@@ -118,3 +118,26 @@ def test_the_figures_beside_are_the_figures_in_one_process(dragon, answers, tmp_
     for p in paths[True]:
         if p.suffix == ".png":                   # (an SVG holds its date and random ids)
             assert (tmp_path / "True" / p).read_bytes() == (tmp_path / "False" / p).read_bytes(), p
+
+
+def _disk_full(path):
+    raise OSError(28, "No space left on device", str(path))
+
+
+def test_a_file_error_in_the_second_process_is_the_same_error_here():
+    with pytest.raises(OSError) as err:
+        forked.Forked(_disk_full, "/nowhere/result1.xlsx").result()
+    assert (err.value.errno, err.value.strerror, err.value.filename) == (28, "No space left on device",
+                                                                         "/nowhere/result1.xlsx")
+
+
+def test_a_workbook_that_cannot_be_written_beside_the_figures_is_one_line_and_no_set(tmp_path, monkeypatch, capsys):
+    def full(path, *args, **kwargs):
+        raise OSError(28, "No space left on device", str(path))
+
+    monkeypatch.setattr(run, "write_workbook", full)          # the second process is a fork: it has it too
+    out = tmp_path / "results"
+    assert run.main(["--questions", "1,4", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("error: [Errno 28] No space left on device: ") and "result" in err[0]
+    assert not out.exists() and os.listdir(tmp_path) == []
