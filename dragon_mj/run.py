@@ -175,10 +175,22 @@ def _timed(q: int, dragon, scenario: Scenario) -> tuple[api.Answer, float]:
 
 def _answer(q: int, dragon, scenario: Scenario, tty: bool) -> tuple[api.Answer, float]:
     """Question ``q`` here, with its progress line on a terminal."""
+    return _with_progress(q, f"question {q}", lambda: _timed(q, dragon, scenario), tty)
+
+
+def _collect(beside: forked.Forked, answers: dict, seconds: dict, tty: bool) -> None:
+    """Question ``BESIDE``'s answer from the second process, with its progress line on a terminal."""
+    answers[BESIDE], seconds[BESIDE] = _with_progress(BESIDE, f"question {BESIDE} (in a second process)",
+                                                      beside.result, tty)
+
+
+def _with_progress(q: int, label: str, compute, tty: bool) -> tuple[api.Answer, float]:
+    """``compute()``'s (answer, seconds) of question ``q``, with a progress line on a terminal (erased if it
+    fails); a DragonError becomes QuestionFailed, naming the question."""
     if tty:
-        print(f"question {q} ...", end="", file=sys.stderr, flush=True)
+        print(f"{label} ...", end="", file=sys.stderr, flush=True)
     try:
-        answer, seconds = _timed(q, dragon, scenario)
+        answer, seconds = compute()
     except BaseException as err:
         if tty:
             print("\r\033[K", end="", file=sys.stderr, flush=True)
@@ -188,22 +200,6 @@ def _answer(q: int, dragon, scenario: Scenario, tty: bool) -> tuple[api.Answer, 
     if tty:
         print(f" done in {seconds:.3f} s", file=sys.stderr)
     return answer, seconds
-
-
-def _collect(background: forked.Forked, answers: dict, seconds: dict, tty: bool) -> None:
-    """Question ``BESIDE``'s answer from the second process, with its progress line on a terminal."""
-    if tty:
-        print(f"question {BESIDE} (in a second process) ...", end="", file=sys.stderr, flush=True)
-    try:
-        answers[BESIDE], seconds[BESIDE] = background.result()
-    except BaseException as err:
-        if tty:
-            print("\r\033[K", end="", file=sys.stderr, flush=True)
-        if isinstance(err, DragonError):
-            raise QuestionFailed(f"question {BESIDE}: {err}") from err
-        raise
-    if tty:
-        print(f" done in {seconds[BESIDE]:.3f} s", file=sys.stderr)
 
 
 def main(argv: list[str] | None = None) -> int:

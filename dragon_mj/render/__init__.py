@@ -41,9 +41,9 @@ Modules, one job each:
 
 from __future__ import annotations
 
-import importlib
+from ..lazy import lazy_exports
 
-# What the package offers, and the module each comes from: imported when first asked for (PEP 562), so that
+# What the package offers, and the module each comes from: imported when first asked for, so that
 # ``python -m dragon_mj.render`` sets its signal lines before numpy and Pillow are imported.
 _EXPORTS = {"CAMERAS": "cameras", "ClipResult": "clip", "prepare_clip": "clip", "render_clip": "clip",
             "EXIT_CANNOT_RENDER": "command", "main": "command", "default_clips": "batch_clips",
@@ -51,15 +51,4 @@ _EXPORTS = {"CAMERAS": "cameras", "ClipResult": "clip", "prepare_clip": "clip", 
             "ClipSpec": "spec"}
 
 __all__ = sorted(_EXPORTS)
-
-
-def __getattr__(name: str):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_EXPORTS))
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())

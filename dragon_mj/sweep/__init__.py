@@ -15,23 +15,12 @@ configuration, on a worker), :mod:`.store` (parts and the table),
 
 from __future__ import annotations
 
-import importlib
+from ..lazy import lazy_exports
 
-# What the package offers, and the module each comes from: imported when first asked for (PEP 562), so that
+# What the package offers, and the module each comes from: imported when first asked for, so that
 # ``python -m dragon_mj.sweep`` sets its signal lines before pandas is imported.
 _EXPORTS = {"AxisError": "axes", "MAX_CONFIGURATIONS": "engine", "SweepError": "engine", "SweepResult": "engine",
             "run_sweep": "engine"}
 
 __all__ = sorted(_EXPORTS)
-
-
-def __getattr__(name: str):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_EXPORTS))
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
