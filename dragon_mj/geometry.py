@@ -4,7 +4,7 @@ Nothing downstream types in a bench size: handle distances, board reaches and
 widths all come from the model's sites and board geoms through
 :func:`read_geometry`. A board reaches ``front_reach_m`` beyond its front
 handle and ``rear_reach_m`` beyond its rear one along its axis, and
-``half_width_m`` to each side: :func:`board_frame` and :func:`board_corners`
+``half_width_m`` to each side: :func:`board_frame` and :func:`board_corner_xy`
 (the figures, the page and the scans' bounds all take its outline from them).
 """
 
@@ -241,18 +241,27 @@ def board_frame(front_m: np.ndarray, rear_m: np.ndarray) -> tuple[np.ndarray, np
     return axis / length[..., None], length
 
 
-def board_corners(front_m: np.ndarray, rear_m: np.ndarray, unit: np.ndarray, front_reach_m, rear_reach_m,
-                  half_width_m) -> np.ndarray:
-    """Corners (m) of boards' rectangles, counter-clockwise from the rear right one, shape (..., 4, 2).
+def board_corner_xy(front_m: np.ndarray, rear_m: np.ndarray, unit: np.ndarray, front_reach_m, rear_reach_m,
+                    half_width_m) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The four corners (x, y) (m) of boards' rectangles, counter-clockwise from the rear right one.
 
     Args:
       front_m, rear_m: the handles (m), shape (..., 2); unit: :func:`board_frame`'s axes.
       front_reach_m, rear_reach_m, half_width_m: the boards' sizes (m), broadcast against the leading axes.
     """
-    fr, rr, hw = (np.asarray(v, dtype=float)[..., None] for v in (front_reach_m, rear_reach_m, half_width_m))
-    normal = np.stack((-unit[..., 1], unit[..., 0]), axis=-1)
-    tip, back = front_m + fr * unit, rear_m - rr * unit
-    return np.stack((back - hw * normal, tip - hw * normal, tip + hw * normal, back + hw * normal), axis=-2)
+    ux, uy = unit[..., 0], unit[..., 1]
+    tip_x, tip_y = front_m[..., 0] + front_reach_m * ux, front_m[..., 1] + front_reach_m * uy
+    back_x, back_y = rear_m[..., 0] - rear_reach_m * ux, rear_m[..., 1] - rear_reach_m * uy
+    side_x, side_y = half_width_m * uy, half_width_m * ux        # minus the half width times the left normal
+    return [(back_x + side_x, back_y - side_y), (tip_x + side_x, tip_y - side_y),
+            (tip_x - side_x, tip_y + side_y), (back_x - side_x, back_y + side_y)]
+
+
+def board_corners(front_m: np.ndarray, rear_m: np.ndarray, unit: np.ndarray, front_reach_m, rear_reach_m,
+                  half_width_m) -> np.ndarray:
+    """:func:`board_corner_xy` as one array, shape (..., 4, 2)."""
+    corners = board_corner_xy(front_m, rear_m, unit, front_reach_m, rear_reach_m, half_width_m)
+    return np.stack([np.stack(xy, axis=-1) for xy in corners], axis=-2)
 
 
 def _to_frame(vec: np.ndarray, quat: np.ndarray) -> np.ndarray:

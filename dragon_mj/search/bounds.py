@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..geometry import board_corners, board_frame
+from ..geometry import board_corner_xy, board_frame
 from ..sim import BenchPoses
 
 
@@ -34,8 +34,9 @@ def bench_extents(geometry, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     fr = geometry.front_reach_m[:k, None]
     rr = geometry.rear_reach_m[:k, None]
     hw = geometry.half_width_m[:k, None]
-    corners = board_corners(front, rear, unit, fr, rr, hw)
-    rho_max = np.max(np.hypot(corners[..., 0], corners[..., 1]), axis=-1)
+    rho_max = np.zeros(length.shape)
+    for x, y in board_corner_xy(front, rear, unit, fr, rr, hw):
+        np.maximum(rho_max, np.hypot(x, y), out=rho_max)
     # The centre in the bench's frame (from the rear handle, along and across the axis).
     ox, oy = -rear[..., 0], -rear[..., 1]
     along = ox * ux + oy * uy
