@@ -223,24 +223,11 @@ def main(argv: list[str] | None = None) -> int:
             if ignored:
                 print(f"warning: {ignored}", file=sys.stderr)
             videos: list[Path] = []
-            status = 0
             beside = start_beside(dragon, scenario, questions)
             try:
                 with publish_set(Path(args.out)) as results:
                     answers, seconds = answer_all(dragon, scenario, questions, beside)
-                    # The workbooks in a second process while the figures are made, where there are two cores.
-                    books = write_results(results, model_path, dragon.geometry.benches, answers,
-                                          beside=not args.no_figures and forked.available())
-                    try:
-                        if args.render:
-                            status = render_default_clips(model_path, scenario, videos)
-                        if not args.no_figures:
-                            write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
-                        if books is not None:
-                            books.result()
-                    finally:
-                        if books is not None:
-                            books.cancel()      # (on the way out of an error or a signal: before the set is dropped)
+                    status = write_outputs(results, args, answers, dragon, scenario, model_path, videos)
             finally:
                 if beside is not None:
                     beside.cancel()
@@ -264,6 +251,27 @@ def main(argv: list[str] | None = None) -> int:
         if results is not None and results.published:
             return signal_exit(signalled, f"after the results were written into {results.out}", separator=" ")
         return signal_exit(signalled, "no result written")
+    return status
+
+
+def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario, model_path: Path,
+                  videos: list[Path]) -> int:
+    """The set's files: the workbooks and summary.json, the clips (``--render``), the figures and the page; the
+    run's exit status. The workbooks are written by a second process while the figures are made, where there
+    are two cores (it is cancelled on the way out of an error or a signal, before the set is dropped)."""
+    status = 0
+    books = write_results(results, model_path, dragon.geometry.benches, answers,
+                          beside=not args.no_figures and forked.available())
+    try:
+        if args.render:
+            status = render_default_clips(model_path, scenario, videos)
+        if not args.no_figures:
+            write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
+        if books is not None:
+            books.result()
+    finally:
+        if books is not None:
+            books.cancel()
     return status
 
 
