@@ -60,6 +60,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="do not write the figures (figures/*.png, *.svg) and report.html")
     p.add_argument("--lang", choices=("en", "zh"), default="en",
                    help="language of the figures' labels (zh needs Noto Sans CJK; default: %(default)s)")
+    p.add_argument("--one-process", action="store_true",
+                   help="do everything in this process (by default, where there are two cores, question 3, "
+                        "half the figures and the workbooks are done by second processes beside it)")
     add_scenario_flags(p)
     return p
 
@@ -130,11 +133,11 @@ class QuestionFailed(DragonError):
 BESIDE = 3
 
 
-def start_beside(dragon, scenario: Scenario, questions: list[int]) -> forked.Forked | None:
-    """Question ``BESIDE`` started in a forked second process, where :func:`dragon_mj.forked.available` and
-    there are other questions to answer meanwhile; else None. (Started before the output folder is locked:
-    the second process holds no file of the run.)"""
-    if BESIDE in questions and len(questions) > 1 and forked.available():
+def start_beside(dragon, scenario: Scenario, questions: list[int], parallel: bool = True) -> forked.Forked | None:
+    """Question ``BESIDE`` started in a forked second process, with ``parallel`` where
+    :func:`dragon_mj.forked.available` and there are other questions to answer meanwhile; else None.
+    (Started before the output folder is locked: the second process holds no file of the run.)"""
+    if parallel and BESIDE in questions and len(questions) > 1 and forked.available():
         return forked.Forked(_timed, BESIDE, dragon, scenario)
     return None
 
@@ -223,7 +226,7 @@ def main(argv: list[str] | None = None) -> int:
             if ignored:
                 print(f"warning: {ignored}", file=sys.stderr)
             videos: list[Path] = []
-            beside = start_beside(dragon, scenario, questions)
+            beside = start_beside(dragon, scenario, questions, parallel=not args.one_process)
             try:
                 with publish_set(Path(args.out)) as results:
                     answers, seconds = answer_all(dragon, scenario, questions, beside)
@@ -260,13 +263,14 @@ def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario,
     run's exit status. The workbooks are written by a second process while the figures are made, where there
     are two cores (it is cancelled on the way out of an error or a signal, before the set is dropped)."""
     status = 0
+    parallel = not args.one_process and forked.available()
     books = write_results(results, model_path, dragon.geometry.benches, answers,
-                          beside=not args.no_figures and forked.available())
+                          beside=parallel and not args.no_figures)
     try:
         if args.render:
             status = render_default_clips(model_path, scenario, videos)
         if not args.no_figures:
-            write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
+            write_figures(results, answers, dragon, scenario, args.lang, videos, model_path, parallel)
         if books is not None:
             books.result()
     finally:
@@ -276,12 +280,14 @@ def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario,
 
 
 def write_figures(results: ResultSet, answers, dragon, scenario: Scenario, lang: str, videos: list[Path],
-                  model_path: Path) -> None:
+                  model_path: Path, parallel: bool = True) -> None:
     """The figures and report.html, into the set (their links are relative, and the staging folder lies
-    beside the output folder, so they hold once it is published)."""
+    beside the output folder, so they hold once it is published); half the figures in a second process with
+    ``parallel`` (where there are two cores)."""
     from .report import write_figures_and_report
 
-    for path in write_figures_and_report(results.staging, answers, dragon, scenario, lang, videos, model_path):
+    for path in write_figures_and_report(results.staging, answers, dragon, scenario, lang, videos, model_path,
+                                         beside=parallel):
         results.path(Path(path).relative_to(results.staging).as_posix())
 
 

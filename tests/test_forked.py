@@ -59,12 +59,12 @@ def test_cancel_kills_and_reaps_a_child_that_still_computes():
 
 
 def test_the_answers_beside_are_the_answers_in_one_process(dragon, answers):
-    got, seconds = run.answer_all(dragon, Scenario(), [1, 2, 3, 4, 5], run.start_beside(dragon, Scenario(),
-                                                                                       [1, 2, 3, 4, 5]))
-    assert [a.question for a in got] == [1, 2, 3, 4, 5] and sorted(seconds) == [1, 2, 3, 4, 5]
+    questions = [2, 3, 4]                       # one before question 3, one after (it collects 3 first if done)
+    got, seconds = run.answer_all(dragon, Scenario(), questions, run.start_beside(dragon, Scenario(), questions))
+    assert [a.question for a in got] == questions and sorted(seconds) == questions
     for a in got:
         assert a.summary == answers(a.question).summary, a.question      # to the bit
-    assert got[2].detail.pitch_m == answers(3).detail.pitch_m
+    assert got[1].detail.pitch_m == answers(3).detail.pitch_m
 
 
 @pytest.mark.parametrize("change, first", [({"turn_diameter_m": 30.0}, 3),      # 3 and 4 fail: 3's error
@@ -141,3 +141,16 @@ def test_a_workbook_that_cannot_be_written_beside_the_figures_is_one_line_and_no
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 1 and err[0].startswith("error: [Errno 28] No space left on device: ") and "result" in err[0]
     assert not out.exists() and os.listdir(tmp_path) == []
+
+
+def test_one_process_forks_nothing(dragon, tmp_path, monkeypatch, capsys):
+    def no_fork(*args, **kwargs):
+        raise AssertionError("a second process was started")
+
+    monkeypatch.setattr(forked, "Forked", no_fork)
+    assert run.start_beside(dragon, Scenario(), [1, 3, 4], parallel=False) is None
+    # (q4's figure and the workbooks would go beside.)
+    assert run.main(["--one-process", "--questions", "1,4", "--out", str(tmp_path / "o")]) == 0
+    assert sorted(os.listdir(tmp_path / "o" / "figures")) == sorted(
+        f"{name}.{ext}" for name in ("q1_coil_in", "q4_turn") for ext in ("png", "svg"))
+    assert "Question 4" in capsys.readouterr().out
