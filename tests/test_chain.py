@@ -3,6 +3,8 @@ solver, and the properties that make its answers the same whatever else is solve
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -143,3 +145,18 @@ def test_a_root_a_winding_further_on_is_not_taken_for_the_nearest(geometry):
     moved[51, 1] = 0.5 * (lo + hi)
     assert abs(chord(moved[51, 1])) < 1e-9                            # a root, as the chain's equations see it
     np.testing.assert_array_equal(chain._nearest_on_spiral(motion.path, moved, d), [True, False])
+
+
+@pytest.mark.parametrize("diameter, ratio, pitch", [(6.0, 0.6, 1.2), (9.0, 2.8, 2.2), (12.0, 1.0, 1.7)])
+def test_the_turn_around_solved_whole_is_the_safe_solvers_on_other_turns(geometry, whole_calls, diameter, ratio,
+                                                                          pitch):
+    # Random batches of moments before, on and after other S-curves (tighter and wider arcs, other pitches).
+    scenario = dataclasses.replace(SCENARIO, turn_diameter_m=diameter, radius_ratio=ratio, turn_pitch_m=pitch)
+    motion = TurnMotion(geometry, scenario)
+    rng = np.random.default_rng(int(10 * diameter))
+    for size in (1, 17, 48):
+        head = _head_u(motion, rng.uniform(-20.0, 120.0, size))
+        u = chain.place_handles(motion.path, head, geometry.handle_distance_m)
+        ref = chain.place_handles_reference(motion.path, head, geometry.handle_distance_m)
+        assert np.max(np.abs(motion.path.point_at(u) - motion.path.point_at(ref))) <= 1e-9
+    assert whole_calls == {"solves": 3, "settled": 3}           # each batch solved whole
