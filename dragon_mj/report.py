@@ -360,7 +360,7 @@ def _bench_labels(benches: int) -> list[str]:
 def write_report(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, figures: list[Path] = (),
                  videos: list[Path] = (), model_path: str | None = None) -> Path:
     """Write ``out_dir/report.html`` atomically, a line at a time (the page is never held whole); return its path."""
-    path = Path(out_dir) / "report.html"
+    path = Path(out_dir) / PAGE
     with atomic_path(path) as tmp, open(tmp, "w", encoding="utf-8") as page:
         for line in report_lines(out_dir, answers, dragon, scenario, figures, videos, model_path):
             page.write(line)
@@ -373,8 +373,8 @@ def write_figures_and_report(out_dir: Path, answers, dragon: DragonSim, scenario
                              beside: bool | None = None) -> list[Path]:
     """The batch command's figures and page: ``out_dir/figures/*.png|svg``, then ``out_dir/report.html``.
 
-    With ``beside`` (default: where :func:`dragon_mj.forked.available`), the figures of ``BESIDE_FIGURES``
-    are made and written by a forked second process while this one makes the others (the same files).
+    With ``beside`` (default: where :func:`dragon_mj.forked.available`), a forked second process makes and
+    writes about half of them (:func:`share_work`) while this one makes the rest (the same files).
 
     Returns the paths written, the figures' in :data:`dragon_mj.figures.FIGURES` order.
 
@@ -387,25 +387,58 @@ def write_figures_and_report(out_dir: Path, answers, dragon: DragonSim, scenario
     figures.check_language(lang)
     folder = Path(out_dir) / FIGURES_DIR
     names = figures.figure_names(answers)
+    # The page links the figures' files by name: whichever process writes it need not wait for them.
+    written = [path for name in names for path in figures.figure_files(folder / name)]
     if beside is None:
         beside = forked.available()
-    theirs = [n for n in names if n in BESIDE_FIGURES] if beside and len(names) > 1 else []
-    job = forked.Forked(figures.make_and_write, theirs, folder, dragon, answers, scenario, lang) if theirs else None
+    here, theirs = share_work(names + [PAGE], dragon.geometry.benches) if beside else (names + [PAGE], [])
+    share = (out_dir, folder, answers, dragon, scenario, lang, written, videos, model_path)
+    job = forked.Forked(_make_share, theirs, *share) if theirs else None
     try:
-        figures.make_and_write([n for n in names if n not in theirs], folder, dragon, answers, scenario, lang)
-        # The page links the figures' files by name: it is written while the second process still draws.
-        written = [path for name in names for path in figures.figure_files(folder / name)]
-        page = write_report(out_dir, answers, dragon, scenario, written, videos, model_path)
+        _make_share(here, *share)
         if job is not None:
             job.result()
     finally:
         if job is not None:
             job.cancel()                        # (on the way out of an error or a signal: before the set is dropped)
-    return written + [page]
+    return written + [Path(out_dir) / PAGE]
 
 
-# The figures a second process makes and writes beside the others (about half of the figures' time at 223
-# benches: 1.2 s of 2.0 s here, the clearance against pitch its largest part).
-BESIDE_FIGURES = ("q1_coil_in", "q3_min_pitch", "q4_turn")
+def _make_share(items: list[str], out_dir, folder, answers, dragon, scenario, lang, written, videos, model_path):
+    """Make and write the figures among ``items``, and the page if it is one of them."""
+    from . import figures
+
+    figures.make_and_write([n for n in items if n != PAGE], folder, dragon, answers, scenario, lang)
+    if PAGE in items:
+        write_report(out_dir, answers, dragon, scenario, written, videos, model_path)
+
+
+def share_work(items: list[str], benches: int) -> tuple[list[str], list[str]]:
+    """``items`` (figure names and ``PAGE``) split into (this process's, the second process's): the longest
+    first, each to the side with less estimated work so far (:data:`WORK_S`, interpolated linearly in the
+    benches and at least a tenth of its 223-bench time; the second process's taken ``BESIDE_SLOWER`` times
+    longer)."""
+    def estimate(item: str) -> float:
+        at_223, at_2000 = WORK_S.get(item, (0.3, 0.3))
+        return max(0.1 * at_223, at_223 + (at_2000 - at_223) * (benches - 223) / (2000 - 223))
+
+    shares, load = ([], []), [0.0, 0.0]
+    for item in sorted(items, key=estimate, reverse=True):
+        side = 0 if load[0] <= load[1] else 1
+        shares[side].append(item)
+        load[side] += estimate(item) * (1.0 if side == 0 else BESIDE_SLOWER)
+    return shares
+
+
+# The page's file in the output folder, and its name among the work the figures share.
+PAGE = "report.html"
+# Seconds each piece of that work took here (a figure made and written, the page written) at 223 and at 2,000
+# benches: only their ratios matter, to share the work between two processes (the page's top views grow
+# with the dragon, the figures hardly).
+WORK_S = {"q1_coil_in": (0.37, 0.94), "q2_clearance": (0.17, 0.28), "q2_termination": (0.26, 0.31),
+          "q3_min_pitch": (0.61, 1.02), "q4_turn": (0.21, 0.23), "q5_speed_ratio": (0.41, 0.70),
+          PAGE: (0.22, 1.89)}
+# How much longer the same work takes the second process (a fork: its first touch of each page copies it).
+BESIDE_SLOWER = 1.2
 # The figures' folder inside the output folder.
 FIGURES_DIR = "figures"

@@ -154,3 +154,15 @@ def test_one_process_forks_nothing(dragon, tmp_path, monkeypatch, capsys):
     assert sorted(os.listdir(tmp_path / "o" / "figures")) == sorted(
         f"{name}.{ext}" for name in ("q1_coil_in", "q4_turn") for ext in ("png", "svg"))
     assert "Question 4" in capsys.readouterr().out
+
+
+def test_the_work_is_shared_by_its_estimates():
+    from dragon_mj import report
+
+    items = ["q1_coil_in", "q2_clearance", "q2_termination", "q3_min_pitch", "q4_turn", "q5_speed_ratio", report.PAGE]
+    for benches in (223, 2000, 5000):
+        here, beside = report.share_work(items, benches)
+        assert sorted(here + beside) == sorted(items) and here and beside
+    # The page's top views grow with the dragon: at 2,000 benches it is the largest piece, and here.
+    assert report.PAGE in report.share_work(items, 2000)[0] and report.share_work([report.PAGE], 223) == (
+        [report.PAGE], [])
