@@ -474,7 +474,9 @@ runpy.run_module(module, run_name="__main__", alter_sys=True)
     # (The render command imports MuJoCo only once it has chosen its OpenGL backend, the viewer with its
     # window library: numpy comes first.)
     ("dragon_mj.render", "numpy", ["--out", "out.mp4"], "no file written"),
-    ("dragon_mj.view", "numpy", ["--exit-after", "1"], "nothing shown")])
+    ("dragon_mj.view", "numpy", ["--exit-after", "1"], "nothing shown"),
+    ("dragon_mj.render.timing", "numpy", [], "nothing written"),
+    ("dragon_mj.sweep.timing", "pandas", [], "nothing written")])
 def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, status, words, module, trigger, args,
                                                         outcome):
     proc = subprocess.run([sys.executable, "-c", _SIGNAL_DURING_IMPORT, signame, trigger, module, *args],

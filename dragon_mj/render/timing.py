@@ -29,7 +29,12 @@ figure, so its load average is printed with them.
 
 from __future__ import annotations
 
-import argparse
+from .. import startup
+
+if __name__ == "__main__":
+    startup.install("nothing written")      # a signal during the imports below: one line (dragon_mj.startup)
+
+import argparse  # noqa: E402 (after the signal handlers, on purpose)
 import dataclasses
 import os
 import sys
@@ -40,7 +45,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ..cli import EXIT_BAD_INPUT, scenario_from_args
+from ..cli import EXIT_BAD_INPUT, scenario_from_args, signal_exit, sigterm_as_exception
 from ..errors import DragonError
 from .command import EXIT_CANNOT_RENDER, add_render_scenario_flags, clip_parser, clip_spec
 from .encode import EncodeError, LoopTimes, cpu_s, encode_frames, import_mediapy, video_writer
@@ -254,10 +259,13 @@ def run(args: argparse.Namespace, folder: Path) -> list[str]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command on ``argv`` (default: ``sys.argv[1:]``); return its exit status."""
+    startup.release()
     args = build_parser().parse_args(argv)
     try:
-        with tempfile.TemporaryDirectory(prefix="dragon_timing_") as folder:
+        with sigterm_as_exception(), tempfile.TemporaryDirectory(prefix="dragon_timing_") as folder:
             lines = run(args, Path(folder))
+    except KeyboardInterrupt as err:          # Ctrl-C, or SIGTERM (cli.Terminated): the clips were temporary
+        return signal_exit(err, "nothing written")
     except (GLUnavailable, EncodeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_CANNOT_RENDER
@@ -269,4 +277,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    startup.finish(main())

@@ -16,12 +16,17 @@ with two workers, overhead under 20%.
 
 from __future__ import annotations
 
-import argparse
+from .. import startup
+
+if __name__ == "__main__":
+    startup.prepare("nothing written")      # a signal during the imports below: one line (dragon_mj.startup)
+
+import argparse  # noqa: E402 (after the signal handlers, on purpose)
 import json
-import sys
 import tempfile
 import time
 
+from ..cli import signal_exit, sigterm_as_exception
 from .engine import run_sweep
 
 GRID = {"--width": "0.26:0.35:0.03", "--body-length": "2.0:2.6:0.2"}
@@ -45,6 +50,16 @@ def measure(workers: int, axes=GRID, questions=(2,)) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
+    startup.release()
+    try:
+        with sigterm_as_exception():
+            return _timing(argv)
+    except KeyboardInterrupt as err:          # Ctrl-C, or SIGTERM (cli.Terminated): the sweeps were temporary
+        return signal_exit(err, "nothing written")
+
+
+def _timing(argv: list[str] | None) -> int:
+    """The command's work (see the module); its exit status."""
     p = argparse.ArgumentParser(prog="python -m dragon_mj.sweep.timing", description=__doc__.splitlines()[0])
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
     p.add_argument("--grid", choices=("model", "scenario"), default="model",
@@ -86,4 +101,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    startup.finish(main())
