@@ -8,6 +8,11 @@ an earlier set that this run does not fully rewrite is moved into
 is writing refuses in one line. Errors are one line on stderr and exit status
 2; SIGINT and SIGTERM leave the earlier results as they were and exit with
 130 and 143.
+
+Where there are two cores, forked second processes (:mod:`dragon_mj.forked`)
+answer question 3 beside the others, share the figures and the page, and
+write the workbooks meanwhile; the same files as in one process
+(``--one-process``).
 """
 
 from __future__ import annotations
