@@ -1,5 +1,6 @@
 """One computation in a forked child process, beside the caller's own work: the batch command answers
-question 3 (its pitch search, the longest question) on a second core while it answers the others.
+question 3 (its pitch search, the longest question) on a second core while it answers the others, then
+shares the figures with another and has a third write the workbooks.
 
 The child is a ``fork`` of the caller, so it has the dragon already loaded and needs no import. It sends
 its result back pickled through a pipe and ends with ``os._exit`` (no cleanup of the caller's runs in it):
@@ -14,7 +15,8 @@ Ctrl-C and SIGTERM: the child takes the default action (it ends at once, silentl
 whole process group), and the caller, whose own handling prints the one line, calls :meth:`Forked.cancel`
 on its way out, which kills and reaps the child. A caller killed outright takes the child with it (Linux's
 parent-death signal). Nothing is left running, and no zombie. The child holds none of the caller's standard
-streams (they are /dev/null in it), so start it before opening files it should not keep open.
+streams (they are /dev/null in it); it holds the caller's other open files until it ends (the run starts
+question 3's child before it locks the output folder).
 """
 
 from __future__ import annotations
