@@ -119,10 +119,17 @@ def signal_exit(err: BaseException, outcome: str, separator: str = "; ") -> int:
 
 @contextlib.contextmanager
 def sigterm_as_exception() -> Iterator[None]:
-    """While inside, SIGTERM raises :class:`Terminated` (so ``finally`` blocks and cleanups run)."""
+    """While inside, SIGTERM raises :class:`Terminated` (so ``finally`` blocks and cleanups run); an error
+    raised from or while handling a Ctrl-C or SIGTERM (:func:`signal_behind`) leaves as that signal, so a
+    command's handler of KeyboardInterrupt sees every signal."""
     previous = signal.signal(signal.SIGTERM, _raise_terminated)
     try:
         yield
+    except Exception as err:
+        signalled = signal_behind(err)
+        if signalled is None:
+            raise
+        raise signalled from None
     finally:
         startup.hold_late_signals()     # a command's process: held until startup.finish discards them
         signal.signal(signal.SIGTERM, previous)

@@ -30,7 +30,7 @@ import time
 from pathlib import Path
 
 from . import api, forked
-from .cli import (EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args, signal_behind, signal_exit,
+from .cli import (EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args, signal_exit,
                   sigterm_as_exception)
 from .errors import DragonError
 from .files import ResultSet, publish_set
@@ -252,13 +252,10 @@ def main(argv: list[str] | None = None) -> int:
     except (DragonError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except (KeyboardInterrupt, Exception) as err:       # KeyboardInterrupt: Ctrl-C, or SIGTERM (cli.Terminated)
-        signalled = signal_behind(err)
-        if signalled is None:
-            raise
+    except KeyboardInterrupt as err:    # Ctrl-C, or SIGTERM (cli.Terminated), wrapped or not (cli.sigterm_as_exception)
         if results is not None and results.published:
-            return signal_exit(signalled, f"after the results were written into {results.out}", separator=" ")
-        return signal_exit(signalled, "no result written")
+            return signal_exit(err, f"after the results were written into {results.out}", separator=" ")
+        return signal_exit(err, "no result written")
     return status
 
 

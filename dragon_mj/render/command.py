@@ -15,8 +15,8 @@ from pathlib import Path
 from typing import Sequence
 
 from .. import startup
-from ..cli import (EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_argv, scenario_from_args, signal_behind,
-                   signal_exit, sigterm_as_exception)
+from ..cli import (EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_argv, scenario_from_args, signal_exit,
+                   sigterm_as_exception)
 from ..errors import DragonError
 from ..scenario import Scenario
 from .cameras import CAMERAS
@@ -135,16 +135,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     spec = clip_spec(args, out=args.out, hold_s=args.hold)
     try:
+        # (A signal can surface wrapped, by ctypes converting a GL call's arguments under EGL, say: the block
+        # raises it as the signal.)
         with sigterm_as_exception():
             scenario = scenario_from_args(args)
-            try:
-                result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
-            except Exception as err:
-                # A signal can surface wrapped (ctypes converting a GL call's arguments under EGL, say).
-                signalled = signal_behind(err)
-                if signalled is None:
-                    raise
-                raise signalled from None
+            result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
     except (GLUnavailable, EncodeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_CANNOT_RENDER
