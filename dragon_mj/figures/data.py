@@ -163,10 +163,13 @@ def _thinned(motion: TurnMotion, grid_m: np.ndarray) -> np.ndarray:
         return grid_m
     step = float(grid_m[1] - grid_m[0])
     density = RATIO_HANDLE_MOMENTS / (float(grid_m[-1] - grid_m[0]) + step)     # handle-moments per metre
+    # Grid steps on from each point: its handle count over the density (every count at once).
+    on = np.maximum(1, np.ceil(np.broadcast_to(fastest_handles(motion, grid_m), grid_m.shape)
+                               / (density * step)).astype(int)).tolist()
     kept, k = [], 0
     while k < grid_m.size - 1:
         kept.append(k)
-        k += max(1, int(np.ceil(fastest_handles(motion, float(grid_m[k])) / (density * step))))
+        k += on[k]
     kept.append(grid_m.size - 1)
     return grid_m[kept]
 

@@ -531,19 +531,23 @@ def _entry_curvature(path) -> float:
     return float(np.max(np.abs(path.curvature_bounds(np.array([entry_u - 1.0]), np.array([entry_u]))[:2])))
 
 
-def fastest_handles(motion: TurnMotion, head_s_m: float) -> int:
+def fastest_handles(motion: TurnMotion, head_s_m):
     """How many handles, from the head, hold the largest speed ratio at every head arc length up to
-    ``head_s_m`` (m): up to the first one sure to be on the coil-in there (fact 1: no handle behind it is
-    faster), where every bench behind the head meets fact 1's condition on the coil-in; else all of them."""
+    ``head_s_m`` (m; an int for a number, an int array for an array): up to the first one sure to be on the
+    coil-in there (fact 1: no handle behind it is faster), where every bench behind the head meets fact 1's
+    condition on the coil-in; else all of them."""
     path, d = motion.path, np.asarray(motion.geometry.handle_distance_m, dtype=float)
+    everyone = np.full(np.shape(head_s_m), d.size + 1)
     form = path.pieces[0].polar_form() if hasattr(path, "pieces") else None
     if form is None or not form[3] < 0:
-        return d.size + 1                            # not a spiral walked in
+        return everyone if everyone.ndim else d.size + 1          # not a spiral walked in
     k_in = _entry_curvature(path)
     inside = _arc_bound_m(d[1:], k_in)
     if inside is None or np.any(k_in * inside >= CONE_LIMIT_RAD):
-        return d.size + 1
-    return min(_first_handle_behind(d, head_s_m - float(path.joint_s[0])) + 1, d.size + 1)
+        return everyone if everyone.ndim else d.size + 1
+    behind = np.searchsorted(np.cumsum(d), np.asarray(head_s_m, dtype=float) - float(path.joint_s[0]), side="left")
+    cut = np.minimum(behind + 2, d.size + 1)                   # (:func:`_first_handle_behind`, plus one)
+    return cut if cut.ndim else int(cut)
 
 
 def _plan(motion: TurnMotion, s: np.ndarray) -> _Plan | None:
