@@ -416,11 +416,14 @@ def _make_share(items: list[str], out_dir, folder, answers, dragon, scenario, la
 def share_work(items: list[str], benches: int) -> tuple[list[str], list[str]]:
     """``items`` (figure names and ``PAGE``) split into (this process's, the second process's): the longest
     first, each to the side with less estimated work so far (:data:`WORK_S`, interpolated linearly in the
-    benches and at least a tenth of its 223-bench time; the second process's taken ``BESIDE_SLOWER`` times
+    benches and at least a tenth of its time at the fewer; the second process's taken ``BESIDE_SLOWER`` times
     longer)."""
+    few, many = WORK_AT_BENCHES
+    typical = tuple(np.mean(list(WORK_S.values()), axis=0))         # (a piece not measured)
+
     def estimate(item: str) -> float:
-        at_223, at_2000 = WORK_S.get(item, (0.3, 0.3))
-        return max(0.1 * at_223, at_223 + (at_2000 - at_223) * (benches - 223) / (2000 - 223))
+        at_few, at_many = WORK_S.get(item, typical)
+        return max(0.1 * at_few, at_few + (at_many - at_few) * (benches - few) / (many - few))
 
     shares, load = ([], []), [0.0, 0.0]
     for item in sorted(items, key=estimate, reverse=True):
@@ -432,9 +435,10 @@ def share_work(items: list[str], benches: int) -> tuple[list[str], list[str]]:
 
 # The page's file in the output folder, and its name among the work the figures share.
 PAGE = "report.html"
-# Seconds each piece of that work took here (a figure made and written, the page written) at 223 and at 2,000
-# benches: only their ratios matter, to share the work between two processes (the page's top views grow
-# with the dragon, the figures hardly).
+# Seconds each piece of that work took here (a figure made and written, the page written) with dragons of
+# WORK_AT_BENCHES benches: only their ratios matter, to share the work between two processes (the page's top
+# views grow with the dragon, the figures hardly).
+WORK_AT_BENCHES = (223, 2000)
 WORK_S = {"q1_coil_in": (0.37, 0.94), "q2_clearance": (0.17, 0.28), "q2_termination": (0.26, 0.31),
           "q3_min_pitch": (0.61, 1.02), "q4_turn": (0.21, 0.23), "q5_speed_ratio": (0.41, 0.70),
           PAGE: (0.22, 1.89)}

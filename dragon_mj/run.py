@@ -231,11 +231,12 @@ def main(argv: list[str] | None = None) -> int:
             if ignored:
                 print(f"warning: {ignored}", file=sys.stderr)
             videos: list[Path] = []
-            beside = start_beside(dragon, scenario, questions, parallel=not args.one_process)
+            parallel = not args.one_process and forked.available()
+            beside = start_beside(dragon, scenario, questions, parallel)
             try:
                 with publish_set(Path(args.out)) as results:
                     answers, seconds = answer_all(dragon, scenario, questions, beside)
-                    status = write_outputs(results, args, answers, dragon, scenario, model_path, videos)
+                    status = write_outputs(results, args, answers, dragon, scenario, model_path, videos, parallel)
             finally:
                 if beside is not None:
                     beside.cancel()
@@ -260,12 +261,11 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario, model_path: Path,
-                  videos: list[Path]) -> int:
+                  videos: list[Path], parallel: bool) -> int:
     """The set's files: the workbooks and summary.json, the clips (``--render``), the figures and the page; the
-    run's exit status. The workbooks are written by a second process while the figures are made, where there
-    are two cores (it is cancelled on the way out of an error or a signal, before the set is dropped)."""
+    run's exit status. With ``parallel`` (two cores), the workbooks are written by a second process while the
+    figures are made (it is cancelled on the way out of an error or a signal, before the set is dropped)."""
     status = 0
-    parallel = not args.one_process and forked.available()
     books = write_results(results, model_path, dragon.geometry.benches, answers,
                           beside=parallel and not args.no_figures)
     try:

@@ -58,13 +58,14 @@ def make_figures(dragon, answers, scenario, lang: str = "en") -> dict[str, Figur
       FontMissing: for ``lang="zh"`` without a CJK font.
     """
     check_language(lang)
-    by_question = {a.question: a for a in answers}
-    out = {}
     with language(lang):
-        for name, (question, make) in FIGURES.items():
-            if question in by_question:
-                out[name] = make(by_question[question], dragon, scenario, lang)
-    return out
+        return {name: _make(name, dragon, answers, scenario, lang) for name in figure_names(answers)}
+
+
+def _make(name: str, dragon, answers, scenario, lang: str) -> Figure:
+    """Figure ``name`` of its question's answer among ``answers`` (inside :func:`language`)."""
+    question, make = FIGURES[name]
+    return make(next(a for a in answers if a.question == question), dragon, scenario, lang)
 
 
 def write_figures(folder: Path, figures: dict[str, Figure], lang: str = "en") -> list[Path]:
@@ -82,14 +83,11 @@ def figure_names(answers) -> list[str]:
     return [name for name, (question, _) in FIGURES.items() if question in asked]
 
 
-def make_and_write(names: list[str], folder: Path, dragon, answers, scenario, lang: str = "en") -> dict[str, list[Path]]:
-    """Make and write the figures ``names`` one at a time (each freed once written); their paths by name."""
-    by_question = {a.question: a for a in answers}
-    written = {}
+def make_and_write(names: list[str], folder: Path, dragon, answers, scenario, lang: str = "en") -> None:
+    """Make and write the figures ``names`` one at a time, as :func:`figure_files` in ``folder`` (each freed
+    once written)."""
     with language(lang):
         for name in names:
-            question, make = FIGURES[name]
-            fig = make(by_question[question], dragon, scenario, lang)
-            written[name] = save(fig, Path(folder) / name)
+            fig = _make(name, dragon, answers, scenario, lang)
+            save(fig, Path(folder) / name)
             fig.clear()
-    return written
