@@ -1,8 +1,10 @@
 """A Ctrl-C or SIGTERM while a command is still importing: one line, and the signal's exit status.
 
-``python -m dragon_mj.run`` (and ``dragon_mj.model``, ``dragon_mj.bench``) imports this first and calls
-:func:`prepare` before numpy, pandas and MuJoCo are imported (about 0.3 s), and :func:`finish` at the end
-(:func:`ignore_signals`: a late signal does not turn its status into a kill). Until the command
+Every command's ``__main__`` (run, model, bench and its old name timing, render, view, sweep, and the
+render and sweep timing scripts) imports this first and calls :func:`prepare` (or :func:`install`, where
+MuJoCo needs its window library) before numpy, pandas and MuJoCo are imported (about 0.3 s), and
+:func:`finish` at the end (:func:`ignore_signals`; a signal after its own handling ends is held by
+:func:`hold_late_signals` until then: a late signal does not turn its status into a kill). Until the command
 sets its own handling (:func:`release`, then :func:`dragon_mj.cli.sigterm_as_exception`),
 a signal prints ``error: interrupted; no result written`` (or ``terminated
 (SIGTERM)``) and ends the process at once, with 130 or 143. Nothing has been
