@@ -15,11 +15,11 @@ import dataclasses
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
-from . import tables
-from .coil import CoilIn
-from .model import DragonDesign, build_spec, default_model_path
-from .scenario import Scenario
-from .sim import DragonSim
+from dragon_mj.questions import tables
+from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.model.generate import DragonDesign, build_spec, default_model_path
+from dragon_mj.scenario import Scenario
+from dragon_mj.driver.sim import DragonSim
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -87,7 +87,7 @@ def _motion_tables(state) -> dict[str, pd.DataFrame]:
 
 def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Termination: the first moment two benches touch while coiling in, and every handle then."""
-    from .search.termination import find_termination
+    from dragon_mj.questions.termination import find_termination
 
     term = find_termination(dragon, scenario)
     benches = dragon.geometry.benches
@@ -109,7 +109,7 @@ def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
 
 def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Minimum pitch: the smallest pitch at which the head coils in to the turn-around circle with no contact."""
-    from .search.pitch import find_min_pitch
+    from dragon_mj.questions.pitch import find_min_pitch
 
     found = find_min_pitch(dragon, scenario)
     i, j = found.benches
@@ -127,7 +127,7 @@ def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
 
 def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Turning around: the S-curve, whether it can be shortened, and the motion from -100 s to 100 s."""
-    from .turn import TurnMotion
+    from dragon_mj.kinematics.turn import TurnMotion
 
     scenario.validate()
     check = turn_check(dragon, scenario)
@@ -168,13 +168,13 @@ _TURN_FIELDS = ("turn_pitch_m", "turn_diameter_m", "radius_ratio", "start_turn")
 
 
 def turn_check(dragon: DragonSim, scenario: Scenario = Scenario()):
-    """Prove the turn-around feasible (:func:`dragon_mj.search.turnaround.check_turn`); remembered per
+    """Prove the turn-around feasible (:func:`dragon_mj.questions.turnaround.check_turn`); remembered per
     dragon and turn, so questions 4 and 5 of one run share it.
 
     Raises:
       TurnInfeasibleError: naming the first bench, the moment and why.
     """
-    from .search.turnaround import TurnInfeasibleError, check_turn
+    from dragon_mj.questions.turnaround import TurnInfeasibleError, check_turn
 
     key = tuple(getattr(scenario, f) for f in _TURN_FIELDS)
     cache = dragon.__dict__.setdefault("_turn_checks", {})
@@ -201,7 +201,7 @@ def forget_turn_checks(dragon: DragonSim) -> DragonSim:
 
 def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Speed limit: the largest head speed on the question-4 path with no handle above the limit."""
-    from .search.speed import find_speed_limit
+    from dragon_mj.questions.speed import find_speed_limit
 
     scenario.validate()
     turn_check(dragon, scenario)
@@ -219,11 +219,11 @@ QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {
 
 
 def figures(dragon: DragonSim, answers: list[Answer], scenario: Scenario = Scenario(), lang: str = "en") -> dict:
-    """The figures of ``answers`` as matplotlib Figures, by name (``q1_coil_in``, ...; see :mod:`dragon_mj.figures`).
+    """The figures of ``answers`` as matplotlib Figures, by name (``q1_coil_in``, ...; see :mod:`dragon_mj.outputs.figures`).
 
     ``answers`` must have been computed on ``dragon`` and ``scenario``; ``lang`` is ``"en"`` or ``"zh"``.
     """
-    from .figures import make_figures
+    from dragon_mj.outputs.figures import make_figures
 
     return make_figures(dragon, answers, scenario, lang)
 
@@ -239,6 +239,6 @@ def sweep(axes: dict, questions=(2,), out: str | Path | None = None, workers: in
     Runs on a local Dask cluster of ``workers`` processes, or on ``scheduler``.
     See :mod:`dragon_mj.sweep`.
     """
-    from .sweep import run_sweep
+    from dragon_mj.outputs.sweep.engine import run_sweep
 
     return run_sweep(axes, questions, out=out, workers=workers, scheduler=scheduler).table

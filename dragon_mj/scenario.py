@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from .errors import DragonError
+from dragon_mj.errors import DragonError
 
 
 class ScenarioError(DragonError, ValueError):

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Install the Debian packages that rendering (dragon_mj.render, dragon_mj.view), the
+# Install the Debian packages that rendering (dragon_mj.outputs.render, dragon_mj.view), the
 # figures' Chinese labels and the report page's browser test need.
 #
-# The GL packages are read from GL_PACKAGES in dragon_mj/render/gl.py (the one list):
+# The GL packages are read from GL_PACKAGES in dragon_mj/outputs/render/gl.py (the one list):
 #   libegl1          the EGL loader (libEGL.so.1, glvnd)
 #   libopengl0       the GL dispatch library PyOpenGL loads with EGL (libOpenGL.so.0)
 #   libegl-mesa0     Mesa's EGL vendor: runs on the CPU (llvmpipe) when there is no GPU
@@ -22,7 +22,7 @@
 # root without sudo, or through sudo when it is not root.
 set -euo pipefail
 
-GL_LISTS="$(python3 - "$(dirname "$0")/../dragon_mj/render/gl.py" <<'PY'
+GL_LISTS="$(python3 - "$(dirname "$0")/../dragon_mj/outputs/render/gl.py" <<'PY'
 import ast, sys
 tree = ast.parse(open(sys.argv[1]).read())
 names = {t.id: node.value for node in tree.body if isinstance(node, ast.Assign) for t in node.targets}

@@ -22,13 +22,13 @@ def default_model() -> mujoco.MjModel:
 
 @pytest.fixture(scope="session")
 def dragon():
-    from dragon_mj.sim import DragonSim
+    from dragon_mj.driver.sim import DragonSim
     return DragonSim.from_xml_path(DEFAULT_MODEL)
 
 
 @pytest.fixture(scope="session")
 def geometry(default_model):
-    from dragon_mj.geometry import read_geometry
+    from dragon_mj.model.readback import read_geometry
     return read_geometry(default_model)
 
 

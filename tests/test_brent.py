@@ -1,4 +1,4 @@
-"""Brent's root of dragon_mj.search.numerics against SciPy's brentq: the same iterates, so the same digits."""
+"""Brent's root of dragon_mj.proofs.numerics against SciPy's brentq: the same iterates, so the same digits."""
 
 import math
 
@@ -6,9 +6,9 @@ import pytest
 
 scipy_optimize = pytest.importorskip("scipy.optimize")
 
-from dragon_mj.search.certify import ScanError
-from dragon_mj.search import numerics
-from dragon_mj.search.numerics import BRENT_RTOL, brent_root
+from dragon_mj.proofs.certify import ScanError
+from dragon_mj.proofs import numerics
+from dragon_mj.proofs.numerics import BRENT_RTOL, brent_root
 
 CASES = [
     (lambda x: x ** 3 - 2 * x - 5, 2.0, 3.0),

@@ -1,4 +1,4 @@
-"""The chain solver's whole-chain Newton (dragon_mj.chain._whole_chain) against the safe handle-by-handle
+"""The chain solver's whole-chain Newton (dragon_mj.kinematics.chain._whole_chain) against the safe handle-by-handle
 solver, and the properties that make its answers the same whatever else is solved with them."""
 
 from __future__ import annotations
@@ -8,10 +8,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from dragon_mj import chain
-from dragon_mj.coil import CoilIn
+from dragon_mj.kinematics import chain
+from dragon_mj.kinematics.coil import CoilIn
 from dragon_mj.scenario import Scenario
-from dragon_mj.turn import TurnMotion
+from dragon_mj.kinematics.turn import TurnMotion
 
 SCENARIO = Scenario()
 
@@ -104,7 +104,7 @@ def test_a_moment_does_not_depend_on_the_others_solved_with_it(geometry, long_di
 
 
 def test_the_spiral_arc_length_inverts_each_element_on_its_own():
-    from dragon_mj.paths import spiral_arclength, spiral_theta
+    from dragon_mj.kinematics.paths import spiral_arclength, spiral_theta
 
     b = SCENARIO.pitch_m / (2.0 * np.pi)
     s = np.random.default_rng(2).uniform(0.0, 400.0, 200)

@@ -9,9 +9,11 @@ import numpy as np
 import pytest
 
 from reference import scalar_chain
-from dragon_mj import chain, model as gen
-from dragon_mj.coil import CoilIn
-from dragon_mj.geometry import read_geometry
+from dragon_mj.kinematics import chain
+from dragon_mj.cli.model import generate
+from dragon_mj.model import generate as gen
+from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.model.readback import read_geometry
 from dragon_mj.scenario import Scenario
 
 SCENARIO = Scenario()
@@ -88,7 +90,7 @@ def test_fast_path_matches_the_safe_solver(q1, dragon):
 
 def test_other_bench_sizes_move_the_handles(tmp_path, q1):
     _, default = q1
-    path = gen.generate(gen.DragonDesign(body_length_m=2.0), tmp_path / "short.xml")
+    path = generate(gen.DragonDesign(body_length_m=2.0), tmp_path / "short.xml")
     geometry = read_geometry(mujoco.MjModel.from_xml_path(str(path)))
     st = CoilIn(geometry, SCENARIO).states(np.array([0.0, 300.0]))
     chords = np.linalg.norm(st.xy_m[:-1] - st.xy_m[1:], axis=-1)

@@ -1,4 +1,4 @@
-"""The coil-in scanned on the front of the dragon (dragon_mj.search.coil_front): the benches it leaves out
+"""The coil-in scanned on the front of the dragon (dragon_mj.proofs.coil_front): the benches it leaves out
 are apart by exact distances, bench 1's walk refuses what is not kept, and the front driver measures what
 the whole one does."""
 
@@ -9,14 +9,14 @@ import pytest
 
 from reference import rectangles as rect_reference
 from dragon_mj import api
-from dragon_mj.coil import CoilIn
-from dragon_mj.model import DragonDesign
+from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search import bounds
-from dragon_mj.search.clearance import CoilScan
-from dragon_mj.search.coil_front import KEEP_M, coil_scan
-from dragon_mj.search.probe import DISTMAX_M, benches_near_fronts
-from dragon_mj.search.walk import certify_coil_walk
+from dragon_mj.proofs import bounds
+from dragon_mj.proofs.clearance import CoilScan
+from dragon_mj.proofs.coil_front import KEEP_M, coil_scan
+from dragon_mj.proofs.probe import DISTMAX_M, benches_near_fronts
+from dragon_mj.proofs.walk import certify_coil_walk
 
 BENCHES = 600
 

@@ -6,18 +6,19 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from dragon_mj import api, tables
-from dragon_mj.loading import model_from_text
-from dragon_mj.model import DragonDesign, model_text
+from dragon_mj import api
+from dragon_mj.questions import tables
+from dragon_mj.model.loading import model_from_text
+from dragon_mj.model.generate import DragonDesign, model_text
 from dragon_mj.scenario import Scenario
-from dragon_mj.sim import DragonSim
+from dragon_mj.driver.sim import DragonSim
 
 BENCHES = 1000
 
 
 @pytest.fixture(scope="module")
 def long_dragon():
-    # Parsed in chunks, as load_model parses a long file (dragon_mj.chunked_xml).
+    # Parsed in chunks, as load_model parses a long file (dragon_mj.model.chunked_xml).
     return DragonSim(model_from_text(model_text(DragonDesign(benches=BENCHES))))
 
 
@@ -61,7 +62,7 @@ def test_speed_limit_is_the_same(long_dragon, answers):
     for key in ("max_head_speed_mps", "peak_speed_ratio", "peak_handle", "peak_handle_label", "tied_handles",
                 "where"):
         assert long[key] == ours[key], key
-    # Proved, as the default dragon's, from the handles around the turn (dragon_mj.search.speed), not by
+    # Proved, as the default dragon's, from the handles around the turn (dragon_mj.questions.speed), not by
     # solving all 1,001 handles over the 1,765 m window.
     assert long_answer.detail.method == answers(5).detail.method == "reduced"
     # Where the peak is, found by a bracketing search over a window that spans the whole dragon: to 1e-6 s.
@@ -69,8 +70,8 @@ def test_speed_limit_is_the_same(long_dragon, answers):
 
 
 def test_the_speed_curve_of_a_long_dragon_keeps_to_its_budget(long_dragon):
-    from dragon_mj.figures import data
-    from dragon_mj.search.speed import fastest_handles, scan_window_m, unit_speed_motion
+    from dragon_mj.outputs.figures import data
+    from dragon_mj.questions.speed import fastest_handles, scan_window_m, unit_speed_motion
 
     motion = unit_speed_motion(long_dragon.geometry, Scenario())
     lo, hi = scan_window_m(motion)

@@ -11,8 +11,11 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from dragon_mj import api, figures, report, run
-from dragon_mj.figures import data, draw, style
+from dragon_mj import api
+from dragon_mj.outputs import figures
+from dragon_mj.outputs import report
+from dragon_mj.cli import run
+from dragon_mj.outputs.figures import data, draw, style
 from dragon_mj.scenario import Scenario
 
 from reference.rectangles import bench_corners as reference_corners
@@ -140,8 +143,8 @@ def test_figures_draw_the_answers(made, answers, dragon):
 
 
 def test_the_speed_curve_solves_only_the_handles_that_can_be_fastest(dragon, answers, monkeypatch):
-    from dragon_mj import chain
-    from dragon_mj.search.speed import fastest_handles, unit_speed_motion
+    from dragon_mj.kinematics import chain
+    from dragon_mj.questions.speed import fastest_handles, unit_speed_motion
 
     limit = _answer(answers, 5).detail
     motion = unit_speed_motion(dragon.geometry, SCENARIO)

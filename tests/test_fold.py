@@ -9,12 +9,13 @@ import numpy as np
 import pytest
 
 from reference.march import first_reach_exceeds, first_reach_max, march_arclengths
-from dragon_mj import api, chain
-from dragon_mj.model import DragonDesign
+from dragon_mj import api
+from dragon_mj.kinematics import chain
+from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search.continuity import FOLD_MARGIN, check_continuity
-from dragon_mj.search.speed import scan_window_m, unit_speed_motion
-from dragon_mj.search.turnaround import TurnInfeasibleError
+from dragon_mj.proofs.continuity import FOLD_MARGIN, check_continuity
+from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.questions.turnaround import TurnInfeasibleError
 
 # A head board of 9.55 m (handle distance 9 m, about the turn-around disc's diameter) on the default S-curve.
 # Its rear handle rides half a turn of the coil-in behind the head, near the far side of the disc, where the

@@ -1,4 +1,4 @@
-"""Question 3 in a second process beside the others (dragon_mj.forked, dragon_mj.run.answer_all): the same
+"""Question 3 in a second process beside the others (dragon_mj.cli.forked, dragon_mj.cli.run.answer_all): the same
 answers as one process, the serial order's errors, and no process left behind however the run ends."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import time
 
 import pytest
 
-from dragon_mj import forked, run
+from dragon_mj.cli import forked, run
 from dragon_mj.errors import DragonError
 from dragon_mj.scenario import Scenario
 
@@ -104,8 +104,8 @@ def test_a_run_killed_outright_takes_its_second_process_with_it(tmp_path):
 
 
 def test_the_figures_beside_are_the_figures_in_one_process(dragon, answers, tmp_path):
-    from dragon_mj import report
-    from dragon_mj.figures import figure_names
+    from dragon_mj.outputs import report
+    from dragon_mj.outputs.figures import figure_names
 
     made = [answers(q) for q in (2, 4)]          # q2's two figures here, q4's in the second process
     paths = {}
@@ -157,7 +157,7 @@ def test_one_process_forks_nothing(dragon, tmp_path, monkeypatch, capsys):
 
 
 def test_the_work_is_shared_by_its_estimates():
-    from dragon_mj import report
+    from dragon_mj.outputs import report
 
     items = ["q1_coil_in", "q2_clearance", "q2_termination", "q3_min_pitch", "q4_turn", "q5_speed_ratio", report.PAGE]
     for benches in (223, 2000, 5000):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from conftest import DEFAULT_MODEL
-from dragon_mj.geometry import ModelError, read_geometry
+from dragon_mj.model.readback import ModelError, read_geometry
 
 
 def test_default_dragon_matches_the_problem(default_model):
@@ -69,7 +69,7 @@ def _same_geometry(a, b):
 ])
 def test_all_benches_at_once_read_the_bench_by_bench_numbers(edit):
     # read_geometry reads unrotated, axis-aligned benches all at once; the numbers are the loop's to the bit.
-    from dragon_mj.geometry import _aligned_geometry, _checked_geometry, bench_order
+    from dragon_mj.model.readback import _aligned_geometry, _checked_geometry, bench_order
     text = DEFAULT_MODEL.read_text()
     if edit is not None:
         bench, sites, board = edit
@@ -88,7 +88,7 @@ def test_all_benches_at_once_read_the_bench_by_bench_numbers(edit):
 
 
 def test_a_board_rectangle_from_its_handles_is_the_rotated_board():
-    from dragon_mj.geometry import board_corners, board_frame
+    from dragon_mj.kinematics.benches import board_corners, board_frame
 
     rng = np.random.default_rng(3)
     front = rng.uniform(-5.0, 5.0, (50, 2))

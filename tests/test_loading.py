@@ -1,4 +1,4 @@
-"""Long dragon files are parsed in chunks (dragon_mj.chunked_xml) to the model MuJoCo's parser makes, byte for byte."""
+"""Long dragon files are parsed in chunks (dragon_mj.model.chunked_xml) to the model MuJoCo's parser makes, byte for byte."""
 
 from __future__ import annotations
 
@@ -6,10 +6,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from dragon_mj.chunked_xml import MIN_BODIES, spec_from_xml
-from dragon_mj.geometry import ModelError
-from dragon_mj.loading import load_model, model_from_text
-from dragon_mj.model import DragonDesign, model_text
+from dragon_mj.model.chunked_xml import MIN_BODIES, spec_from_xml
+from dragon_mj.model.readback import ModelError
+from dragon_mj.model.loading import load_model, model_from_text
+from dragon_mj.model.generate import DragonDesign, model_text
 
 BENCHES = 700
 
@@ -50,7 +50,7 @@ def test_load_model_parses_a_long_file_in_chunks(tmp_path, long_text, monkeypatc
     path = tmp_path / "long.xml"
     path.write_text(long_text)
     specs = []
-    monkeypatch.setattr("dragon_mj.loading.spec_from_xml", lambda data: specs.append(spec_from_xml(data)) or specs[-1])
+    monkeypatch.setattr("dragon_mj.model.loading.spec_from_xml", lambda data: specs.append(spec_from_xml(data)) or specs[-1])
     chunked = load_model(path)
     assert len(specs) == 1 and specs[0] is not None
     assert _mjb(chunked) == _mjb(mujoco.MjModel.from_xml_path(str(path))) == _mjb(model_from_text(long_text))

@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 
 from conftest import DEFAULT_MODEL, REPO
-from dragon_mj import model as gen
-from dragon_mj.geometry import read_geometry
+from dragon_mj.cli.model import generate
+from dragon_mj.model import generate as gen
+from dragon_mj.model.readback import read_geometry
 
 
 def test_committed_model_is_the_generators_output(tmp_path):
-    out = gen.generate(gen.DragonDesign(), tmp_path / "dragon.xml")
+    out = generate(gen.DragonDesign(), tmp_path / "dragon.xml")
     assert out.read_text() == DEFAULT_MODEL.read_text()
 
 
@@ -120,7 +121,7 @@ def test_one_class_edit_changes_every_body_bench():
 
 
 def test_generator_options(tmp_path):
-    out = gen.generate(gen.DragonDesign(benches=10, body_length_m=2.0, width_m=0.25, hole_offset_m=0.2),
+    out = generate(gen.DragonDesign(benches=10, body_length_m=2.0, width_m=0.25, hole_offset_m=0.2),
                        tmp_path / "small.xml")
     geometry = read_geometry(mujoco.MjModel.from_xml_path(str(out)))
     assert geometry.benches == 10
@@ -145,9 +146,9 @@ def test_the_repeated_benches_are_what_mjspec_writes(design):
 
 
 def test_benches_added_in_blocks_make_the_same_dragon(monkeypatch):
-    # build_spec adds the benches in blocks attached to the spec (dragon_mj.copies, linear time) beyond
+    # build_spec adds the benches in blocks attached to the spec (dragon_mj.model.copies, linear time) beyond
     # MAX_DIRECT; the spec and its model are those of adding every bench to the spec itself.
-    from dragon_mj import copies
+    from dragon_mj.model import copies
     design = gen.DragonDesign(benches=300)
     blocks = gen.build_spec(design)
     monkeypatch.setattr(copies, "MAX_DIRECT", 10**6)

@@ -9,7 +9,7 @@ import time
 import pytest
 
 from conftest import DEFAULT_MODEL, REPO
-from dragon_mj.model import MAX_BENCHES
+from dragon_mj.model.generate import MAX_BENCHES
 
 
 def run_cli(*args: str, module: str, cwd=REPO) -> subprocess.CompletedProcess:
@@ -68,7 +68,7 @@ def test_too_many_benches_is_refused_before_any_work(tmp_path):
 
 
 def test_the_tail_takes_the_body_length_unless_told(tmp_path):
-    from dragon_mj.geometry import read_geometry
+    from dragon_mj.model.readback import read_geometry
     import mujoco
 
     for args, tail_distance in ((("--body-length", "2.0"), 1.45), (("--body-length", "2.0", "--tail-length", "2.4"),
@@ -81,14 +81,14 @@ def test_the_tail_takes_the_body_length_unless_told(tmp_path):
 
 
 def test_timing_errors_are_one_line(tmp_path):
-    assert_one_line_error(run_cli("--model", str(tmp_path / "nope.xml"), module="dragon_mj.bench"), "not found")
-    assert_one_line_error(run_cli("--benches", "1", module="dragon_mj.bench"), "--benches")
-    assert_one_line_error(run_cli("--repeats", "x", module="dragon_mj.bench"), "--repeats")
-    assert_one_line_error(run_cli("--questions", "1,,2", module="dragon_mj.bench"), "--questions")
+    assert_one_line_error(run_cli("--model", str(tmp_path / "nope.xml"), module="dragon_mj.benchmark"), "not found")
+    assert_one_line_error(run_cli("--benches", "1", module="dragon_mj.benchmark"), "--benches")
+    assert_one_line_error(run_cli("--repeats", "x", module="dragon_mj.benchmark"), "--repeats")
+    assert_one_line_error(run_cli("--questions", "1,,2", module="dragon_mj.benchmark"), "--questions")
 
 
 def test_timing_prints_every_figure():
-    proc = run_cli("--benches", "30", "--questions", "1,4", "--json", module="dragon_mj.bench")
+    proc = run_cli("--benches", "30", "--questions", "1,4", "--json", module="dragon_mj.benchmark")
     assert proc.returncode == 0, proc.stderr
     import json
 
@@ -100,5 +100,5 @@ def test_timing_prints_every_figure():
 
 
 def test_the_timing_command_is_the_bench_command_under_its_earlier_name():
-    proc = run_cli("--benches", "1", module="dragon_mj.timing")
+    proc = run_cli("--benches", "1", module="dragon_mj.benchmark")
     assert proc.returncode == 2 and "--benches" in proc.stderr

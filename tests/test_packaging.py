@@ -26,7 +26,7 @@ def installed(tmp_path_factory):
 def test_wheel_holds_every_module_and_the_data(installed):
     wheel, _ = installed
     names = set(zipfile.ZipFile(wheel).namelist())
-    for module in ("dragon_mj/search/termination.py", "dragon_mj/search/pitch.py", "dragon_mj/search/speed.py",
+    for module in ("dragon_mj/questions/termination.py", "dragon_mj/questions/pitch.py", "dragon_mj/questions/speed.py",
                    "dragon_mj/data/bench_dragon.xml", "dragon_mj/data/stage.xml", "dragon_mj/run.py"):
         assert module in names
 
@@ -34,8 +34,8 @@ def test_wheel_holds_every_module_and_the_data(installed):
 def test_installed_package_finds_its_model_and_answers(installed, tmp_path):
     _, target = installed
     code = ("import sys; sys.path.insert(0, sys.argv[1]);"
-            "from dragon_mj import api; from dragon_mj.render.locations import STAGE_PATH;"
-            "from dragon_mj.model import default_model_path;"
+            "from dragon_mj import api; from dragon_mj.outputs.render.locations import STAGE_PATH;"
+            "from dragon_mj.model.generate import default_model_path;"
             "p = default_model_path(); assert p.is_file() and sys.argv[1] in str(p), p;"
             "assert STAGE_PATH.is_file() and sys.argv[1] in str(STAGE_PATH);"
             "q = api.question1(api.load()); print(q.tables['位置'].loc['龙头x (m)', '300 s'])")

@@ -9,12 +9,13 @@ import pytest
 
 from reference import rectangles as rect_reference
 from reference import scalar_chain
-from dragon_mj.coil import CoilIn
-from dragon_mj.model import DragonDesign, generate
+from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.cli.model import generate
+from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search.clearance import CoilScan
-from dragon_mj.search.pitch import MinPitchError, find_min_pitch
-from dragon_mj.sim import DragonSim
+from dragon_mj.proofs.clearance import CoilScan
+from dragon_mj.questions.pitch import MinPitchError, find_min_pitch
+from dragon_mj.driver.sim import DragonSim
 
 PUBLISHED_MIN_PITCH_M = 0.450337
 

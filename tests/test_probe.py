@@ -1,4 +1,4 @@
-"""The front clearance's directional cones (dragon_mj.search.probe): a pair's distance stays above their bound
+"""The front clearance's directional cones (dragon_mj.proofs.probe): a pair's distance stays above their bound
 everywhere between two measured moments, checked densely with MuJoCo's own distances."""
 
 from __future__ import annotations
@@ -10,9 +10,9 @@ import pytest
 
 from reference.rectangles import bench_corners, signed_distance
 from dragon_mj.scenario import Scenario
-from dragon_mj.search import probe
-from dragon_mj.search.speed import scan_window_m, unit_speed_motion
-from dragon_mj.search.turnaround import scan_horizon_s
+from dragon_mj.proofs import probe
+from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.questions.turnaround import scan_horizon_s
 
 
 @pytest.fixture(scope="module")

@@ -18,10 +18,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dragon_mj import render
-from dragon_mj.render import colors, command, gl
-from dragon_mj.render.batch_clips import default_clip_specs
-from dragon_mj.render.spec import frame_times
+from dragon_mj.outputs import render
+import dragon_mj.outputs.render.batch_clips, dragon_mj.outputs.render.cameras, dragon_mj.outputs.render.clip  # noqa: E401,F401
+import dragon_mj.outputs.render.gl, dragon_mj.outputs.render.overlay, dragon_mj.outputs.render.spec  # noqa: E401,F401
+from dragon_mj.outputs.render import colors, gl
+from dragon_mj.cli import render as command
+from dragon_mj.outputs.render.batch_clips import default_clip_specs
+from dragon_mj.outputs.render.spec import frame_times
 from dragon_mj.scenario import Scenario
 
 REPO = Path(__file__).resolve().parents[1]
@@ -71,7 +74,7 @@ def test_frame_times_insert_the_first_contact_once():
 
 
 def test_frame_times_reject_empty_range():
-    with pytest.raises(render.RenderError, match="--end"):
+    with pytest.raises(render.errors.RenderError, match="--end"):
         frame_times(5.0, 5.0, 10.0, 1.0)
 
 
@@ -111,7 +114,7 @@ def test_bench_speed_is_the_mean_of_its_handles_over_the_head():
 
 def test_top_camera_track_keeps_every_box_in_the_region_and_moves_smoothly():
     """A box shrinking from 12 m to 8 m half size: the camera comes down, smoothly, never cutting the box."""
-    from dragon_mj.render.cameras import Region, top_camera_track
+    from dragon_mj.outputs.render.cameras import Region, top_camera_track
 
     t = np.linspace(0.0, 1.0, 120)
     half = 12.0 - 4.0 * t ** 2
@@ -131,7 +134,7 @@ def test_top_camera_track_keeps_every_box_in_the_region_and_moves_smoothly():
 
 
 def test_overlay_is_readable_at_640x360_and_leaves_the_legend_clear():
-    from dragon_mj.render.overlay import Overlay
+    from dragon_mj.outputs.render.overlay import Overlay
 
     for width, height in ((640, 360), (1280, 720)):
         overlay = Overlay(width, height, colors.SpeedScale(0.97, 1.0), inset=True)
@@ -152,7 +155,7 @@ def test_default_clips_cover_both_scenes(tmp_path):
 
 
 def test_clip_argv_round_trips_through_the_parser(tmp_path):
-    spec = render.ClipSpec(scene="turn", start_s=-5.0, end_s=5.0, fps=12.0, speedup=2.5, width=320, height=180,
+    spec = render.spec.ClipSpec(scene="turn", start_s=-5.0, end_s=5.0, fps=12.0, speedup=2.5, width=320, height=180,
                            camera="chase", out=tmp_path / "a.mp4", hold_s=1.0)
     scenario = Scenario(pitch_m=0.6, turn_pitch_m=1.8)
     args = command.build_parser().parse_args(command.clip_argv(spec, None, scenario))
@@ -168,9 +171,9 @@ def test_help_offers_no_flag_that_does_nothing_for_a_picture():
 
 
 def test_timing_prints_each_stage_and_the_frame_loop():
-    """``python -m dragon_mj.render.timing`` prints figures (it checks none): each stage alone, the renderer's
+    """``python -m dragon_mj.benchmark --render`` prints figures (it checks none): each stage alone, the renderer's
     floor, and the frame loop of the render command."""
-    done = subprocess.run([sys.executable, "-m", "dragon_mj.render.timing", "--frames", "3", "--repeats", "1",
+    done = subprocess.run([sys.executable, "-m", "dragon_mj.benchmark", "--render", "--frames", "3", "--repeats", "1",
                            "--width", "160", "--height", "90", "--start", "100"], cwd=REPO, env=_env(),
                           capture_output=True, text=True, timeout=SUBPROCESS_TIMEOUT_S)
     assert done.returncode == 0, done.stderr[-3000:]
@@ -178,7 +181,7 @@ def test_timing_prints_each_stage_and_the_frame_loop():
     for words in ("160x90, 223 benches, 3 frames", "mjr_render", "draw", "readPixels", "overlay", "encoder",
                   "empty scene", "frame loop as python -m dragon_mj.render runs it", "cores busy"):
         assert words in out, out
-    bad = subprocess.run([sys.executable, "-m", "dragon_mj.render.timing", "--frames", "-1"], cwd=REPO, env=_env(),
+    bad = subprocess.run([sys.executable, "-m", "dragon_mj.benchmark", "--render", "--frames", "-1"], cwd=REPO, env=_env(),
                          capture_output=True, text=True, timeout=SUBPROCESS_TIMEOUT_S)
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr
 
@@ -188,7 +191,7 @@ def test_gl_error_names_the_missing_packages(monkeypatch):
     monkeypatch.setattr(gl, "probe_gl", lambda backend: (False, f"{backend} cannot start"))
     monkeypatch.setattr(gl, "missing_gl_packages", lambda: ["libegl-mesa0", "libosmesa6"])
     monkeypatch.setenv("MUJOCO_GL", "egl")
-    with pytest.raises(render.GLUnavailable) as err:
+    with pytest.raises(render.gl.GLUnavailable) as err:
         gl.choose_gl()
     message = str(err.value)
     assert "\n" not in message
@@ -287,9 +290,10 @@ def test_dragon_is_where_the_kinematics_puts_it():
     result = run_python("""
         import json
         import numpy as np
-        from dragon_mj import render
-        from dragon_mj.render.cameras import project
-        clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=100.0, end_s=100.5, fps=2, speedup=1,
+        from dragon_mj.outputs.render.cameras import project
+        from dragon_mj.outputs import render
+        import dragon_mj.outputs.render.clip, dragon_mj.outputs.render.gl, dragon_mj.outputs.render.spec
+        clip = render.clip.prepare_clip(render.spec.ClipSpec(scene="coil", start_s=100.0, end_s=100.5, fps=2, speedup=1,
                                                    width=640, height=360))
         import mujoco
         model, data = clip.model, clip.sim.data
@@ -325,8 +329,9 @@ def test_top_view_frames_are_the_same_without_mipmaps():
     result = run_python("""
         import json
         import numpy as np
-        from dragon_mj import render
-        clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=0.0, end_s=400.0, fps=0.01, speedup=1,
+        from dragon_mj.outputs import render
+        import dragon_mj.outputs.render.clip, dragon_mj.outputs.render.gl, dragon_mj.outputs.render.spec
+        clip = render.clip.prepare_clip(render.spec.ClipSpec(scene="coil", start_s=0.0, end_s=400.0, fps=0.01, speedup=1,
                                                    width=640, height=360))
         import mujoco
         from OpenGL import GL
@@ -351,16 +356,17 @@ def test_first_contact_is_red_ringed_with_an_inset_and_held(tmp_path):
     result = run_python(f"""
         import json
         import numpy as np
-        from dragon_mj import render
-        from dragon_mj.render.cameras import project
-        from dragon_mj.render import clip as clip_module, colors
+        from dragon_mj.outputs.render.cameras import project
+        from dragon_mj.outputs import render
+        import dragon_mj.outputs.render.clip, dragon_mj.outputs.render.gl, dragon_mj.outputs.render.spec
+        from dragon_mj.outputs.render import clip as clip_module, colors
 
         def fake_contact(model_path, scenario):
-            from dragon_mj.search.termination import Termination
+            from dragon_mj.questions.termination import Termination
             return Termination(101.25, (1, 9), None)
 
         clip_module.find_first_contact = fake_contact
-        clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=100.0, end_s=102.0, fps=2, speedup=1,
+        clip = render.clip.prepare_clip(render.spec.ClipSpec(scene="coil", start_s=100.0, end_s=102.0, fps=2, speedup=1,
                                                    width=320, height=180))
         import mujoco
         with mujoco.Renderer(clip.model, 180, 320) as renderer:
@@ -427,11 +433,12 @@ def test_a_narrower_board_class_renders_narrower_benches(tmp_path):
     result = run_python(f"""
         import json
         import numpy as np
-        from dragon_mj import render
-        from dragon_mj.render.cameras import project
+        from dragon_mj.outputs.render.cameras import project
+        from dragon_mj.outputs import render
+        import dragon_mj.outputs.render.clip, dragon_mj.outputs.render.gl, dragon_mj.outputs.render.spec
         counts, widths = [], []
         for path in (None, {str(narrow)!r}):
-            clip = render.prepare_clip(render.ClipSpec(scene="coil", start_s=100.0, end_s=100.5, fps=2, speedup=1,
+            clip = render.clip.prepare_clip(render.spec.ClipSpec(scene="coil", start_s=100.0, end_s=100.5, fps=2, speedup=1,
                                                        width=320, height=180), model_path=path)
             import mujoco
             model = clip.model
@@ -462,8 +469,8 @@ def test_turn_scene_renders(tmp_path):
 
 def test_default_clips_render_both_scenes(tmp_path):
     """The batch command's entry point: each default clip renders and decodes."""
-    written = render.default_clips(out_dir=tmp_path, progress=False, fps=1.0, speedup=100.0, width=160, height=90)
-    expected = render.SCENES
+    written = render.batch_clips.default_clips(out_dir=tmp_path, progress=False, fps=1.0, speedup=100.0, width=160, height=90)
+    expected = render.scenes.SCENES
     assert [p.name for p in written] == [f"{scene}_top.mp4" for scene in expected]
     for path in written:
         frames = read_video(path)
@@ -472,7 +479,8 @@ def test_default_clips_render_both_scenes(tmp_path):
 
 def test_the_stage_takes_any_dragon_model(tmp_path):
     """A 40-bench dragon with shorter boards renders on the same stage, every bench in the top view."""
-    from dragon_mj.model import DragonDesign, generate
+    from dragon_mj.cli.model import generate
+    from dragon_mj.model.generate import DragonDesign
 
     model = generate(DragonDesign(benches=40, body_length_m=1.5), tmp_path / "small_dragon.xml")
     out = tmp_path / "small.mp4"

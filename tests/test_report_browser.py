@@ -37,7 +37,8 @@ _HEAD_BENCH_ON_SCREEN = """() => {
 
 @pytest.fixture(scope="module")
 def page_path(tmp_path_factory, dragon) -> Path:
-    from dragon_mj import api, report
+    from dragon_mj import api
+    from dragon_mj.outputs import report
     from dragon_mj.scenario import Scenario
 
     scenario = Scenario()

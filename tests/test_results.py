@@ -9,7 +9,9 @@ import openpyxl
 import pytest
 
 from conftest import DEFAULT_MODEL
-from dragon_mj import api, run, tables
+from dragon_mj import api
+from dragon_mj.cli import run
+from dragon_mj.questions import tables
 
 
 def _sheet_rows(path, sheet):
@@ -75,7 +77,7 @@ def test_unknown_question_is_a_one_line_error(tmp_path, capsys):
 
 
 def test_result4_has_the_templates_layout(answers, templates, tmp_path):
-    from dragon_mj.xlsx import write_workbook
+    from dragon_mj.outputs.xlsx import write_workbook
 
     q4 = answers(4)
     path = write_workbook(tmp_path / "result4.xlsx", q4.tables)

@@ -24,9 +24,9 @@ import openpyxl
 import pytest
 
 from conftest import DEFAULT_MODEL
-from dragon_mj import cli, run
-from dragon_mj.cli import Terminated
-from dragon_mj.files import MANIFEST, PREVIOUS
+from dragon_mj.cli import common as cli, run
+from dragon_mj.cli.common import Terminated
+from dragon_mj.outputs.files import MANIFEST, PREVIOUS
 from dragon_mj.scenario import Scenario, ScenarioError, flag_fields
 
 LIMIT_S = 10
@@ -199,7 +199,7 @@ def test_a_non_finite_number_in_the_model_is_one_line_naming_element_and_attribu
 def test_the_quick_look_for_non_finite_numbers_misses_none(text, suspect):
     # loading._check_numbers reads every attribute only when the text might hold a number that is not finite.
     import math
-    from dragon_mj.loading import _may_not_be_finite, _numbers
+    from dragon_mj.model.loading import _may_not_be_finite, _numbers
     data = text.encode()
     assert _may_not_be_finite(data) == suspect
     if not suspect:
@@ -338,7 +338,7 @@ def test_a_killed_run_leaves_the_earlier_set_and_the_next_run_clears_its_staging
 
 def test_other_outputs_join_the_set_through_publish_set(tmp_path):
     """The API that figures and a report page use: a subfolder output is part of the set and moves with it."""
-    from dragon_mj.files import ResultSetError, publish_set
+    from dragon_mj.outputs.files import ResultSetError, publish_set
 
     out = tmp_path / "o"
     with publish_set(out) as first:
@@ -369,7 +369,8 @@ def test_the_report_reads_as_the_workbooks(dragon, capsys):
     """The printed tables carry the workbooks' row labels, aligned by display width with CJK text."""
     import unicodedata
 
-    from dragon_mj import api, tables
+    from dragon_mj import api
+    from dragon_mj.questions import tables
 
     answer = api.question1(dragon)
     run.print_report(answer)
@@ -387,7 +388,7 @@ def test_the_report_reads_as_the_workbooks(dragon, capsys):
 
 def test_summary_json_keeps_chinese_labels_readable(tmp_path, dragon):
     from dragon_mj import api
-    from dragon_mj.files import publish_set
+    from dragon_mj.outputs.files import publish_set
 
     with publish_set(tmp_path / "o") as results:
         run.write_results(results, DEFAULT_MODEL, dragon.geometry.benches, [api.question5(dragon)])
@@ -399,7 +400,7 @@ def test_summary_json_keeps_chinese_labels_readable(tmp_path, dragon):
 def test_a_signal_waits_for_the_end_of_a_held_block_whichever_thread_takes_it():
     """The operating system may hand SIGINT to any thread (numpy's BLAS threads are there in a run): a
     block that must not be cut (creating the staging folder and owning it, removing it) still ends first."""
-    from dragon_mj.files import _signals_blocked
+    from dragon_mj.outputs.files import _signals_blocked
 
     go, sent = threading.Event(), threading.Event()
 
@@ -468,15 +469,15 @@ runpy.run_module(module, run_name="__main__", alter_sys=True)
 @pytest.mark.parametrize("module, trigger, args, outcome", [
     ("dragon_mj.run", "mujoco", ["--out", "out"], "no result written"),
     ("dragon_mj.model", "mujoco", ["--out", "out.xml"], "nothing written"),
-    ("dragon_mj.bench", "mujoco", ["--questions", "1"], "nothing written"),
-    ("dragon_mj.timing", "mujoco", ["--questions", "1"], "nothing written"),
+    ("dragon_mj.benchmark", "mujoco", ["--questions", "1"], "nothing written"),
+    ("dragon_mj.benchmark", "mujoco", ["--questions", "1"], "nothing written"),
     ("dragon_mj.sweep", "pandas", ["--out", "out", "--pitch", "0.5,0.55"], "nothing written"),
     # (The render command imports MuJoCo only once it has chosen its OpenGL backend, the viewer with its
     # window library: numpy comes first.)
     ("dragon_mj.render", "numpy", ["--out", "out.mp4"], "no file written"),
     ("dragon_mj.view", "numpy", ["--exit-after", "1"], "nothing shown"),
-    ("dragon_mj.render.timing", "numpy", [], "nothing written"),
-    ("dragon_mj.sweep.timing", "pandas", [], "nothing written")])
+    ("dragon_mj.benchmark", "numpy", ["--render"], "nothing written"),
+    ("dragon_mj.benchmark", "pandas", ["--sweep"], "nothing written")])
 def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, status, words, module, trigger, args,
                                                         outcome):
     proc = subprocess.run([sys.executable, "-c", _SIGNAL_DURING_IMPORT, signame, trigger, module, *args],
@@ -488,7 +489,7 @@ def test_a_signal_while_the_command_imports_is_one_line(tmp_path, signame, statu
 
 _SIGNAL_BEFORE_WRITING = """
 import os, runpy, signal, sys
-import dragon_mj.files as files
+import dragon_mj.outputs.files as files
 real_write, signum = files.write_text_atomic, getattr(signal, sys.argv[1])
 
 def signalling_write(*args, **kwargs):             # the model is generated: the signal comes before it is written

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from dragon_mj.coil import CoilIn
+from dragon_mj.kinematics.coil import CoilIn
 from dragon_mj.scenario import Scenario
 from reference.rectangles import bench_corners, signed_distance
 
@@ -178,7 +178,7 @@ def test_boards_model_distances_equal_the_full_model(dragon):
 
 def test_the_probe_is_posed_as_free_joints_would_pose_it(dragon):
     # The oracle's probe bodies sit on a slide joint held at 0 and are posed through body_pos/body_quat
-    # (dragon_mj.oracle_models): bench k is body k + 1 and geom k, and each capsule lands where a free
+    # (dragon_mj.driver.oracle_models): bench k is body k + 1 and geom k, and each capsule lands where a free
     # joint with the same coordinates puts it, to the bit.
     import mujoco
     oracle = dragon.oracle

@@ -7,10 +7,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from dragon_mj import chain
+from dragon_mj.kinematics import chain
 from dragon_mj.scenario import Scenario
-from dragon_mj.search.speed import SpeedLimitError, find_speed_limit, scan_window_m
-from dragon_mj.turn import TurnMotion
+from dragon_mj.questions.speed import SpeedLimitError, find_speed_limit, scan_window_m
+from dragon_mj.kinematics.turn import TurnMotion
 
 SCENARIO = Scenario()
 

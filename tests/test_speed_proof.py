@@ -10,12 +10,14 @@ import numpy as np
 import pytest
 
 from reference.march import march_speed_ratios
-from dragon_mj import api, chain
-from dragon_mj.model import DragonDesign
+from dragon_mj import api
+from dragon_mj.kinematics import chain
+from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search import peak_proof, speed
-from dragon_mj.search.peak_proof import Samples, interval_bounds, prove_peak
-from dragon_mj.search.speed import _maximise, find_speed_limit, scan_window_m, unit_speed_motion
+from dragon_mj.proofs import peak_proof
+from dragon_mj.questions import speed
+from dragon_mj.proofs.peak_proof import Samples, interval_bounds, prove_peak
+from dragon_mj.questions.speed import _maximise, find_speed_limit, scan_window_m, unit_speed_motion
 
 # The wide dragon with a long head bench, on the gentler S-curve it can walk.
 OTHER_DESIGN = DragonDesign(width_m=0.35, hole_offset_m=0.30, head_length_m=3.0)

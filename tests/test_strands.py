@@ -10,12 +10,12 @@ import pytest
 
 from reference import rectangles as rect_reference
 from dragon_mj import api
-from dragon_mj.model import DragonDesign
+from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search.clearance import CoilScan
-from dragon_mj.search.speed import scan_window_m, unit_speed_motion
-from dragon_mj.search.strands import alike_behind_head, certify_strands
-from dragon_mj.search.turnaround import check_turn, scan_horizon_s
+from dragon_mj.proofs.clearance import CoilScan
+from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.proofs.strands import alike_behind_head, certify_strands
+from dragon_mj.questions.turnaround import check_turn, scan_horizon_s
 
 
 def _handle_s(motion, head_s: float, handle: int) -> float:
@@ -120,8 +120,8 @@ def test_every_board_stays_inside_its_swept_spiral_ranges(dragon):
     """Dense moments inside intervals of the turn (boards on the spirals and on the S-curve): every point of
     every board has rho, eta and Theta (its winding followed from the interval's start) inside the ranges
     the certificate sweeps."""
-    from dragon_mj.search.spiral import spiral_boxes
-    from dragon_mj.search.strands import sweep
+    from dragon_mj.proofs.spiral import spiral_boxes
+    from dragon_mj.proofs.strands import sweep
 
     motion = unit_speed_motion(dragon.geometry, Scenario())
     g, p = dragon.geometry, Scenario().turn_pitch_m
@@ -155,7 +155,7 @@ def test_every_board_stays_inside_its_swept_spiral_ranges(dragon):
 def test_front_bench_bounds_hold_against_the_exact_rectangle_distance(dragon):
     """The front benches' branch and bound rests on two bounds: capsule distances below the exact distance,
     and a rate bound above the distance's finite-difference rate (checked on the turn, S-curve included)."""
-    from dragon_mj.search.probe import _Kinematics, _pairs
+    from dragon_mj.proofs.probe import _Kinematics, _pairs
 
     g = dragon.geometry
     motion = unit_speed_motion(g, Scenario())

@@ -17,12 +17,13 @@ import pandas as pd
 import pytest
 
 from dragon_mj import api
-from dragon_mj.model import DragonDesign
+from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.sweep import AxisError, SweepError, run_sweep
-from dragon_mj.sweep.__main__ import main
-from dragon_mj.sweep.axes import configuration, parameters, parse_axes
-from dragon_mj.sweep.engine import MAX_CONFIGURATIONS
+from dragon_mj.outputs.sweep.axes import AxisError
+from dragon_mj.outputs.sweep.engine import SweepError, run_sweep
+from dragon_mj.cli.sweep import main
+from dragon_mj.outputs.sweep.axes import configuration, parameters, parse_axes
+from dragon_mj.outputs.sweep.engine import MAX_CONFIGURATIONS
 
 distributed = pytest.importorskip("distributed")
 
@@ -187,7 +188,7 @@ def test_infeasible_configurations_are_rows_with_reasons_and_the_heat_map(tmp_pa
     """The command on its own LocalCluster: no termination and bad geometry are rows; a PNG heat map."""
     from PIL import Image
 
-    from dragon_mj.sweep.figures import FIGURE_SIZE_PX, heat_map
+    from dragon_mj.outputs.sweep.figures import FIGURE_SIZE_PX, heat_map
 
     out = tmp_path / "sweep"
     status = main(["--out", str(out), "--workers", "1", "--benches", str(BENCHES), "--width", "0.25",
@@ -226,7 +227,7 @@ def test_sweep_questions_are_checked():
 
 def test_a_reused_dragon_answers_as_a_fresh_one():
     """A worker keeps its last dragon for the next configuration of the same design: same numbers."""
-    from dragon_mj.sweep import task
+    from dragon_mj.outputs.sweep import task
 
     first, second = (configuration({"benches": BENCHES, "pitch": p}) for p in (0.55, 0.5))
     task.answer_configuration(first.design, first.scenario, [2])
@@ -238,7 +239,7 @@ def test_a_reused_dragon_answers_as_a_fresh_one():
 
 def test_one_axis_is_a_line_plot_and_three_axes_one_map_per_value(tmp_path):
     """The figures of a made-up table (no computing): what is drawn for one and for three swept axes."""
-    from dragon_mj.sweep.figures import draw, line_plot
+    from dragon_mj.outputs.sweep.figures import draw, line_plot
 
     axes = parse_axes({"--pitch": "0.45,0.5,0.55"})
     frame = pd.DataFrame({"pitch": [0.45, 0.5, 0.55], "termination_time_s": [200.0, None, 412.0],
@@ -264,7 +265,7 @@ def test_the_default_configuration_is_the_default_model():
     The in-memory model and the XML file differ by the XML text's rounding of
     body positions (below 1e-12 m), so the answers agree far inside 1e-6.
     """
-    from dragon_mj.sweep.task import answer_configuration
+    from dragon_mj.outputs.sweep.task import answer_configuration
 
     config = configuration({})
     swept = answer_configuration(config.design, config.scenario, [2, 5])["answers"]

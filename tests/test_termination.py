@@ -7,13 +7,14 @@ import math
 import numpy as np
 import pytest
 
-from dragon_mj import tables
-from dragon_mj.coil import CoilIn
-from dragon_mj.model import DragonDesign, generate
+from dragon_mj.questions import tables
+from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.cli.model import generate
+from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search import bounds, clearance
-from dragon_mj.search.termination import NoTerminationError, find_termination
-from dragon_mj.sim import DragonSim
+from dragon_mj.proofs import bounds, clearance
+from dragon_mj.questions.termination import NoTerminationError, find_termination
+from dragon_mj.driver.sim import DragonSim
 from reference.scalar_chain import chain_points
 
 PUBLISHED_TIME_S = 412.473838

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from dragon_mj import chain
+from dragon_mj.kinematics import chain
 from dragon_mj.scenario import Scenario
-from dragon_mj.turn import TurnError, TurnMotion, build_turn, lengths_by_ratio, turn_path
+from dragon_mj.kinematics.turn import TurnError, TurnMotion, build_turn, lengths_by_ratio, turn_path
 from reference import march
 
 SCENARIO = Scenario()

@@ -12,13 +12,14 @@ import numpy as np
 import pytest
 
 from reference import rectangles as rect_reference
-from dragon_mj import api, chain
-from dragon_mj.model import DragonDesign, build_spec
+from dragon_mj import api
+from dragon_mj.kinematics import chain
+from dragon_mj.model.generate import DragonDesign, build_spec
 from dragon_mj.scenario import Scenario
-from dragon_mj.search.continuity import check_continuity, fold_margins, nearest_root_proved
-from dragon_mj.search.speed import scan_window_m, unit_speed_motion
-from dragon_mj.search.turnaround import TurnInfeasibleError, check_turn
-from dragon_mj.sim import DragonSim
+from dragon_mj.proofs.continuity import check_continuity, fold_margins, nearest_root_proved
+from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.questions.turnaround import TurnInfeasibleError, check_turn
+from dragon_mj.driver.sim import DragonSim
 
 # The issue's tight turn: a long, wide head bench on an S-curve whose small arc is narrower than it.
 TIGHT_DESIGN = DragonDesign(width_m=0.35, hole_offset_m=0.30, head_length_m=3.0)
@@ -58,9 +59,9 @@ def test_the_front_clearance_solves_each_moment_as_far_as_its_pairs_reach_and_me
                                                                                            monkeypatch):
     """Moments off the grid are solved in groups up to their farthest pair's bench, the boards beyond kept
     as posed before: the same distances as one solve of every moment up to the farthest pair of all."""
-    from dragon_mj.search import probe
-    from dragon_mj.search.clearance import CoilScan
-    from dragon_mj.search.turnaround import scan_horizon_s
+    from dragon_mj.proofs import probe
+    from dragon_mj.proofs.clearance import CoilScan
+    from dragon_mj.questions.turnaround import scan_horizon_s
 
     motion = unit_speed_motion(dragon.geometry, Scenario())
     start, end = scan_window_m(motion)

@@ -17,9 +17,9 @@ import openpyxl
 import pytest
 
 from conftest import DEFAULT_MODEL, REPO
-from dragon_mj.geometry import read_geometry
+from dragon_mj.model.readback import read_geometry
 from dragon_mj.scenario import Scenario
-from dragon_mj.turn import TurnMotion
+from dragon_mj.kinematics.turn import TurnMotion
 from reference import rectangles as rect_reference
 from reference import scalar_chain
 from reference.march import march_chain

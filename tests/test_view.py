@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dragon_mj import view
-from dragon_mj.render import colors
+from dragon_mj.cli import view
+from dragon_mj.outputs.render import colors
 
 REPO = Path(__file__).resolve().parents[1]
 TIMEOUT_S = 300

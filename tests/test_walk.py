@@ -1,4 +1,4 @@
-"""Bench 1's walk (dragon_mj.search.walk): its premise, its proof, and that it refuses what an exact test
+"""Bench 1's walk (dragon_mj.proofs.walk): its premise, its proof, and that it refuses what an exact test
 shows is not kept."""
 
 from __future__ import annotations
@@ -8,11 +8,11 @@ import pytest
 
 from reference import rectangles as rect_reference
 from dragon_mj import api
-from dragon_mj.model import DragonDesign
+from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.search.speed import scan_window_m, unit_speed_motion
-from dragon_mj.search.turnaround import check_turn, scan_horizon_s
-from dragon_mj.search.walk import WALK_BENCHES, certify_walk
+from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.questions.turnaround import check_turn, scan_horizon_s
+from dragon_mj.proofs.walk import WALK_BENCHES, certify_walk
 
 
 def _handle_s(motion, head_s: float, handle: int) -> float:
@@ -118,7 +118,7 @@ def test_too_short_a_dragon_is_left_to_the_strands():
 def test_the_front_benches_pair_only_benches_that_can_come_near(dragon, default_walk):
     """The benches the front benches' proof leaves out are farther than DISTMAX_M from benches 0 and 1, at
     moments through its window (exact rectangle distances); at 600 benches it pairs the same number."""
-    from dragon_mj.search.probe import DISTMAX_M, benches_near_fronts
+    from dragon_mj.proofs.probe import DISTMAX_M, benches_near_fronts
 
     motion, limits, _ = default_walk
     g = dragon.geometry

@@ -12,8 +12,9 @@ import openpyxl
 import pandas as pd
 import pytest
 
-from dragon_mj import tables, xlsx
-from dragon_mj.xlsx import write_workbook
+from dragon_mj.questions import tables
+from dragon_mj.outputs import xlsx
+from dragon_mj.outputs.xlsx import write_workbook
 
 # Whole millionths (the tables' values), written "%.6f"; and values that are not, written "%.16G".
 MILLIONTHS = [-0.0, 0.0, 1.0, -3.0, 1e-6, -1e-6, 4.420274, 9.123456, -5.305444, 1234.5, 999999999.999999,

@@ -1,4 +1,4 @@
-"""An arc-length march along any path: each handle found independently of dragon_mj.chain."""
+"""An arc-length march along any path: each handle found independently of dragon_mj.kinematics.chain."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ WIDTH_M = 1e-13
 
 
 def march_arclengths(path, head_s: float, distances, reach: float = 3.0) -> np.ndarray:
-    """Independent of dragon_mj.chain: each handle's arc length (m), found by stepping back along the arc
+    """Independent of dragon_mj.kinematics.chain: each handle's arc length (m), found by stepping back along the arc
     length (1 cm steps, at most ``reach`` handle distances) to the first point farther than the handle
     distance, then cutting that bracket into ``SECTIONS`` parts at a time, keeping the part where the chord
     first exceeds the handle distance, down to ``WIDTH_M`` (or four float steps at that arc length)."""

@@ -1,4 +1,4 @@
-"""A plain scalar reference for the coil-in chain, independent of dragon_mj.chain.
+"""A plain scalar reference for the coil-in chain, independent of dragon_mj.kinematics.chain.
 
 One handle at a time, one time at a time: walk outward along the spiral in
 small angle steps until the chord exceeds the handle distance, then bisect.

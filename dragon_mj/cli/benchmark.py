@@ -1,0 +1,132 @@
+"""Timing figures: ``python -m dragon_mj.benchmark [--benches N | --model PATH] [--json]``.
+
+Prints, in seconds: generating the dragon (with ``--benches N``: the model
+text of an N-bench dragon with the default sizes, made in memory), loading it
+(compiling it and building the driver with its collision oracle), each
+question's computation (best of ``--repeats`` runs; questions 4 and 5 each
+with the turn-around's proof, which a run does once for both, and which is
+also timed alone), writing the result
+workbooks (into a temporary folder), and the peak resident memory of the
+process. With ``--json`` the last line is one JSON object of these figures.
+"""
+
+from __future__ import annotations
+
+from dragon_mj.cli import startup
+
+
+import json
+import resource
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from dragon_mj import api
+from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, signal_exit, sigterm_as_exception
+from dragon_mj.errors import DragonError
+from dragon_mj.model.loading import model_from_text
+from dragon_mj.model.generate import FLAGS, MAX_BENCHES, DragonDesign, default_model_path, model_text
+from dragon_mj.scenario import Scenario
+from dragon_mj.driver.sim import DragonSim, load_model
+from dragon_mj.outputs.xlsx import write_workbook
+
+
+def best_of(fn, repeats: int) -> tuple[float, object]:
+    """Smallest wall time (s) of ``repeats`` calls of ``fn``, and the last call's result."""
+    best, out = float("inf"), None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - start)
+    return best, out
+
+
+def peak_memory_mib() -> float:
+    """Peak resident memory of this process so far (MiB)."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def _parser() -> OneLineParser:
+    p = OneLineParser(prog="python -m dragon_mj.benchmark", description=__doc__.splitlines()[0])
+    source = p.add_mutually_exclusive_group()
+    source.add_argument("--benches", type=int, default=None,
+                        help=f"time a generated dragon of this many benches, 2 to {MAX_BENCHES}, default sizes")
+    source.add_argument("--model", type=Path, default=None, help="dragon MJCF model (default: the bench dragon)")
+    p.add_argument("--questions", default="1,2,3,4,5", help="questions to time, comma-separated (%(default)s)")
+    p.add_argument("--repeats", type=int, default=1, help="runs per question, best taken (%(default)s)")
+    p.add_argument("--json", action="store_true", help="end with one line of JSON")
+    return p
+
+
+def _questions(text: str) -> list[int]:
+    parts = text.split(",")
+    if not all(part.isascii() and part.isdigit() for part in parts):
+        raise ValueError(f"--questions takes question numbers separated by commas, got {text!r}")
+    numbers = [int(part) for part in parts]
+    unknown = [q for q in numbers if q not in api.QUESTIONS]
+    if unknown:
+        raise ValueError(f"unknown question {unknown[0]} in --questions (there are 1 to 5)")
+    return numbers
+
+
+def main(argv: list[str] | None = None) -> int:
+    startup.release()
+    args = _parser().parse_args(argv)
+    try:
+        with sigterm_as_exception():
+            return _bench(args)
+    except (DragonError, ValueError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt as err:          # Ctrl-C, or SIGTERM (cli.Terminated)
+        return signal_exit(err, "the figures so far are above")
+
+
+def _bench(args) -> int:
+    """The timings of ``args`` (see the module), printed; the exit status."""
+    if args.repeats < 1:
+        raise ValueError("--repeats must be at least 1")
+    questions = _questions(args.questions)
+    figures: dict[str, float] = {}
+    if args.benches is not None:
+        design = DragonDesign(benches=args.benches)
+        design.validate(FLAGS)
+        start = time.perf_counter()
+        text = model_text(design)
+        figures["generate"] = time.perf_counter() - start
+        start = time.perf_counter()
+        dragon = DragonSim(model_from_text(text))
+    else:
+        path = default_model_path() if args.model is None else args.model
+        start = time.perf_counter()
+        dragon = DragonSim(load_model(path))
+    figures["load"] = time.perf_counter() - start
+    label = f"{dragon.geometry.benches} benches"
+    for key in figures:
+        print(f"{key:>9}: {figures[key]:10.3f} s ({label})", flush=True)
+    scenario = Scenario()
+    answers = {}
+    for q in questions:
+        seconds, answers[q] = best_of(lambda: api.QUESTIONS[q](api.forget_turn_checks(dragon), scenario),
+                                      args.repeats)
+        figures[f"q{q}"] = seconds
+        print(f"{'question ' + str(q):>9}: {seconds:10.3f} s (best of {args.repeats})", flush=True)
+    if 4 in questions or 5 in questions:
+        seconds, _ = best_of(lambda: api.turn_check(api.forget_turn_checks(dragon), scenario), args.repeats)
+        figures["turn_proof"] = seconds
+        print(f"{'of which':>9}: {seconds:10.3f} s the turn-around's proof, in each of questions 4 and 5 "
+              "above (a run proves it once for both)", flush=True)
+    with tempfile.TemporaryDirectory() as folder:
+        start = time.perf_counter()
+        for answer in answers.values():
+            if answer.workbook:
+                write_workbook(Path(folder) / answer.workbook, answer.tables)
+        figures["workbooks"] = time.perf_counter() - start
+    print(f"{'workbooks':>9}: {figures['workbooks']:10.3f} s (questions {', '.join(map(str, questions))})")
+    figures["peak_mib"] = peak_memory_mib()
+    print(f"{'memory':>9}: {figures['peak_mib']:10.0f} MiB peak resident")
+    if args.json:
+        print(json.dumps({"benches": dragon.geometry.benches, **figures}))
+    return 0
+

@@ -1,0 +1,70 @@
+"""``python -m dragon_mj.model``: write a dragon MJCF model generated with MjSpec (:mod:`dragon_mj.model.generate`)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from dragon_mj.cli import startup
+from dragon_mj.cli.common import OneLineParser, signal_exit, sigterm_as_exception
+from dragon_mj.model.generate import FLAGS, MAX_BENCHES, REPO_MODEL_PATH, DragonDesign, model_text
+from dragon_mj.outputs.files import write_text_atomic
+
+
+def generate(design: DragonDesign, out: Path) -> Path:
+    """Build, compile (to check it) and write the model XML; return the path."""
+    write_text_atomic(out, model_text(design))
+    return out
+
+
+def _parser() -> OneLineParser:
+    d = DragonDesign()
+    p = OneLineParser(prog="python -m dragon_mj.model",
+                      description="Generate the bench dragon MJCF model with MjSpec.")
+    p.add_argument("--out", type=Path, default=None,
+                   help=f"output XML; without it, --overwrite writes {REPO_MODEL_PATH}")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace the output file even when it differs from what is generated (hand edits are lost)")
+    p.add_argument("--benches", type=int, default=d.benches,
+                   help=f"benches, head and tail included, 2 to {MAX_BENCHES} (%(default)s)")
+    p.add_argument("--head-length", type=float, default=d.head_length_m, help="head board length, m (%(default)s)")
+    p.add_argument("--body-length", type=float, default=d.body_length_m, help="body board length, m (%(default)s)")
+    p.add_argument("--tail-length", type=float, default=None, help="tail board length, m (default: --body-length)")
+    p.add_argument("--width", type=float, default=d.width_m, help="board width, m (%(default)s)")
+    p.add_argument("--hole-offset", type=float, default=d.hole_offset_m,
+                   help="hole centre to nearest board end, m (%(default)s)")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    startup.release()
+    written = None
+    try:
+        with sigterm_as_exception():
+            args = _parser().parse_args(argv)
+            design = DragonDesign(benches=args.benches, head_length_m=args.head_length,
+                                  body_length_m=args.body_length, tail_length_m=args.tail_length,
+                                  width_m=args.width, hole_offset_m=args.hole_offset)
+            design.validate(FLAGS)
+            if args.out is None and not args.overwrite:
+                raise ValueError(f"give --out FILE, or --overwrite to rewrite the shipped model {REPO_MODEL_PATH}")
+            out = REPO_MODEL_PATH if args.out is None else args.out
+            if str(out) == "" or out.is_dir():
+                raise ValueError(f"--out {str(out)!r} is not a file name; give one ending in .xml")
+            text = model_text(design)
+            if out.exists() and not args.overwrite:
+                if not out.is_file():
+                    raise ValueError(f"--out {out} is not a regular file")
+                if out.read_bytes() != text.encode("utf-8"):
+                    raise ValueError(f"{out} exists and differs from the generated model (hand edits?); "
+                                     "pass --overwrite to replace it, or choose another --out")
+            write_text_atomic(out, text)
+            written = out
+            print(f"wrote {out} ({design.benches} benches)")
+    except (ValueError, OSError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt as err:          # Ctrl-C, or SIGTERM (cli.Terminated)
+        return signal_exit(err, "nothing written" if written is None else f"{written} was written")
+    return 0
+

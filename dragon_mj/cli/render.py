@@ -1,0 +1,151 @@
+"""The command line ``python -m dragon_mj.render``: its flags, both ways (parsed, and written for a
+:class:`ClipSpec`), and :func:`main`.
+
+Exit status: 0 on success, 2 on bad input (one line on stderr), 1 when this
+machine cannot render (one line naming the missing Debian packages) or ffmpeg
+fails, 130 on Ctrl-C and 143 on SIGTERM; on any failure no file is left at the
+output path, not even a temporary one.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Sequence
+
+from dragon_mj.cli import startup
+from dragon_mj.cli.common import EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_argv, scenario_from_args, signal_exit, sigterm_as_exception
+from dragon_mj.errors import DragonError
+from dragon_mj.scenario import Scenario
+from dragon_mj.outputs.render.cameras import CAMERAS
+from dragon_mj.outputs.render.clip import render_clip
+from dragon_mj.outputs.render.encode import EncodeError
+from dragon_mj.outputs.render.gl import GLUnavailable
+from dragon_mj.outputs.render.scenes import SCENES
+from dragon_mj.outputs.render.spec import DEFAULT_FPS, DEFAULT_HEIGHT, DEFAULT_SPEEDUP, DEFAULT_WIDTH, ClipSpec
+
+EXIT_OK = 0
+EXIT_CANNOT_RENDER = 1
+# Scenario flags that change nothing in a picture (question 5's speed limit), not offered by the render commands.
+UNUSED_SCENARIO_FLAGS = ("--speed-limit",)
+
+
+def add_render_scenario_flags(parser: argparse.ArgumentParser) -> None:
+    """Add the scenario flags that change a picture (every one but UNUSED_SCENARIO_FLAGS), with the Scenario
+    defaults; the others keep their defaults."""
+    defaults = Scenario()
+    group = parser.add_argument_group("scenario (defaults: the problem's)")
+    for flag, field, text in SCENARIO_FLAGS:
+        if flag in UNUSED_SCENARIO_FLAGS:
+            parser.set_defaults(**{field: getattr(defaults, field)})
+            continue
+        group.add_argument(flag, dest=field, type=float, default=getattr(defaults, field),
+                           metavar=flag[2:].upper().replace("-", "_"), help=f"{text} (%(default)s)")
+
+
+def render_scenario_argv(scenario: Scenario) -> list[str]:
+    """The flags of :func:`add_render_scenario_flags` that reproduce ``scenario``."""
+    argv = scenario_argv(scenario)
+    pairs = [argv[k:k + 2] for k in range(0, len(argv), 2)]
+    return [word for pair in pairs if pair[0] not in UNUSED_SCENARIO_FLAGS for word in pair]
+
+
+def clip_argv(spec: ClipSpec, model_path: Path | None, scenario: Scenario) -> list[str]:
+    """The command-line flags that ask for ``spec`` on ``model_path`` with ``scenario``."""
+    argv = ["--scene", spec.scene, "--camera", spec.camera, "--fps", repr(spec.fps), "--speedup",
+            repr(spec.speedup), "--width", str(spec.width), "--height", str(spec.height),
+            "--out", str(spec.out_path())]
+    if spec.hold_s is not None:
+        argv += ["--hold", repr(spec.hold_s)]
+    if model_path is not None:
+        argv += ["--model", str(model_path)]
+    for flag, value in (("--start", spec.start_s), ("--end", spec.end_s)):
+        if value is not None:
+            argv += [flag, repr(value)]
+    return argv + render_scenario_argv(scenario)
+
+
+def add_dragon_flags(parser: argparse.ArgumentParser, start_help: str, end_help: str) -> None:
+    """Add the flags of every command that shows the dragon's motion (``python -m dragon_mj.render``,
+    ``dragon_mj.view``, ``dragon_mj.cli.render_timing``): ``--model``, ``--scene``, ``--start`` and ``--end``
+    (the scenario flags that change a picture come with :func:`add_render_scenario_flags`).
+
+    ``start_help`` and ``end_help`` say what the two times (s) are to this command; the scenes' defaults are
+    added to them.
+    """
+    defaults = Scenario()
+    parser.add_argument("--model", type=Path, default=None, help="dragon MJCF model (default: models/bench_dragon.xml)")
+    parser.add_argument("--scene", choices=SCENES, default="coil", help="coil (questions 1-2) or turn (question 4)")
+    parser.add_argument("--start", type=float, default=None,
+                        help=f"{start_help} (default: coil 0, turn {defaults.q4_start_s:g})")
+    parser.add_argument("--end", type=float, default=None,
+                        help=f"{end_help} (default: coil the first contact, turn {defaults.q4_end_s:g})")
+
+
+def add_frame_flags(parser: argparse.ArgumentParser) -> None:
+    """Add the flags of a clip's frames (``--fps``, ``--speedup``, ``--width``, ``--height``, ``--camera``), as
+    ``python -m dragon_mj.render`` and ``dragon_mj.cli.render_timing`` take them."""
+    parser.add_argument("--fps", type=float, default=DEFAULT_FPS, help="video frames per second (%(default)g)")
+    parser.add_argument("--speedup", type=float, default=DEFAULT_SPEEDUP,
+                        help="simulation seconds per video second (%(default)g)")
+    parser.add_argument("--width", type=int, default=DEFAULT_WIDTH, help="frame width, pixels, even (%(default)s)")
+    parser.add_argument("--height", type=int, default=DEFAULT_HEIGHT,
+                        help="frame height, pixels, even (%(default)s)")
+    parser.add_argument("--camera", choices=CAMERAS, default="top",
+                        help="top (coil: the whole dragon, zooming in as it coils; turn: the turn-around disc and "
+                             "the S-curve) or chase (follows the head)")
+
+
+def clip_spec(args: argparse.Namespace, **fields) -> ClipSpec:
+    """The :class:`ClipSpec` of the flags of :func:`add_dragon_flags` and :func:`add_frame_flags` in ``args``;
+    ``fields`` give the rest (``out``, ``hold_s``) or replace any."""
+    return ClipSpec(**{"scene": args.scene, "start_s": args.start, "end_s": args.end, "fps": args.fps,
+                       "speedup": args.speedup, "width": args.width, "height": args.height, "camera": args.camera,
+                       **fields})
+
+
+def clip_parser(prog: str, description: str, end_help: str) -> OneLineParser:
+    """A parser of a command that makes a clip's frames, with the flags of :func:`add_dragon_flags` (``--end``
+    saying ``end_help``) and :func:`add_frame_flags`; the command adds its own, then the scenario's
+    (:func:`add_render_scenario_flags`)."""
+    parser = OneLineParser(prog=prog, description=description)
+    add_dragon_flags(parser, "first frame's simulation time, s", end_help)
+    add_frame_flags(parser)
+    return parser
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of ``python -m dragon_mj.render`` (its flags mirror :class:`ClipSpec` and the scenario's)."""
+    p = clip_parser("python -m dragon_mj.render", "Render the bench dragon's coil-in or turn-around to an MP4, "
+                    "off-screen (EGL, else OSMesa).", "end of the clip, s, not itself a frame")
+    p.add_argument("--out", type=Path, default=None, help="output MP4 (default: render/<scene>_<camera>.mp4)")
+    p.add_argument("--hold", type=float, default=None,
+                   help="seconds of video to hold the first contact's frame (else the last frame); default 2 s "
+                        "when the clip shows the first contact, else 0")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_render_scenario_flags(p)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command on ``argv`` (default: ``sys.argv[1:]``); return its exit status (EXIT_*)."""
+    startup.release()
+    args = build_parser().parse_args(argv)
+    spec = clip_spec(args, out=args.out, hold_s=args.hold)
+    try:
+        # (A signal can surface wrapped, by ctypes converting a GL call's arguments under EGL, say: the block
+        # raises it as the signal.)
+        with sigterm_as_exception():
+            scenario = scenario_from_args(args)
+            result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
+    except (GLUnavailable, EncodeError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_CANNOT_RENDER
+    except KeyboardInterrupt as err:      # Ctrl-C, or SIGTERM (cli.Terminated): the one line, after a progress bar
+        return signal_exit(err, "no file written")
+    except (DragonError, OSError) as err:  # bad input: the model, the scenario, the flags, the times
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(result.summary_line())
+    return EXIT_OK

@@ -1,0 +1,312 @@
+"""The batch command: ``python -m dragon_mj.run`` answers the questions and writes the results.
+
+The results are one set (:func:`dragon_mj.outputs.files.publish_set`): every file
+carries the run's id (``run_id`` in summary.json, the workbooks' document
+properties), the set is built beside the output folder and swapped in whole,
+an earlier set that this run does not fully rewrite is moved into
+``previous/<its run id>/``, and a second run into the same folder while one
+is writing refuses in one line. Errors are one line on stderr and exit status
+2; SIGINT and SIGTERM leave the earlier results as they were and exit with
+130 and 143.
+
+Where there are two cores, forked second processes (:mod:`dragon_mj.cli.forked`)
+answer question 3 beside the others, share the figures and the page, and
+write the workbooks meanwhile; the same files as in one process
+(``--one-process``).
+"""
+
+from __future__ import annotations
+
+from dragon_mj.cli import startup
+
+
+import argparse
+import json
+import re
+import sys
+import time
+from pathlib import Path
+
+from dragon_mj import api
+from dragon_mj.cli import forked
+from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args, signal_exit, sigterm_as_exception
+from dragon_mj.errors import DragonError
+from dragon_mj.outputs.files import ResultSet, publish_set
+from dragon_mj.model.readback import ignored_collision_geoms
+from dragon_mj.model.generate import default_model_path
+from dragon_mj.scenario import Scenario
+from dragon_mj.outputs.xlsx import write_workbook
+
+_QUESTION_LIST = re.compile(r"[0-9]+(,[0-9]+)*")
+
+
+class UsageError(DragonError, ValueError):
+    """Bad command-line input."""
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = OneLineParser(
+        prog="python -m dragon_mj.run",
+        description="Answer the bench dragon questions (CUMCM 2024 A) on a MuJoCo dragon model and "
+                    "write result workbooks and summary.json.")
+    p.add_argument("--model", default=None,
+                   help=f"dragon MJCF model (default: {default_model_path()})")
+    p.add_argument("--out", default="results",
+                   help="output folder, written as one set; an earlier set it does not fully rewrite is moved "
+                        "into OUT/previous/ (default: %(default)s)")
+    p.add_argument("--questions", default=None,
+                   help="comma-separated question numbers (default: all: "
+                        f"{','.join(str(q) for q in sorted(api.QUESTIONS))})")
+    p.add_argument("--render", action="store_true",
+                   help="also render the default clips (coil-in to termination, turn-around) as MP4s in render/")
+    p.add_argument("--no-figures", action="store_true",
+                   help="do not write the figures (figures/*.png, *.svg) and report.html")
+    p.add_argument("--lang", choices=("en", "zh"), default="en",
+                   help="language of the figures' labels (zh needs Noto Sans CJK; default: %(default)s)")
+    p.add_argument("--one-process", action="store_true",
+                   help="do everything in this process (by default, where there are two cores, question 3, "
+                        "half the figures and the workbooks are done by second processes beside it)")
+    add_scenario_flags(p)
+    return p
+
+
+def parse_questions(text: str | None) -> list[int]:
+    """Question numbers from ``"1,2,4"`` (ASCII digits and single commas only); all known ones when None."""
+    known = ", ".join(str(q) for q in sorted(api.QUESTIONS))
+    if text is None:
+        return sorted(api.QUESTIONS)
+    if not _QUESTION_LIST.fullmatch(text):
+        raise UsageError(f"--questions takes question numbers separated by commas, like 1,2,4 (known: {known}); "
+                         f"got {text!r}")
+    out = set()
+    for part in text.split(","):
+        if int(part) not in api.QUESTIONS:
+            raise UsageError(f"unknown question '{part}' in --questions (known: {known})")
+        out.add(int(part))
+    return sorted(out)
+
+
+def print_report(answer: api.Answer) -> None:
+    """Print an answer's report tables and lines to stdout (columns aligned for CJK labels)."""
+    import pandas as pd
+
+    with pd.option_context("display.width", 200, "display.max_columns", 20, "display.float_format",
+                           "{:.6f}".format, "display.unicode.east_asian_width", True):
+        for title, body in answer.report:
+            print(f"\n{title}")
+            print(body.to_string() if isinstance(body, pd.DataFrame) else body)
+
+
+def workbook_properties(question: int, run_id: str) -> dict:
+    """The document properties of a result workbook: what it holds and the run that wrote it."""
+    return {"title": f"bench dragon, question {question}", "subject": "CUMCM 2024 A",
+            "keywords": f"run_id={run_id}", "comments": f"written by dragon_mj.run, run {run_id}"}
+
+
+def write_results(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer],
+                  beside: bool = False) -> forked.Forked | None:
+    """Write every answer's workbook and summary.json (this run's answers only) into the set.
+
+    With ``beside``, the workbooks are written by a forked second process, returned (the caller collects it
+    with ``result()`` and cancels it on its way out); else here, and None is returned.
+    """
+    books = [(results.path(a.workbook), a.tables, workbook_properties(a.question, results.run_id))
+             for a in answers if a.workbook]
+    summary = {"run_id": results.run_id, "model": str(model_path), "benches": benches}
+    summary.update({f"q{a.question}": a.summary for a in answers})
+    results.write_text("summary.json", json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
+    if beside and books:
+        return forked.Forked(_write_workbooks, books)
+    _write_workbooks(books)
+    return None
+
+
+def _write_workbooks(books: list) -> None:
+    """Write each (path, sheets, properties) workbook."""
+    for path, sheets, properties in books:
+        write_workbook(path, sheets, properties=properties)
+
+
+class QuestionFailed(DragonError):
+    """A question cannot be answered for this input; the message names the question."""
+
+
+# The question answered in a second process beside the others (dragon_mj.cli.forked), where there are two
+# cores: the longest one.
+BESIDE = 3
+
+
+def start_beside(dragon, scenario: Scenario, questions: list[int], parallel: bool = True) -> forked.Forked | None:
+    """Question ``BESIDE`` started in a forked second process, with ``parallel`` where
+    :func:`dragon_mj.cli.forked.available` and there are other questions to answer meanwhile; else None.
+    (Started before the output folder is locked: the second process holds no file of the run.)"""
+    if parallel and BESIDE in questions and len(questions) > 1 and forked.available():
+        return forked.Forked(_timed, BESIDE, dragon, scenario)
+    return None
+
+
+def answer_all(dragon, scenario: Scenario, questions: list[int],
+               beside: forked.Forked | None = None) -> tuple[list[api.Answer], dict[int, float]]:
+    """Compute the answers; return them in question order, and each one's time (s).
+
+    ``beside``: question ``BESIDE`` already started in a second process (:func:`start_beside`), whose answer
+    is collected here; the caller cancels it on its way out. Errors are those of the serial order: when
+    questions fail, the first one's. Progress goes to stderr only on a terminal (and a failed question's
+    line is erased there), so that on error stderr holds only the one error line.
+    """
+    tty = sys.stderr.isatty()
+    answers, seconds = {}, {}
+    for q in questions:
+        if q == BESIDE and beside is not None:
+            continue
+        if q > BESIDE and beside is not None and BESIDE not in answers and beside.ready():
+            _collect(beside, answers, seconds, tty)     # done already: its error, if any, comes first
+        try:
+            answers[q], seconds[q] = _answer(q, dragon, scenario, tty)
+        except QuestionFailed:
+            if q > BESIDE and beside is not None and BESIDE not in answers:
+                _collect(beside, answers, seconds, tty)   # the serial order: question BESIDE's error first
+            raise
+    if beside is not None and BESIDE not in answers:
+        _collect(beside, answers, seconds, tty)
+    return [answers[q] for q in questions], {q: seconds[q] for q in questions}
+
+
+def _timed(q: int, dragon, scenario: Scenario) -> tuple[api.Answer, float]:
+    """Question ``q``'s answer and its time (s)."""
+    start = time.perf_counter()
+    answer = api.QUESTIONS[q](dragon, scenario)
+    return answer, time.perf_counter() - start
+
+
+def _answer(q: int, dragon, scenario: Scenario, tty: bool) -> tuple[api.Answer, float]:
+    """Question ``q`` here, with its progress line on a terminal."""
+    return _with_progress(q, f"question {q}", lambda: _timed(q, dragon, scenario), tty)
+
+
+def _collect(beside: forked.Forked, answers: dict, seconds: dict, tty: bool) -> None:
+    """Question ``BESIDE``'s answer from the second process, with its progress line on a terminal."""
+    answers[BESIDE], seconds[BESIDE] = _with_progress(BESIDE, f"question {BESIDE} (in a second process)",
+                                                      beside.result, tty)
+
+
+def _with_progress(q: int, label: str, compute, tty: bool) -> tuple[api.Answer, float]:
+    """``compute()``'s (answer, seconds) of question ``q``, with a progress line on a terminal (erased if it
+    fails); a DragonError becomes QuestionFailed, naming the question."""
+    if tty:
+        print(f"{label} ...", end="", file=sys.stderr, flush=True)
+    try:
+        answer, seconds = compute()
+    except BaseException as err:
+        if tty:
+            print("\r\033[K", end="", file=sys.stderr, flush=True)
+        if isinstance(err, DragonError):
+            raise QuestionFailed(f"question {q}: {err}") from err
+        raise
+    if tty:
+        print(f" done in {seconds:.3f} s", file=sys.stderr)
+    return answer, seconds
+
+
+def main(argv: list[str] | None = None) -> int:
+    startup.release()
+    results = None
+    try:
+        # (Inside the try: a signal as the block ends, on its way out, is still one line.)
+        with sigterm_as_exception():
+            args = _parser().parse_args(argv)
+            questions = parse_questions(args.questions)
+            scenario = scenario_from_args(args)
+            if not args.out.strip():
+                raise UsageError("--out is empty; give a folder")
+            model_path = (Path(args.model) if args.model is not None else default_model_path()).resolve()
+            if not args.no_figures:
+                from dragon_mj.outputs.figures import check_language  # (imports matplotlib: only when figures are wanted)
+
+                check_language(args.lang)
+            dragon = api.load(model_path)
+            ignored = ignored_collision_geoms(dragon.model, dragon.geometry)
+            if ignored:
+                print(f"warning: {ignored}", file=sys.stderr)
+            videos: list[Path] = []
+            parallel = not args.one_process and forked.available()
+            beside = start_beside(dragon, scenario, questions, parallel)
+            try:
+                with publish_set(Path(args.out)) as results:
+                    answers, seconds = answer_all(dragon, scenario, questions, beside)
+                    status = write_outputs(results, args, answers, dragon, scenario, model_path, videos, parallel)
+            finally:
+                if beside is not None:
+                    beside.cancel()
+            print(f"model: {model_path} ({dragon.geometry.benches} benches)")
+            for answer in answers:
+                print_report(answer)
+            print("\nanswered in " + ", ".join(f"question {q} {s:.3f} s" for q, s in seconds.items()))
+            print(f"wrote {', '.join(str(results.final(f)) for f in results.files)} (run {results.run_id})")
+            if results.moved_to is not None:
+                print(f"moved the earlier results into {results.moved_to}, since this run does not rewrite "
+                      f"{', '.join(results.moved)}")
+            # Freed here, where a signal is still one line: freeing the dragon and its answers takes a moment.
+            del dragon, answers
+    except (DragonError, OSError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt as err:    # Ctrl-C, or SIGTERM (cli.Terminated), wrapped or not (cli.sigterm_as_exception)
+        if results is not None and results.published:
+            return signal_exit(err, f"after the results were written into {results.out}", separator=" ")
+        return signal_exit(err, "no result written")
+    return status
+
+
+def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario, model_path: Path,
+                  videos: list[Path], parallel: bool) -> int:
+    """The set's files: the workbooks and summary.json, the clips (``--render``), the figures and the page; the
+    run's exit status. With ``parallel`` (two cores), the workbooks are written by a second process while the
+    figures are made (it is cancelled on the way out of an error or a signal, before the set is dropped)."""
+    status = 0
+    books = write_results(results, model_path, dragon.geometry.benches, answers,
+                          beside=parallel and not args.no_figures)
+    try:
+        if args.render:
+            status = render_default_clips(model_path, scenario, videos)
+        if not args.no_figures:
+            write_figures(results, answers, dragon, scenario, args.lang, videos, model_path, parallel)
+        if books is not None:
+            books.result()
+    finally:
+        if books is not None:
+            books.cancel()
+    return status
+
+
+def write_figures(results: ResultSet, answers, dragon, scenario: Scenario, lang: str, videos: list[Path],
+                  model_path: Path, parallel: bool = True) -> None:
+    """The figures and report.html, into the set (their links are relative, and the staging folder lies
+    beside the output folder, so they hold once it is published); half the figures in a second process with
+    ``parallel`` (where there are two cores)."""
+    from dragon_mj.outputs.report import write_figures_and_report
+
+    for path in write_figures_and_report(results.staging, answers, dragon, scenario, lang, videos, model_path,
+                                         beside=parallel):
+        results.path(Path(path).relative_to(results.staging).as_posix())
+
+
+def render_default_clips(model_path: Path, scenario: Scenario, clips: list[Path] | None = None) -> int:
+    """Render the default clips (``--render``), appending their paths to ``clips``; the exit status of the run."""
+    from dragon_mj.outputs.render.batch_clips import default_clips
+    from dragon_mj.outputs.render.gl import GLUnavailable
+    from dragon_mj.cli.render import EXIT_CANNOT_RENDER
+
+    try:
+        made = default_clips(model_path, None, scenario)
+    except GLUnavailable as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_CANNOT_RENDER
+    except (DragonError, OSError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if clips is not None:
+        clips.extend(made)
+    print("rendered " + ", ".join(str(p) for p in made))
+    return 0
+

@@ -1,0 +1,1 @@
+"""What comes out: workbooks, result sets, figures, the report page, renders, sweeps."""

@@ -1,0 +1,342 @@
+"""Writing results so that nothing is lost and nothing is mixed.
+
+* :func:`atomic_path` / :func:`write_text_atomic`: one file, through a
+  temporary file in the same folder and a rename; a reader never sees a
+  half-written file and a failed write leaves nothing behind.
+* :func:`publish_set`: a run's output folder as one set. Its files are
+  written into a staging folder beside the target, under a lock that a second
+  run into the same folder refuses on in one line; on success the staging
+  folder is swapped in whole, with a manifest (``.result-set.json``: the run
+  id, every file's size and SHA-256). Files of the earlier run that this run
+  does not rewrite are not left beside it: the earlier set is moved, whole,
+  into ``previous/<its run id>/``. A failure or a signal (SIGINT, SIGTERM
+  raised as an exception) before the swap removes the staging folder and
+  leaves the earlier set as it was, byte for byte; the swap itself runs with
+  both signals blocked. A folder holding files that no run wrote is refused.
+
+Any output joins the set the same way (workbooks, summary.json, figures,
+a report page)::
+
+    with publish_set(Path("results")) as results:
+        write_workbook(results.path("result1.xlsx"), sheets)
+        results.write_text("summary.json", text)
+    results.published, results.moved_to
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import datetime
+import errno
+import fcntl
+import glob
+import hashlib
+import json
+import os
+import re
+import secrets
+import shutil
+import signal
+import tempfile
+import threading
+from pathlib import Path, PurePosixPath
+from typing import Iterator
+
+from dragon_mj.errors import DragonError
+
+MANIFEST = ".result-set.json"
+PREVIOUS = "previous"
+# Outputs of runs from before the manifest existed.
+LEGACY_OUTPUT = re.compile(r"result\d+\.xlsx|summary\.json")
+
+
+class ResultSetError(DragonError, OSError):
+    """The output folder cannot take a new set (another run holds it, or it holds foreign files)."""
+
+
+@contextlib.contextmanager
+def atomic_path(path: Path) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; on success rename it to ``path``, else delete it."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    # The temporary file keeps the suffix: writers such as ffmpeg pick the format from it.
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".tmp" + path.suffix)
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def write_text_atomic(path: Path, text: str) -> Path:
+    """Write ``text`` (UTF-8) to ``path`` atomically; return the path."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(text, encoding="utf-8")
+    return Path(path)
+
+
+def new_run_id() -> str:
+    """A run id: the UTC start time and 6 random hex digits, e.g. ``20261216T134100Z-3fa2c1``."""
+    return f"{datetime.datetime.now(datetime.timezone.utc):%Y%m%dT%H%M%SZ}-{secrets.token_hex(3)}"
+
+
+@dataclasses.dataclass
+class ResultSet:
+    """A run's outputs while they are built in ``staging``; published into ``out`` as one set.
+
+    Attributes:
+      out: the output folder (absolute).
+      staging: the folder the files are written into until publication.
+      run_id: the id every file of the set carries.
+      files: the set's files, relative POSIX paths, in the order they were added.
+      published: whether the set has been swapped into ``out``.
+      moved_to: where the earlier set went (``out/previous/<id>``) because this one does not rewrite all
+        of it, else None.
+      moved: the earlier set's files that this run did not rewrite (relative paths).
+    """
+
+    out: Path
+    staging: Path
+    run_id: str
+    files: list[str] = dataclasses.field(default_factory=list)
+    published: bool = False
+    moved_to: Path | None = None
+    moved: list[str] = dataclasses.field(default_factory=list)
+
+    def path(self, name: str) -> Path:
+        """The path to write output ``name`` (relative, may name a subfolder: ``figures/q1.png``) to; adds it."""
+        rel = PurePosixPath(name)
+        if rel.is_absolute() or not rel.parts or ".." in rel.parts or rel.parts[0] in (MANIFEST, PREVIOUS):
+            raise ValueError(f"{name!r} cannot be an output of the set")
+        if self.published:
+            raise RuntimeError("the set is already published")
+        if str(rel) not in self.files:
+            self.files.append(str(rel))
+        target = self.staging.joinpath(*rel.parts)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        return target
+
+    def write_text(self, name: str, text: str) -> Path:
+        """Write ``text`` (UTF-8) as output ``name``; return the staging path."""
+        target = self.path(name)
+        target.write_text(text, encoding="utf-8")
+        return target
+
+    def final(self, name: str) -> Path:
+        """Where output ``name`` is once published."""
+        return self.out.joinpath(*PurePosixPath(name).parts)
+
+
+@contextlib.contextmanager
+def publish_set(out: Path, run_id: str | None = None) -> Iterator[ResultSet]:
+    """Build a set of outputs for folder ``out`` and publish it whole when the block ends without an error.
+
+    Raises:
+      ResultSetError: ``out`` is a file, another run is writing into it, or it holds files no run wrote.
+    """
+    out = Path(out).resolve()
+    if out.exists() and not out.is_dir():
+        raise ResultSetError(f"{out} is a file; give a folder")
+    created = _make_folders(out.parent)
+    try:
+        with _Lock(out):
+            earlier = _earlier_set(out)
+            staging = None
+            try:
+                with _signals_blocked():  # a signal cannot fall between creating it and owning it
+                    _remove_dead_staging(out)
+                    staging = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".staging"))
+                    os.chmod(staging, (out.stat().st_mode & 0o7777) if out.is_dir() else 0o777 & ~_umask())
+                results = ResultSet(out, staging, run_id or new_run_id())
+                yield results
+                with _signals_blocked():
+                    _publish(results, earlier)
+            finally:
+                with _signals_blocked():
+                    if staging is not None:
+                        shutil.rmtree(staging, ignore_errors=True)
+    except BaseException:
+        for folder in reversed(created):
+            with contextlib.suppress(OSError):
+                folder.rmdir()
+        raise
+
+
+@dataclasses.dataclass(frozen=True)
+class _Earlier:
+    """The set already in the output folder: its run id (None before manifests) and its files."""
+
+    run_id: str | None
+    files: tuple[str, ...]
+
+
+def _earlier_set(out: Path) -> _Earlier | None:
+    """The set in ``out``, or None; refuses a folder with entries that no run wrote."""
+    if not out.is_dir():
+        return None
+    run_id, listed = None, None
+    with contextlib.suppress(OSError, ValueError, KeyError, TypeError):
+        manifest = json.loads((out / MANIFEST).read_text(encoding="utf-8"))
+        run_id, listed = str(manifest["run_id"]), {PurePosixPath(f).parts[0] for f in manifest["files"]}
+    foreign = []
+    for entry in sorted(os.listdir(out)):
+        ours = (entry in (MANIFEST, PREVIOUS) or (entry in listed if listed is not None
+                                                  else LEGACY_OUTPUT.fullmatch(entry) is not None))
+        if not ours:
+            foreign.append(entry)
+    if foreign:
+        shown = ", ".join(foreign[:3]) + (f" and {len(foreign) - 3} more" if len(foreign) > 3 else "")
+        raise ResultSetError(f"{out} holds files that no run wrote ({shown}); give a new folder, or move them away")
+    files = []
+    for entry in sorted(os.listdir(out)):
+        if entry in (MANIFEST, PREVIOUS):
+            continue
+        path = out / entry
+        if path.is_dir() and not path.is_symlink():
+            files += [str(PurePosixPath(p.relative_to(out))) for p in sorted(path.rglob("*")) if not p.is_dir()]
+        else:
+            files.append(entry)
+    return _Earlier(run_id, tuple(files))
+
+
+def _publish(results: ResultSet, earlier: _Earlier | None) -> None:
+    """Swap the staging folder in for ``out``; move the earlier set aside whole if this one does not replace it."""
+    out, staging = results.out, results.staging
+    manifest = {"run_id": results.run_id,
+                "published": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+                "files": {name: _describe(staging / name) for name in results.files}}
+    (staging / MANIFEST).write_text(json.dumps(manifest, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+    old = out.parent / f".{out.name}.{results.run_id}.old"
+    if out.exists():
+        os.rename(out, old)
+    os.rename(staging, out)
+    results.published = True
+    if not old.exists():
+        return
+    if (old / PREVIOUS).is_dir():
+        os.rename(old / PREVIOUS, out / PREVIOUS)
+    stale = [f for f in earlier.files if f not in results.files] if earlier else []
+    if stale:
+        dest = out / PREVIOUS / (earlier.run_id or f"before-{results.run_id}")
+        for name in list(earlier.files) + ([MANIFEST] if (old / MANIFEST).exists() else []):
+            target = dest / name
+            target.parent.mkdir(parents=True, exist_ok=True)
+            os.rename(old / name, target)
+        results.moved_to, results.moved = dest, stale
+    shutil.rmtree(old)
+
+
+def _describe(path: Path) -> dict:
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return {"bytes": path.stat().st_size, "sha256": digest.hexdigest()}
+
+
+def _make_folders(folder: Path) -> list[Path]:
+    """Create ``folder`` and its missing parents; return those created, outermost first."""
+    missing = []
+    while not folder.exists():
+        missing.append(folder)
+        folder = folder.parent
+    for f in reversed(missing):
+        f.mkdir(exist_ok=True)
+    return list(reversed(missing))
+
+
+def _remove_dead_staging(out: Path) -> None:
+    """Remove staging folders of runs into ``out`` that were killed outright (the caller holds the lock)."""
+    for path in glob.glob(os.path.join(glob.escape(str(out.parent)), glob.escape(f".{out.name}.") + "*.staging")):
+        shutil.rmtree(path, ignore_errors=True)
+
+
+class _Lock:
+    """An exclusive ``flock`` on ``.<name>.lock`` beside the output folder; the file holds the owner's pid."""
+
+    def __init__(self, out: Path):
+        self.out = out
+        self.path = out.parent / f".{out.name}.lock"
+        self.fd = -1
+
+    def __enter__(self) -> "_Lock":
+        try:
+            with _signals_blocked():
+                self._acquire()
+        except BaseException:  # a signal delivered as the mask lifts: __exit__ will not run
+            if self.fd >= 0:
+                self.__exit__()
+            raise
+        return self
+
+    def _acquire(self) -> None:
+        while True:
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError as err:
+                owner = os.pread(fd, 32, 0).decode(errors="replace").strip() or "?"
+                os.close(fd)
+                if err.errno not in (errno.EAGAIN, errno.EACCES):
+                    raise
+                raise ResultSetError(f"another run (pid {owner}) is writing into {self.out}; wait for it to end, "
+                                     "or give another output folder") from None
+            try:
+                same = os.fstat(fd).st_ino == os.stat(self.path).st_ino
+            except FileNotFoundError:
+                same = False
+            if same:  # else the file was removed by the owner that released it: lock the new one
+                break
+            os.close(fd)
+        os.ftruncate(fd, 0)
+        self.fd = fd
+        os.write(fd, f"{os.getpid()}\n".encode())
+
+    def __exit__(self, *exc) -> None:
+        with _signals_blocked():
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(self.path)
+            os.close(self.fd)
+            self.fd = -1
+
+
+_HELD = (signal.SIGINT, signal.SIGTERM)
+
+
+@contextlib.contextmanager
+def _signals_blocked() -> Iterator[None]:
+    """Hold SIGINT and SIGTERM until the block ends (the first to arrive is raised then).
+
+    A thread's signal mask is not enough: the operating system may hand a
+    process's signal to any thread that does not block it (numpy's BLAS
+    threads, say), and Python then runs its handler in the main thread
+    anyway. So in the main thread the handlers are swapped for one that notes
+    the signal, and the noted signal is raised again once they are back;
+    elsewhere (no handlers can be set there) the thread's mask is used.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        previous = signal.pthread_sigmask(signal.SIG_BLOCK, set(_HELD))
+        try:
+            yield
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        return
+    noted: list[int] = []
+    handlers = {signum: signal.signal(signum, lambda number, _frame: noted.append(number)) for signum in _HELD}
+    try:
+        yield
+    finally:
+        for signum, handler in handlers.items():
+            signal.signal(signum, handler)
+        if noted:
+            signal.raise_signal(noted[0])

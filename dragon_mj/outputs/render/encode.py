@@ -1,0 +1,168 @@
+"""The frame loop: render on this thread, draw the overlay and encode on another, into an MP4 written atomically.
+
+MuJoCo's GL context belongs to the thread that made it, so posing and
+rendering stay here; each rendered frame goes through a short queue to a
+worker thread that draws its overlay (Pillow) and hands it to ffmpeg
+(mediapy, through imageio-ffmpeg's ffmpeg, itself another process). MuJoCo,
+Pillow and the pipe write all release the GIL, so the two overlap.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import queue
+import resource
+import threading
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING, Callable
+
+from dragon_mj.outputs.files import atomic_path
+
+if TYPE_CHECKING:
+    from dragon_mj.outputs.render.spec import ClipSpec
+
+# H.264 constant rate factor of the MP4 (lower is better; 18..23 is visually clean).
+VIDEO_CRF = 20
+# x264 speed preset: "veryfast" leaves the CPU to the renderer (on llvmpipe the
+# two share the cores) for a slightly larger file than the default "medium".
+VIDEO_PRESET = "veryfast"
+# Rendered frames waiting for the overlay and the encoder.
+QUEUE_FRAMES = 4
+
+
+class EncodeError(RuntimeError):
+    """ffmpeg failed while writing the MP4 (a full disk, say); nothing was left at the output path."""
+
+
+@dataclasses.dataclass
+class LoopTimes:
+    """Where the frame loop's time went (s). Pose, scene update and renderer are on the render thread, overlay
+    and encoder on the worker, which runs alongside: ``wall_s`` is less than their sum when they overlap.
+    ``cpu_s`` is the CPU time of this process over the loop (every thread: the renderer's own threads too),
+    ``encoder_cpu_s`` that of the ffmpeg process; their sum over ``wall_s`` is how many cores were busy."""
+
+    wall_s: float = 0.0
+    pose_s: float = 0.0
+    scene_s: float = 0.0
+    render_s: float = 0.0
+    overlay_s: float = 0.0
+    encode_s: float = 0.0
+    cpu_s: float = 0.0
+    encoder_cpu_s: float = 0.0
+
+
+def cpu_s(who: int = resource.RUSAGE_SELF) -> float:
+    """User and system CPU time (s) of this process (RUSAGE_SELF) or of its ended children (RUSAGE_CHILDREN)."""
+    usage = resource.getrusage(who)
+    return usage.ru_utime + usage.ru_stime
+
+
+def import_mediapy():
+    """mediapy, pointed at imageio-ffmpeg's ffmpeg. Its first import takes a third of a second (it brings
+    matplotlib), which a timed loop imports before its clock starts."""
+    import imageio_ffmpeg
+    import mediapy
+
+    mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
+    return mediapy
+
+
+def video_writer(path: Path, spec: ClipSpec):
+    """The MP4 writer of a clip's frames (mediapy through imageio-ffmpeg's ffmpeg: H.264 at VIDEO_CRF and
+    VIDEO_PRESET), to enter as a context."""
+    return import_mediapy().VideoWriter(path, (spec.height, spec.width), fps=spec.fps, crf=VIDEO_CRF,
+                                        ffmpeg_args=["-preset", VIDEO_PRESET])
+
+
+def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int,
+                  render_frame: Callable, finish_frame: Callable, model, progress: bool,
+                  setup_renderer: Callable | None = None) -> LoopTimes:
+    """Render ``count`` frames, frame ``hold_at`` repeated ``hold`` more times, into the MP4 ``out``.
+
+    ``render_frame(renderer, k, times)`` poses and renders frame ``k`` on this
+    thread and returns what ``finish_frame(item)`` (on the worker) turns into
+    the final RGB frame (height, width, 3); ``setup_renderer(renderer)``, when
+    given, runs once before the first frame. The temporary file is renamed to
+    ``out`` only when complete, and removed on any failure or interruption.
+    """
+    import mujoco
+    from tqdm import tqdm
+
+    import_mediapy()
+    times = LoopTimes()
+    frames: queue.Queue = queue.Queue(QUEUE_FRAMES)
+    stop = threading.Event()
+    failure: list[BaseException] = []
+    # disable=None: off when stderr is not a terminal.
+    bar = tqdm(total=count, desc=f"{spec.scene}/{spec.camera}", unit="frame", disable=None if progress else True,
+               leave=False, dynamic_ncols=True)
+
+    def work(writer) -> None:
+        try:
+            while not stop.is_set():
+                item = frames.get()
+                if item is None:
+                    return
+                k, payload = item
+                t0 = time.perf_counter()
+                frame = finish_frame(payload)
+                t1 = time.perf_counter()
+                for _ in range(1 + (hold if k == hold_at else 0)):
+                    writer.add_image(frame)
+                times.encode_s += time.perf_counter() - t1
+                times.overlay_s += t1 - t0
+        except BaseException as err:  # noqa: BLE001 (handed to the render thread)
+            failure.append(err)
+            stop.set()
+
+    def put(item) -> None:
+        while True:
+            if failure:
+                raise failure[0]
+            try:
+                frames.put(item, timeout=0.1)
+                return
+            except queue.Full:
+                continue
+
+    try:
+        with atomic_path(out) as tmp:
+            start, cpu, children = time.perf_counter(), cpu_s(resource.RUSAGE_SELF), cpu_s(resource.RUSAGE_CHILDREN)
+            with mujoco.Renderer(model, spec.height, spec.width) as renderer, video_writer(tmp, spec) as writer:
+                if setup_renderer is not None:
+                    setup_renderer(renderer)
+                worker = threading.Thread(target=work, args=(writer,), name="overlay-encode", daemon=True)
+                worker.start()
+                try:
+                    for k in range(count):
+                        put((k, render_frame(renderer, k, times)))
+                        bar.update(1)
+                    put(None)
+                    worker.join()
+                finally:
+                    stop.set()
+                    if worker.is_alive():  # interrupted: unblock and end the worker before ffmpeg is closed
+                        while True:
+                            try:
+                                frames.get_nowait()
+                            except queue.Empty:
+                                break
+                        frames.put(None)
+                        worker.join()
+                if failure:
+                    raise failure[0]
+            times.wall_s = time.perf_counter() - start
+            times.cpu_s = cpu_s(resource.RUSAGE_SELF) - cpu
+            times.encoder_cpu_s = cpu_s(resource.RUSAGE_CHILDREN) - children  # ffmpeg, ended with the writer
+    except BaseException as err:
+        interrupt = err if isinstance(err, KeyboardInterrupt) else err.__context__
+        if isinstance(interrupt, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):
+            raise type(interrupt)() from None  # the signal stopped ffmpeg too, whose close then failed
+        if isinstance(err, RuntimeError) and str(err).startswith("Error writing"):
+            raise EncodeError(f"ffmpeg could not write {out}: {str(err).split(':', 2)[-1].strip() or 'no reason given'}"
+                              ) from None
+        raise
+    finally:
+        bar.close()
+    return times

@@ -1,0 +1,13 @@
+"""Where the render's files are: the checkout, the stage MJCF, the default output folder."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+# The repository root of a checkout (dragon_mj/render/ is two levels below it).
+REPO = Path(__file__).resolve().parents[3]
+# The stage: the checkout's render/stage.xml, else the copy packaged with an installed dragon_mj.
+_REPO_STAGE = REPO / "render" / "stage.xml"
+STAGE_PATH = _REPO_STAGE if _REPO_STAGE.is_file() else Path(__file__).resolve().parents[2] / "data" / "stage.xml"
+# Renders go to the checkout's render/ folder, else to ./render.
+DEFAULT_OUT_DIR = REPO / "render" if (REPO / "render").is_dir() else Path("render")

@@ -1,0 +1,101 @@
+"""Compiling the dragon on the stage of ``render/stage.xml``, with the turn-around disc.
+
+The boards as seen (``<bench>_look``) take their length and width from the
+collision boards (``<bench>_board``) at load time, so one edit of a bench's
+size changes what collides and what is seen.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from dragon_mj.outputs.render.cameras import HANDLE_GROUP
+from dragon_mj.outputs.render.errors import RenderError
+from dragon_mj.outputs.render.locations import STAGE_PATH
+
+if TYPE_CHECKING:  # imported lazily: MuJoCo must not be imported before the GL backend is chosen
+    import mujoco
+
+# The turn-around space on the floor (turn scene).
+DISC_RGBA = (0.30, 0.30, 0.40, 1.0)
+DISC_HALF_THICKNESS_M = 0.005
+DISC_SIDES = 128
+
+
+def load_staged_model(model_path: Path, width: int, height: int, stage_path: Path = STAGE_PATH,
+                      disc_radius_m: float | None = None) -> "mujoco.MjModel":
+    """Compile the dragon at ``model_path`` on the stage at ``stage_path``.
+
+    A wrapper MJCF includes the dragon, then the stage; the off-screen buffer
+    is sized to the frame (pixels).
+
+    Args:
+      disc_radius_m: radius (m) of the turn-around space, drawn as a flat disc
+        on the floor round the spiral centre; None draws none.
+
+    Raises:
+      RenderError: a file is missing or the pair does not compile.
+    """
+    import mujoco
+
+    for path, what in ((model_path, "model"), (stage_path, "stage")):
+        if not Path(path).is_file():
+            raise RenderError(f"{what} file not found: {path}")
+    wrapper = (f'<mujoco model="bench_dragon_on_stage">'
+               f'<include file={quoteattr(str(Path(model_path).resolve()))}/>'
+               f'<include file={quoteattr(str(Path(stage_path).resolve()))}/></mujoco>')
+    try:
+        spec = mujoco.MjSpec.from_string(wrapper)
+        spec.visual.global_.offwidth = max(width, spec.visual.global_.offwidth)
+        spec.visual.global_.offheight = max(height, spec.visual.global_.offheight)
+        match_looks_to_boards(spec)
+        group_handles(spec)
+        if disc_radius_m is not None:
+            _add_disc(spec, disc_radius_m)
+        return spec.compile()
+    except ValueError as err:
+        first = str(err).strip().splitlines()[0] if str(err).strip() else "cannot be compiled"
+        raise RenderError(f"model {model_path} on stage {stage_path}: {first}") from None
+
+
+def match_looks_to_boards(spec: "mujoco.MjSpec") -> int:
+    """Give every ``<bench>_look`` box the length and width (the first two half sizes) of ``<bench>_board``.
+
+    The look keeps its own thickness, height and colour. Returns how many looks were matched.
+    """
+    matched = 0
+    for geom in spec.geoms:
+        if geom.name.endswith("_look"):
+            board = spec.geom(geom.name[:-len("_look")] + "_board")
+            if board is not None:
+                geom.size[:2] = board.size[:2]
+                matched += 1
+    return matched
+
+
+def group_handles(spec: "mujoco.MjSpec") -> None:
+    """Put the visual handle cylinders (``*_handle`` geoms that collide with nothing) into HANDLE_GROUP,
+    so that a top view can leave them out (see :func:`dragon_mj.outputs.render.cameras.scene_option`)."""
+    for geom in spec.geoms:
+        if geom.name.endswith("_handle") and geom.contype == 0 and geom.conaffinity == 0:
+            geom.group = HANDLE_GROUP
+
+
+def _add_disc(spec: "mujoco.MjSpec", radius_m: float) -> None:
+    """Add the turn-around space as a flat disc (m) on the floor, centred on the spiral centre.
+
+    A mesh prism with DISC_SIDES sides: a cylinder geom would get the stage's
+    12 render slices and look like a dodecagon.
+    """
+    import mujoco
+
+    angle = np.linspace(0.0, 2 * np.pi, DISC_SIDES, endpoint=False)
+    ring = np.column_stack((radius_m * np.cos(angle), radius_m * np.sin(angle)))
+    vertices = np.vstack([np.column_stack((ring, np.full(DISC_SIDES, z))) for z in (0.0, 2 * DISC_HALF_THICKNESS_M)])
+    spec.add_mesh(name="stage_turn_disc_mesh", uservert=vertices.ravel().tolist())
+    spec.worldbody.add_geom(name="stage_turn_disc", type=mujoco.mjtGeom.mjGEOM_MESH, meshname="stage_turn_disc_mesh",
+                            rgba=DISC_RGBA, contype=0, conaffinity=0, group=0)

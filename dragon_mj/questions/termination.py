@@ -1,0 +1,114 @@
+"""Question 2: the termination of the coil-in, the first moment two benches touch.
+
+The benches' signed clearance is scanned along the coil-in from t = 0 by
+:class:`dragon_mj.proofs.clearance.CoilScan` (distances from MuJoCo, every
+interval between samples proved contact-free by a rate bound), on the front
+of the dragon where :mod:`dragon_mj.proofs.coil_front` proves the rest apart,
+and its first root is located to ``clearance.ROOT_TOL_S``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from dragon_mj.kinematics.chain import ChainState
+from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.errors import DragonError
+from dragon_mj.scenario import Scenario
+from dragon_mj.driver.sim import DragonSim
+from dragon_mj.proofs.clearance import NEAR_CENTRE_SHARE, CoilScan
+from dragon_mj.proofs.coil_front import coil_scan
+
+# The front scan ends when the head's front handle is this share of the head's handle distance from the centre:
+# a little before the chain solver's slow path near the centre.
+FRONT_END_RADIUS_SHARE = 1.1 * NEAR_CENTRE_SHARE
+
+
+class NoTerminationError(DragonError, RuntimeError):
+    """The head reaches the spiral centre before any two benches touch."""
+
+
+class CollidingAtStartError(DragonError, ValueError):
+    """Two benches already overlap at time 0: the pitch is too small for this dragon."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Termination:
+    """The first contact of the coil-in.
+
+    Attributes:
+      time_s: the termination time (s), the first root of the clearance.
+      benches: the pair that touches, 1-based (head = 1), front bench first.
+      state: every handle's position (m) and speed (m/s) at ``time_s`` (one column).
+      whole_samples: samples of the whole dragon the scan took (MuJoCo collision runs).
+      pair_samples: moments at which single pairs were evaluated.
+      trace: (times_s, clearance_m) of the scan's whole-dragon samples (:attr:`ScanResult.trace`).
+    """
+
+    time_s: float
+    benches: tuple[int, int]
+    state: ChainState
+    whole_samples: int = 0
+    pair_samples: int = 0
+    trace: tuple[np.ndarray, np.ndarray] = ()
+
+    def summary(self) -> dict:
+        """The answer as ``summary.json`` holds it: termination time (s) and the 1-based pair."""
+        return {"termination_time_s": self.time_s, "benches": list(self.benches)}
+
+
+def find_termination(sim: DragonSim, scenario: Scenario) -> Termination:
+    """The first moment two non-neighbour benches touch while coiling in.
+
+    Args:
+      sim: the MuJoCo driver of the dragon (its boards' gaps are changed).
+      scenario: pitch, head speed and start turn of the coil-in.
+
+    Returns:
+      the termination time, the pair and the state of every handle then.
+
+    Raises:
+      CollidingAtStartError: when two benches already overlap at time 0.
+      NoTerminationError: when the head would reach the spiral centre first.
+      ScenarioError: when a scenario parameter is out of range.
+    """
+    scenario.validate()
+    coil = CoilIn(sim.geometry, scenario)
+    # Scanned with the head at 1 m/s, so that times are arc lengths (m) and the scan's
+    # cost does not grow as the head slows down; the contact's time is then rescaled.
+    unit = CoilIn(sim.geometry, dataclasses.replace(scenario, head_speed_mps=1.0))
+    end = float(np.nextafter(unit.centre_time_s, 0.0))
+    # The front of the dragon is scanned until the head is near the centre, the rest (if no contact came
+    # first) on the whole dragon: there the chain solver takes its slow, safe path for every bench.
+    front_end = min(end, unit.time_at_head_radius(FRONT_END_RADIUS_SHARE * float(sim.geometry.handle_distance_m[0])))
+    # (Every dragon, long or short, is scanned on the same two windows: the same samples near the head.)
+    found = coil_scan(sim, unit, 0.0, front_end).scan(0.0, front_end)
+    if found.contact is None and front_end < end:
+        found = CoilScan(sim, unit).scan(front_end, end)
+    if found.contact is None:
+        raise NoTerminationError(
+            f"no two benches touch before the head reaches the spiral centre at {coil.centre_time_s:.6f} s "
+            f"(pitch {scenario.pitch_m} m): the coil-in has no termination")
+    contact = found.contact
+    if contact.time_s <= 0.0:
+        at_start = start_clearance(sim, unit)
+        if at_start.distance_m < 0:
+            i, j = at_start.benches
+            raise CollidingAtStartError(
+                f"benches {i + 1} and {j + 1} already overlap by {-at_start.distance_m:.6f} m at the start "
+                f"(pitch {scenario.pitch_m} m): use a larger --pitch or narrower benches")
+    time_s = contact.time_s / scenario.head_speed_mps
+    state = coil.states(np.array([time_s]))
+    i, j = contact.benches
+    trace = (found.trace[0] / scenario.head_speed_mps, found.trace[1]) if len(found.trace) else ()
+    return Termination(time_s, (i + 1, j + 1), state, found.whole_samples, found.pair_samples, trace)
+
+
+def start_clearance(sim: DragonSim, coil: CoilIn):
+    """MuJoCo's signed clearance (:class:`dragon_mj.driver.sim.Clearance`) of the dragon at time 0."""
+    state = coil.states(np.array([0.0]))
+    sim.set_handles(state.xy_m[:, 0])
+    sim.collide()
+    return sim.clearance()

@@ -1,0 +1,258 @@
+"""Whether the dragon can walk the question-4 turn-around: continuously and clear of itself.
+
+Over the window question 5 scans (from one head bench before the entry until
+the tail's rear handle has left the S-curve), in the head's arc length:
+
+1. the turn's own geometry: every arc at least half a board wide, the turn
+   circle inside the start of the coil-in;
+2. continuity (:mod:`dragon_mj.proofs.continuity`): every handle follows the
+   path without a jump or a fold;
+3. clearance: the certified MuJoCo scan of :mod:`dragon_mj.proofs.clearance`
+   (the one question 2 uses) finds no contact between non-neighbour benches,
+   and its closest approach, minimised locally, is the smallest clearance.
+
+Everything is computed with the head at 1 m/s (times are arc lengths) and
+reported at the scenario's head speed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from dragon_mj.errors import DragonError
+from dragon_mj.questions.tables import bench_name
+from dragon_mj.kinematics.turn import TurnGeometry
+from dragon_mj.scenario import Scenario
+from dragon_mj.driver.sim import DragonSim
+from dragon_mj.proofs.certify import ScanError
+from dragon_mj.proofs.clearance import CoilScan
+from dragon_mj.proofs.probe import front_clearance
+from dragon_mj.proofs.continuity import Continuity, check_continuity
+from dragon_mj.proofs.strands import STEP_S as STRAND_STEP_S
+from dragon_mj.proofs.strands import alike_behind_head, certify_strands
+from dragon_mj.proofs.walk import certify_walk
+from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+
+# The closest approach is minimised over this many metres of head arc length either side of its sample.
+CLOSEST_HALF_WINDOW_M = 0.5
+# ... to this resolution (m of head arc length).
+CLOSEST_TOL_M = 1e-9
+# The MuJoCo scan stops when handle 1 is this many pitches beyond the turn circle on the coil-out spiral.
+HORIZON_WINDINGS = 2
+
+
+class TurnInfeasibleError(DragonError, ValueError):
+    """The benches cannot walk the turn-around: a jump, a fold, a contact or an impossible S-curve.
+
+    Attributes:
+      bench: the 1-based bench concerned (head = 1), or None for the S-curve itself.
+      time_s: the moment (s, time 0 when the head starts the turn, at the scenario's head speed), or None.
+      reason: ``"fold"``, ``"jump"``, ``"contact"`` or ``"geometry"``.
+      other_bench: for a contact, the other bench (1-based).
+    """
+
+    def __init__(self, message: str, bench: int | None = None, time_s: float | None = None,
+                 reason: str = "geometry", other_bench: int | None = None):
+        super().__init__(f"the turn-around is infeasible: {message}")
+        self.bench, self.time_s, self.reason, self.other_bench = bench, time_s, reason, other_bench
+
+
+@dataclasses.dataclass(frozen=True)
+class TurnCheck:
+    """A feasible turn-around, with its smallest clearance.
+
+    Attributes:
+      min_clearance_m: the smallest signed distance between two non-neighbour benches over the window (m).
+      min_clearance_time_s: when (s, time 0 at the start of the turn, scenario head speed).
+      min_clearance_benches: that pair, 1-based (head = 1), front bench first.
+      window_s: the window checked (s, scenario head speed).
+      continuity_samples: moments the continuity proof evaluated.
+      clearance_method: ``"front benches and bench 1's walk"`` (:mod:`dragon_mj.proofs.probe` and
+        :mod:`dragon_mj.proofs.walk`), ``"front benches and strands"`` (the same with
+        :mod:`dragon_mj.proofs.strands`) or ``"whole-dragon scan"`` (:mod:`dragon_mj.proofs.clearance`).
+    """
+
+    min_clearance_m: float
+    min_clearance_time_s: float
+    min_clearance_benches: tuple[int, int]
+    window_s: tuple[float, float]
+    continuity_samples: int
+    clearance_method: str
+
+    def summary(self) -> dict:
+        """The values ``summary.json`` ``q4`` gains."""
+        return {"feasible": True, "min_clearance_m": self.min_clearance_m,
+                "min_clearance_time_s": self.min_clearance_time_s,
+                "min_clearance_benches": list(self.min_clearance_benches)}
+
+
+def scan_horizon_s(motion, start_s: float, end_s: float) -> float | None:
+    """Where the front benches' scan may stop (s, head at 1 m/s): when handle 1 is two windings out on the
+    coil-out spiral (:mod:`dragon_mj.proofs.strands` proves the rest), or at the window's end if sooner; None
+    when that proof does not apply (benches behind the head not alike)."""
+    if not alike_behind_head(motion.geometry):
+        return None
+    turn = motion.turn
+    # The coil-out spiral from the exit: the arc length (m) at which it is HORIZON_WINDINGS pitches out.
+    radius = turn.radius_m + HORIZON_WINDINGS * turn.pitch_m
+    ahead = turn.length_m + np.linspace(0.0, 2.0 * np.pi * radius * (HORIZON_WINDINGS + 1), 4096)
+    rho = np.hypot(*motion.path.point(ahead).T)
+    if not np.any(rho >= radius):
+        return None
+    s_out = float(ahead[np.argmax(rho >= radius)])
+    # Handle 1 trails the head by at least its chord; this much more of arc will do on these curvatures.
+    horizon = s_out + 1.05 * float(motion.geometry.handle_distance_m[0])
+    return min(horizon, end_s) if horizon > start_s else None
+
+
+def _continuity(motion, start: float, end: float) -> Continuity:
+    """The continuity proof of every handle over the window.
+
+    With benches behind the head alike, the handle behind each of them is one
+    function F of the handle ahead; so it is enough to prove the head's rear
+    handle over the window, and F over every place a front handle takes: the
+    first two benches over the window (handle 2 follows handle 1 wherever it
+    goes), and one body bench led from where the last front handle starts to
+    where handle 1 starts. A discontinuity of the first two is then the whole
+    chain's first (a body bench meets a place bench 1 meets in the window
+    later than bench 1 does); one of the led bench, or a dragon whose benches
+    differ, is reported by the whole chain's proof, which names the first
+    bench and moment.
+    """
+    d = motion.geometry.handle_distance_m
+    path = motion.path
+    if alike_behind_head(motion.geometry):
+        first = check_continuity(path, d[:2], start, end)
+        last = _handle_s(motion, start, len(d) - 1)
+        rest = check_continuity(path, d[1:2], last, _handle_s(motion, start, 1))
+        if rest.discontinuity is None:
+            # A body bench at a place bench 1 reaches in the window reaches it later: so the first bench and
+            # moment of the first two are the whole chain's.
+            return Continuity((start, end), first.samples + rest.samples, first.discontinuity)
+    return check_continuity(path, d, start, end)
+
+
+def _clearance(scan: CoilScan, start: float, end: float):
+    """The first contact (or None), the closest approach, and the method that proved them.
+
+    With benches behind the head alike: the front benches' proved clearance up
+    to the horizon, and a certificate for the pairs it leaves: first on bench
+    1's walk (:mod:`dragon_mj.proofs.walk`, linear in the dragon's length),
+    else moment by moment on the whole chain (:mod:`dragon_mj.proofs.strands`);
+    otherwise, or when the front benches find a contact or neither certificate
+    holds, the whole-dragon MuJoCo scan of the window, which also finds the
+    first contact's moment.
+    """
+    motion = scan.coil
+    horizon = scan_horizon_s(motion, start, end)
+    if horizon is not None:
+        try:
+            front = front_clearance(scan, start, horizon)
+        except ScanError:
+            front = None        # its safeguards tripped: the whole-dragon scan decides
+        if front is not None and not front.contact and front.closest.distance_m > 0:
+            delta = front.closest.distance_m
+            inner_behind, outer_from = _handle_s(motion, start, 1), _handle_s(motion, horizon, 1)
+            tail_from = _handle_s(motion, start, motion.geometry.benches - 1)
+            if certify_walk(motion.geometry, motion, start, horizon, end, delta, inner_behind, outer_from,
+                            tail_from).proved:
+                return None, front.closest, "front benches and bench 1's walk"
+            before = np.linspace(start, horizon, max(2, int(np.ceil((horizon - start) / STRAND_STEP_S)) + 1))
+            after = np.linspace(horizon, end, max(2, int(np.ceil((end - horizon) / STRAND_STEP_S)) + 1))
+            times = np.concatenate((before, after[1:])) if end > horizon else before
+            if certify_strands(motion.geometry, motion, times, delta, outer_from, inner_behind, horizon).proved:
+                return None, front.closest, "front benches and strands"
+    found = scan.scan(start, end)
+    if found.contact is not None:
+        return found.contact, found.contact, "whole-dragon scan"
+    return None, _closest(scan, found, start, end), "whole-dragon scan"
+
+
+def _handle_s(motion, head_s_m: float, handle: int) -> float:
+    """Path arc length (m) of ``handle`` when the head is at ``head_s_m``."""
+    state = motion.states(np.array([head_s_m]), benches=handle)
+    return float(motion.path.arclength(state.u[handle])[0])
+
+
+def _closest(scan: CoilScan, found, start: float, end: float):
+    """The scan's closest approach, minimised locally within [start, end]."""
+    closest = found.closest
+    lo = max(start, closest.time_s - CLOSEST_HALF_WINDOW_M)
+    hi = min(end, closest.time_s + CLOSEST_HALF_WINDOW_M)
+    # The minimisation measures every distance it returns; the scan's own closest may be a capsule's
+    # (a lower bound) when the benches never come near.
+    return scan.local_min(np.array([closest.benches]), lo, hi, tol_s=CLOSEST_TOL_M)
+
+
+def check_geometry(sim: DragonSim, scenario: Scenario, turn: TurnGeometry) -> None:
+    """Refuse an S-curve the benches cannot walk at all, before any scan.
+
+    Raises:
+      TurnInfeasibleError: an arc narrower than half the widest board, or the turn circle not inside
+        the coil-in's start.
+    """
+    half_width = float(np.max(sim.geometry.half_width_m))
+    r1, r2 = turn.radii_m
+    if min(r1, r2) < half_width:
+        which = "second" if r2 <= r1 else "first"
+        raise TurnInfeasibleError(
+            f"the {which} arc's radius {min(r1, r2):.6g} m (radius ratio {scenario.radius_ratio:g}, turn "
+            f"diameter {scenario.turn_diameter_m:g} m) is below half the board width, {half_width:g} m: "
+            "the benches cannot follow it; use a --radius-ratio nearer 1 or a larger --turn-diameter")
+    start_radius = scenario.start_turn * scenario.turn_pitch_m
+    if scenario.turn_radius_m >= start_radius:
+        raise TurnInfeasibleError(
+            f"the turn circle (radius {scenario.turn_radius_m:g} m) is not inside the coil-in, which starts "
+            f"{start_radius:g} m from the centre (--start-turn {scenario.start_turn:g} at --turn-pitch "
+            f"{scenario.turn_pitch_m:g} m): use a smaller --turn-diameter")
+
+
+def check_turn(sim: DragonSim, scenario: Scenario) -> TurnCheck:
+    """Prove that the dragon walks the turn-around continuously and clear of itself.
+
+    Args:
+      sim: the MuJoCo driver of the dragon (its boards' gaps are changed).
+      scenario: turn pitch, turn diameter, radius ratio and head speed.
+
+    Returns:
+      the :class:`TurnCheck`.
+
+    Raises:
+      TurnInfeasibleError: naming the first bench, the moment and why.
+    """
+    motion = unit_speed_motion(sim.geometry, scenario)
+    check_geometry(sim, scenario, motion.turn)
+    speed = scenario.head_speed_mps
+    benches = sim.geometry.benches
+    start, end = scan_window_m(motion)
+    continuity = _continuity(motion, start, end)
+    gap = continuity.discontinuity
+    if gap is not None:
+        number = gap.bench + 1
+        t = gap.head_s_m / speed
+        if gap.kind == "fold":
+            why = (f"its rear handle reaches a fold of the path at {t:.6f} s (the bench turns perpendicular to "
+                   f"the path there and its rear handle's speed diverges), and would then jump "
+                   f"{abs(gap.jump_m):.3f} m {'back' if gap.jump_m < 0 else 'forward'} along the path")
+        else:
+            why = (f"at {t:.6f} s another point of the path comes within its handle distance of its front "
+                   f"handle, so its rear handle would jump {abs(gap.jump_m):.3f} m "
+                   f"{'forward' if gap.jump_m > 0 else 'back'} along the path")
+        raise TurnInfeasibleError(
+            f"bench {number} ({bench_name(number, benches)}) cannot follow the S-curve continuously: {why}; "
+            "use a larger --turn-diameter, a --radius-ratio nearer 1 or shorter benches",
+            bench=number, time_s=t, reason=gap.kind)
+    scan = CoilScan(sim, motion)
+    contact, best, method = _clearance(scan, start, end)
+    if contact is not None:
+        i, j = (b + 1 for b in contact.benches)
+        t = contact.time_s / speed
+        raise TurnInfeasibleError(
+            f"bench {i} ({bench_name(i, benches)}) touches bench {j} ({bench_name(j, benches)}) at {t:.6f} s "
+            f"into the turn; use a larger --turn-diameter or --turn-pitch",
+            bench=i, time_s=t, reason="contact", other_bench=j)
+    i, j = (b + 1 for b in best.benches)
+    return TurnCheck(float(best.distance_m), float(best.time_s / speed), (i, j), (start / speed, end / speed),
+                     continuity.samples, method)
