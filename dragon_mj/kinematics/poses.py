@@ -10,9 +10,12 @@ about z, and planar twist.
 from __future__ import annotations
 
 import dataclasses
+from typing import TYPE_CHECKING
 
-import mujoco
 import numpy as np
+
+if TYPE_CHECKING:                      # only for the annotation: the kinematics runs without MuJoCo
+    import mujoco
 
 
 @dataclasses.dataclass(frozen=True)
@@ -29,7 +32,9 @@ class BenchFrames:
 
     @classmethod
     def from_model(cls, model: mujoco.MjModel, front_sites: np.ndarray, rear_sites: np.ndarray) -> "BenchFrames":
-        """The frames of the benches whose front and rear handle sites are given (site ids, front to back)."""
+        """The frames of the benches whose front and rear handle sites are given (site ids, front to back).
+
+        Reads only ``model.site_pos`` (m), a numpy array: no MuJoCo call."""
         front = model.site_pos[front_sites][:, :2].copy()
         axis = front - model.site_pos[rear_sites][:, :2]
         return cls(front, np.arctan2(axis[:, 1], axis[:, 0]))
