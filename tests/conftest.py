@@ -1,8 +1,11 @@
-"""Shared fixtures: the default model, the templates beside the checkout, a scalar reference chain."""
+"""Shared fixtures (the default model, the templates beside the checkout, the default answers) and the one way
+the tests run a command: :func:`run_command`, with :func:`one_error_line` for a command that must fail in one line."""
 
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import mujoco
@@ -13,6 +16,23 @@ DEFAULT_MODEL = REPO / "models" / "bench_dragon.xml"
 # The official templates are not part of the repository: ../shared/templates beside the checkout, or
 # $DRAGON_MJ_TEMPLATES. docs/problem.md describes their layout.
 TEMPLATES = Path(os.environ.get("DRAGON_MJ_TEMPLATES", REPO.parent / "shared" / "templates"))
+
+
+def run_command(module: str, *args: str, cwd: Path = REPO, timeout: float = 300, **kwargs) -> subprocess.CompletedProcess:
+    """``python -m <module> <args>`` as a user runs it, in ``cwd``; its output captured as text."""
+    return subprocess.run([sys.executable, "-m", module, *args], cwd=cwd, capture_output=True, text=True,
+                          timeout=timeout, **kwargs)
+
+
+def one_error_line(proc: subprocess.CompletedProcess, *words: str, status: int = 2) -> str:
+    """The one line a failed command prints: exit ``status``, stderr exactly one line ``error: ...`` holding every
+    word (so no traceback, no second line); the line."""
+    assert proc.returncode == status, proc.stderr
+    lines = proc.stderr.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
+    for word in words:
+        assert word in lines[0], lines[0]
+    return lines[0]
 
 
 @pytest.fixture(scope="session")
