@@ -181,7 +181,7 @@ def turn_check(dragon: DragonSim, scenario: Scenario = Scenario()):
     if key not in cache:
         # The check is independent of the head speed; it is stored at 1 m/s and rescaled.
         try:
-            cache[key] = check_turn(dragon, dataclasses.replace(scenario, head_speed_mps=1.0))
+            cache[key] = check_turn(dragon, scenario.at_head_speed(1.0))
         except TurnInfeasibleError:
             if scenario.head_speed_mps == 1.0:
                 raise

@@ -87,6 +87,11 @@ class Scenario:
             raise ScenarioError(f"the question-3 pitch range must satisfy {p_lo:g} <= low < high <= {p_hi:g} m, "
                                 f"got {lo}, {hi}")
 
+    def at_head_speed(self, head_speed_mps: float) -> "Scenario":
+        """The same scenario with the head at ``head_speed_mps`` (m/s); at 1 m/s its times (s) are the head's
+        arc lengths (m) and its handle speeds (m/s) the speed ratios."""
+        return dataclasses.replace(self, head_speed_mps=head_speed_mps)
+
     @property
     def start_theta_rad(self) -> float:
         """Polar angle of the head's front handle at time 0 on the coil-in spiral (radians)."""

@@ -236,7 +236,7 @@ def _tail_out(motion: TurnMotion, head_s_m: float) -> bool:
 def unit_speed_motion(geometry: DragonGeometry, scenario: Scenario) -> TurnMotion:
     """The question-4 motion with the head at 1 m/s: its times (s) are the head's arc lengths (m)
     and its handle speeds (m/s) the speed ratios."""
-    return TurnMotion(geometry, dataclasses.replace(scenario, head_speed_mps=1.0))
+    return TurnMotion(geometry, scenario.at_head_speed(1.0))
 
 
 class _Chain:

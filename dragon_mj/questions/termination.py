@@ -78,7 +78,7 @@ def find_termination(sim: DragonSim, scenario: Scenario) -> Termination:
     coil = CoilIn(sim.geometry, scenario)
     # Scanned with the head at 1 m/s, so that times are arc lengths (m) and the scan's
     # cost does not grow as the head slows down; the contact's time is then rescaled.
-    unit = CoilIn(sim.geometry, dataclasses.replace(scenario, head_speed_mps=1.0))
+    unit = CoilIn(sim.geometry, scenario.at_head_speed(1.0))
     end = float(np.nextafter(unit.centre_time_s, 0.0))
     # The front of the dragon is scanned until the head is near the centre, the rest (if no contact came
     # first) on the whole dragon: there the chain solver takes its slow, safe path for every bench.

@@ -208,7 +208,7 @@ def speed_ratio(answer, dragon, scenario, lang: str = "en") -> Figure:
     from dragon_mj.kinematics.turn import TurnMotion
 
     limit = answer.detail
-    motion = TurnMotion(dragon.geometry, dataclasses.replace(scenario, head_speed_mps=1.0))
+    motion = TurnMotion(dragon.geometry, scenario.at_head_speed(1.0))
     curve = data.ratio_curve(motion, limit.scan_window_m, limit.peak_head_s_m)
     handles = dragon.geometry.handles
     peak_name = handle_name(limit.peak_handle, handles, lang)
