@@ -15,7 +15,7 @@ from dragon_mj.scenario import Scenario
 from dragon_mj.proofs import bounds
 from dragon_mj.proofs.clearance import CoilScan
 from dragon_mj.proofs.coil_front import KEEP_M, coil_scan
-from dragon_mj.proofs.probe import DISTMAX_M, benches_near_fronts
+from dragon_mj.proofs.front_bounds import DISTMAX_M, benches_near_fronts
 from dragon_mj.proofs.walk import certify_coil_walk
 
 BENCHES = 600

@@ -11,6 +11,8 @@ import pytest
 from reference.rectangles import bench_corners, signed_distance
 from dragon_mj.scenario import Scenario
 from dragon_mj.proofs import probe
+from dragon_mj.proofs.front_bounds import (DISTMAX_M, FrontKinematics, benches_near_fronts, cones_bound, front_pairs,
+                                           witness_separation)
 from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
 from dragon_mj.questions.turnaround import scan_horizon_s
 
@@ -20,10 +22,10 @@ def turn(dragon):
     motion = unit_speed_motion(dragon.geometry, Scenario())
     start, end = scan_window_m(motion)
     horizon = scan_horizon_s(motion, start, end)
-    benches = probe.benches_near_fronts(motion, start, horizon, 2)
+    benches = benches_near_fronts(motion, start, horizon, 2)
     grid = np.linspace(start, horizon, max(2, int(np.ceil((horizon - start) / probe.GRID_STEP_S)) + 1))
     state = motion.states(grid, benches=benches)
-    return motion, benches, grid, probe._Kinematics(dragon.geometry, state)
+    return motion, benches, grid, FrontKinematics(dragon.geometry, state)
 
 
 def _measured(dragon, motion, benches, i, j, t):
@@ -31,23 +33,23 @@ def _measured(dragon, motion, benches, i, j, t):
     sim = dragon.front(benches)
     st = motion.states(np.array([t]), benches=benches)
     sim.set_board_pose(sim.bench_poses(st.xy_m), 0)
-    d = sim.board_distance(i, j, probe.DISTMAX_M)
+    d = sim.board_distance(i, j, DISTMAX_M)
     handles = np.stack([st.xy_m[b, 0] for b in (i, i + 1, j, j + 1)])[:, None]
-    extra = probe._separation(dragon.geometry, np.array([i]), np.array([j]), handles, sim.board_fromto[None].copy(),
-                              np.array([d]))
+    extra = witness_separation(dragon.geometry, np.array([i]), np.array([j]), handles,
+                               sim.board_fromto[None].copy(), np.array([d]))
     return d, extra[:, 0], st
 
 
 def test_the_separation_is_a_lower_bound_that_the_witness_direction_makes_exact(dragon, turn):
     motion, benches, grid, kin = turn
     rng = np.random.default_rng(4)
-    pi, pj = probe._pairs(benches, 2)
+    pi, pj = front_pairs(benches, 2)
     near = np.argwhere(kin.capsule_bound(pi[:, None], pj[:, None], np.arange(grid.size)[None, :]) < 0.5)
     checked = 0
     for p, k in near[rng.choice(len(near), 40, replace=False)]:
         i, j, t = int(pi[p]), int(pj[p]), float(grid[k] + rng.uniform(-0.1, 0.1))
         d, (sep, *_), st = _measured(dragon, motion, benches, i, j, t)
-        if not 0 < d < probe.DISTMAX_M:
+        if not 0 < d < DISTMAX_M:
             continue
         g, xy = dragon.geometry, st.xy_m[:, 0]
         a, b = (bench_corners(xy[k], math.atan2(*(xy[k] - xy[k + 1])[::-1]), g.front_reach_m[k], g.rear_reach_m[k],
@@ -61,7 +63,7 @@ def test_the_separation_is_a_lower_bound_that_the_witness_direction_makes_exact(
 def test_between_two_measured_moments_the_distance_stays_above_the_cones(dragon, turn):
     motion, benches, grid, kin = turn
     rng = np.random.default_rng(8)
-    pi, pj = probe._pairs(benches, 2)
+    pi, pj = front_pairs(benches, 2)
     cols = np.arange(grid.size)
     near = np.argwhere(kin.capsule_bound(pi[:, None], pj[:, None], cols[None, :]) < 0.5)
     checked, better = 0, 0
@@ -75,7 +77,7 @@ def test_between_two_measured_moments_the_distance_stays_above_the_cones(dragon,
         cones, distances = [], []
         for t in (lo, hi):
             d, (sep, il, ia, jl, ja), _ = _measured(dragon, motion, benches, i, j, t)
-            if not 0 < d < probe.DISTMAX_M:
+            if not 0 < d < DISTMAX_M:
                 break
             cones.append((sep, min(comp[0] * jl + comp[1] * ja, comp[2] * il + comp[3] * ia)))
             distances.append(d)
@@ -84,8 +86,8 @@ def test_between_two_measured_moments_the_distance_stays_above_the_cones(dragon,
         whole = (1 + probe.RATE_ALLOWANCE) * max(kin.rate(np.array([i]), np.array([j]), np.array([c]))[0]
                                                  for c in (k, k + 1))
         old = 0.5 * (sum(distances) - whole * (hi - lo))           # the whole rate's symmetric bound
-        bound = float(probe._cones(np.array(cones[0][0]), np.array(cones[0][1]), np.array(cones[1][0]),
-                                   np.array(cones[1][1]), np.array(hi - lo)))
+        bound = float(cones_bound(np.array(cones[0][0]), np.array(cones[0][1]), np.array(cones[1][0]),
+                                  np.array(cones[1][1]), np.array(hi - lo)))
         fine = np.linspace(lo, hi, 33)
         truth = min(_measured(dragon, motion, benches, i, j, float(t))[0] for t in fine)
         assert truth >= bound - 1e-12, (i, j, lo, hi, truth, bound)
@@ -97,13 +99,13 @@ def test_between_two_measured_moments_the_distance_stays_above_the_cones(dragon,
 def test_the_cones_lower_bound_formula():
     # Two ends 1 s apart, separations 0.3 and 0.2 m, slopes 0.1 and 0.2 m/s: the cones would cross at
     # x = (0.3 - 0.2 + 0.2) / 0.3 = 1 s, the far end, so the bound is 0.3 - 0.1 * 1 = 0.2 m.
-    assert float(probe._cones(np.array(0.3), np.array(0.1), np.array(0.2), np.array(0.2), np.array(1.0))) == \
+    assert float(cones_bound(np.array(0.3), np.array(0.1), np.array(0.2), np.array(0.2), np.array(1.0))) == \
         pytest.approx(0.2)
     # Equal slopes: the old symmetric formula, (d_lo + d_hi - R h) / 2.
-    assert float(probe._cones(np.array(0.3), np.array(0.2), np.array(0.25), np.array(0.2), np.array(0.5))) == \
+    assert float(cones_bound(np.array(0.3), np.array(0.2), np.array(0.25), np.array(0.2), np.array(0.5))) == \
         pytest.approx((0.3 + 0.25 - 0.2 * 0.5) / 2)
     # An end without a cone: the other's alone, taken at the far end.
-    assert float(probe._cones(np.array(-np.inf), np.array(np.inf), np.array(0.25), np.array(0.2),
-                              np.array(0.5))) == pytest.approx(0.25 - 0.1)
-    assert float(probe._cones(np.array(-np.inf), np.array(np.inf), np.array(-np.inf), np.array(np.inf),
-                              np.array(0.5))) < -1e20
+    assert float(cones_bound(np.array(-np.inf), np.array(np.inf), np.array(0.25), np.array(0.2),
+                             np.array(0.5))) == pytest.approx(0.25 - 0.1)
+    assert float(cones_bound(np.array(-np.inf), np.array(np.inf), np.array(-np.inf), np.array(np.inf),
+                             np.array(0.5))) < -1e20

@@ -155,16 +155,16 @@ def test_every_board_stays_inside_its_swept_spiral_ranges(dragon):
 def test_front_bench_bounds_hold_against_the_exact_rectangle_distance(dragon):
     """The front benches' branch and bound rests on two bounds: capsule distances below the exact distance,
     and a rate bound above the distance's finite-difference rate (checked on the turn, S-curve included)."""
-    from dragon_mj.proofs.probe import _Kinematics, _pairs
+    from dragon_mj.proofs.front_bounds import FrontKinematics, front_pairs
 
     g = dragon.geometry
     motion = unit_speed_motion(g, Scenario())
-    pi, pj = _pairs(g.benches, 2)
+    pi, pj = front_pairs(g.benches, 2)
     rng = np.random.default_rng(11)
     moments = np.sort(rng.uniform(-2.0, 60.0, 8))
     eps = 1e-5
     state = motion.states(np.concatenate((moments, moments - eps, moments + eps)))
-    kin = _Kinematics(g, state)
+    kin = FrontKinematics(g, state)
     n = moments.size
     checked = 0
     for t in range(n):

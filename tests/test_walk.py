@@ -118,7 +118,7 @@ def test_too_short_a_dragon_is_left_to_the_strands():
 def test_the_front_benches_pair_only_benches_that_can_come_near(dragon, default_walk):
     """The benches the front benches' proof leaves out are farther than DISTMAX_M from benches 0 and 1, at
     moments through its window (exact rectangle distances); at 600 benches it pairs the same number."""
-    from dragon_mj.proofs.probe import DISTMAX_M, benches_near_fronts
+    from dragon_mj.proofs.front_bounds import DISTMAX_M, benches_near_fronts
 
     motion, limits, _ = default_walk
     g = dragon.geometry

@@ -37,7 +37,7 @@ from dragon_mj.kinematics.coil import CoilIn
 from dragon_mj.driver.sim import DragonSim
 from dragon_mj.proofs.clearance import CoilScan
 from dragon_mj.proofs.numerics import round_up
-from dragon_mj.proofs.probe import benches_near_fronts
+from dragon_mj.proofs.front_bounds import benches_near_fronts
 from dragon_mj.proofs.strands import alike_behind_head
 from dragon_mj.proofs.walk import WALK_BENCHES, certify_coil_walk
 
