@@ -14,9 +14,10 @@ from dragon_mj import api
 from dragon_mj.kinematics import chain
 from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.proofs import peak_proof
+from dragon_mj.proofs import peak_bounds
 from dragon_mj.questions import speed
-from dragon_mj.proofs.peak_proof import Samples, interval_bounds, prove_peak
+from dragon_mj.proofs.peak_bounds import interval_bounds
+from dragon_mj.proofs.peak_proof import Samples, prove_peak
 from dragon_mj.questions.speed import _maximise, find_speed_limit, scan_window_m, unit_speed_motion
 
 # The issue's wide dragon with a long head bench, on the gentler S-curve it can walk.
@@ -104,7 +105,7 @@ def test_the_factor_derivative_bounds_hold_along_a_bench(geometry):
     motion = unit_speed_motion(geometry, Scenario())
     path, d = motion.path, float(geometry.handle_distance_m[0])
     front = np.linspace(11.0, 13.0, 101)
-    bound = peak_proof.factor_bounds(path, d, front[:-1], front[1:])
+    bound = peak_bounds.factor_bounds(path, d, front[:-1], front[1:])
     assert bound.proved.all()
     h = 1e-4
     for k in range(front.size - 1):
@@ -112,7 +113,7 @@ def test_the_factor_derivative_bounds_hold_along_a_bench(geometry):
         rear = path.arclength(chain.next_handle(path, path.param(x), d))
         joints = path.joint_s[None, :]
         smooth = np.all((np.abs(x[:, None] - joints) > 3 * h) & (np.abs(rear[:, None] - joints) > 3 * h), axis=1)
-        ln_f = [np.log(peak_proof.factor_at(path, d, x[smooth] + dx)) for dx in (-h, 0.0, h)]
+        ln_f = [np.log(peak_bounds.factor_at(path, d, x[smooth] + dx)) for dx in (-h, 0.0, h)]
         first = np.abs(ln_f[2] - ln_f[0]) / (2 * h)
         second = np.abs(ln_f[2] - 2 * ln_f[1] + ln_f[0]) / h ** 2
         assert first.max(initial=0) <= bound.gamma[k] + 1e-9      # finite differences' rounding
