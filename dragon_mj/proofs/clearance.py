@@ -1,44 +1,10 @@
 """A certified scan of the benches' signed clearance along a motion (the coil-in, the turn-around).
 
-The clearance c(t) is the smallest signed distance between two non-neighbour
-benches at time t (m; negative = overlap), read from MuJoCo. Contacts open and
-close as the dragon coils, so the scan proves, interval by interval, that no
-contact can hide between two samples:
-
-* **Rate bound.** Distances are invariant under a common rigid motion, so
-  the rate of change of the distance between benches i and j is bounded by
-  the speed of one board's points in the other's frame: with each bench's
-  planar twist written as a rotation omega about the spiral centre plus a
-  translation c (c = the bench's velocity field at the centre),
-  |d'_ij| <= |c_i| + |c_j| + |omega_i - omega_j| * (radius of bench i's
-  farthest corner). Benches side by side on neighbouring turns nearly co-rotate,
-  so this is about 10-30 times tighter than a bound from absolute speeds. The
-  bound is taken over every pair whose radial extents can meet within the
-  interval (:func:`dragon_mj.proofs.bounds.rate_bound`); between two samples it is the larger of the
-  two samples' bounds, widened by ``RATE_ALLOWANCE``.
-* **Conservative advancement.** With rate bound L on [a, b], the clearance
-  cannot dip below zero between two positive samples when
-  c(a) + c(b) > L (b - a). Every pair beyond the detection distance D at a
-  and b is covered the same way with D in place of its distance, and each
-  sample's D is set (as the boards' ``gap``) large enough for that.
-* **Whole samples.** ``PILOT_SAMPLES`` evenly spaced samples of the whole
-  dragon first, then samples between them as far apart as the pairs beyond
-  the detection distance allow. Each lists every non-neighbour pair closer
-  than D (:meth:`DragonSim.collide`: MuJoCo's contact buffer on enclosing
-  capsules, then ``mj_geomDistance`` on the boards for the closest pairs; the
-  farther ones keep their capsules' distance, a lower bound).
-* **Pair level.** The few listed pairs that fail the test in an interval are
-  resolved there alone, on the chain truncated behind the pair's rear bench:
-  the interval is subdivided until every part passes, down to
-  ``RESOLUTION_S`` (a contact hidden in a shorter part would be shallower
-  than L * RESOLUTION_S / 2 and last less than RESOLUTION_S). The first
-  sign change is refined to a root (``ROOT_TOL_S``) whose left side is then
-  covered by geometric samples up to ``COVER_TOL_S`` before it.
-* A caller may also hand in *dips*: a pair's close approach over a window,
-  proved free by minimising its distance there (:meth:`CoilScan.local_min`).
-  That is a unimodality argument, not a Lipschitz one; question 3 needs it
-  only at the minimum pitch, where one approach grazes zero and no finite
-  subdivision could prove it free.
+The clearance c(t) is the smallest signed distance between two non-neighbour benches at time t (m;
+negative = overlap), read from MuJoCo. :class:`CoilScan` proves, interval by interval, that no contact can
+hide between two samples (rate bounds, conservative advancement, whole samples, then the failing pairs
+alone), or finds the first contact; where the whole samples go and each interval's verdict are in
+:mod:`dragon_mj.proofs.clearance_steps`. Derivation: ``docs/proofs/clearance-scan.md``.
 """
 
 from __future__ import annotations
@@ -52,37 +18,22 @@ from dragon_mj.kinematics import chain
 from dragon_mj.kinematics.coil import CoilIn
 from dragon_mj.driver.sim import DragonSim
 from dragon_mj.proofs.bounds import rate_bound
-from dragon_mj.proofs.certify import PAIR_KEY, Dip, Event, PairTask, ScanError, ScanResult, WholeSample, until_overlap
+from dragon_mj.proofs.certify import Dip, Event, PairTask, ScanError, ScanResult, WholeSample, until_overlap
+from dragon_mj.proofs.clearance_steps import MAX_STEP_S, RATE_ALLOWANCE, interval_verdict, plan_whole_samples
 from dragon_mj.proofs.numerics import brent_root
 
-# Relative allowance for the change of the rate bound within one interval
-# between two samples (the bench twists vary on the time scale of a turn,
-# seconds to a minute; intervals last at most MAX_STEP_S).
-RATE_ALLOWANCE = 0.1
-# Longest and shortest interval between two samples of the whole dragon (s).
-MAX_STEP_S = 5.0
-MIN_STEP_S = 1e-6
 # A sample's rate bound covers intervals at least this long (s) on either side.
 MIN_RATE_HORIZON_S = 0.05
-# Whole samples: PILOT_SAMPLES evenly spaced over the range first (listing the
-# pairs within two half widths), then, between each two of them, samples
-# whose detection distance lists about LISTED_TARGET pairs, spaced as far as
-# the pairs beyond it allow (rate bounds widened by PLAN_MARGIN); the listed
-# pairs that fail the test are resolved at the pair level.
+# Whole samples: PILOT_SAMPLES evenly spaced over the range first (listing the pairs within two half
+# widths), then samples between them (clearance_steps.plan_whole_samples).
 PILOT_SAMPLES = 16
-LISTED_TARGET = 24
-PLAN_MARGIN = 0.1
 # Whole samples take mj_geomDistance for the pairs whose capsules are closer than this
 # share of the detection distance; the others keep their capsules' distance (a lower bound).
 EXACT_SHARE = 0.6
-# A planned step uses this share of the longest step the detection distance allows.
-STEP_SHARE = 0.9
 # A sample's detection distance D covers its neighbouring intervals when 2 D
 # exceeds the rate bound times the step: D >= this share of rate * step
 # (half of it, and 10 % more).
 DETECTION_SHARE = 0.55
-# An interval with more failing pairs than this gets a whole sample in its middle.
-MAX_FAILING_PAIRS = 64
 # Roots: located to ROOT_TOL_S (Brent's method); the
 # left side of the first root is covered up to COVER_TOL_S before it, with
 # at most MAX_COVER samples.
@@ -267,51 +218,11 @@ class CoilScan:
         if pilot[0].value < 0:
             i, j = pilot[0].pairs[0]
             return self._result(Event(start_s, (int(i), int(j)), float(pilot[0].value)))
-        times, steps, detection = self._plan(pilot)
+        times, steps, detection = plan_whole_samples(pilot)
         samples = pilot + (self.whole(times, steps, detection, stop_on_overlap=True) if times.size else [])
         samples.sort(key=lambda w: w.time_s)
         tasks = self._classify(until_overlap(samples))
         return self._result(self._run_tasks(tasks, need_root))
-
-    @staticmethod
-    def _plan(pilot: list[WholeSample]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Times (s) of whole samples between the pilot samples, with their steps (s) and detection distances (m).
-
-        Between two pilot samples the detection distance (their
-        ``LISTED_TARGET``-th pair distances) and the rate bound (widened by
-        ``PLAN_MARGIN``) are interpolated linearly; each step is the longest
-        for which the pairs beyond the detection distance stay covered. A plan
-        only: where it is too long, the classification adds samples.
-        """
-        times, steps, detection = [], [], []
-        for a, b in zip(pilot[:-1], pilot[1:]):
-            span = b.time_s - a.time_s
-            d_a, d_b = a.bulk(LISTED_TARGET), b.bulk(LISTED_TARGET)
-            r_a, r_b = a.rate * (1.0 + PLAN_MARGIN), b.rate * (1.0 + PLAN_MARGIN)
-            t, inner, h, dd = a.time_s, [], [], []
-            for _ in range(100000):
-                w = (t - a.time_s) / span
-                d = (1 - w) * d_a + w * d_b
-                step = float(np.clip(2.0 * STEP_SHARE * d / ((1.0 + RATE_ALLOWANCE) * ((1 - w) * r_a + w * r_b)),
-                                     MIN_STEP_S, MAX_STEP_S))
-                # Aim at the step's far end too (the rate grows and the distance shrinks along it).
-                w2 = min(1.0, (t + step - a.time_s) / span)
-                d2 = (1 - w2) * d_a + w2 * d_b
-                step = float(np.clip(min(step, 2.0 * STEP_SHARE * min(d, d2) / ((1.0 + RATE_ALLOWANCE)
-                                                                  * max((1 - w) * r_a + w * r_b,
-                                                                        (1 - w2) * r_a + w2 * r_b))),
-                                     MIN_STEP_S, MAX_STEP_S))
-                if t + step >= b.time_s - 0.25 * step:
-                    break
-                t += step
-                inner.append(t)
-                h.append(step)
-                dd.append(min(d, d2))
-            times.append(inner)
-            steps.append(h)
-            detection.append(dd)
-        flat = [np.array(sum(x, []), dtype=float) for x in (times, steps, detection)]
-        return flat[0], flat[1], flat[2]
 
     def _classify(self, samples: list[WholeSample]) -> list[PairTask]:
         """Tasks for the intervals between consecutive samples; whole samples are added where needed.
@@ -322,7 +233,7 @@ class CoilScan:
         for _ in range(60):
             tasks, bad = [], []
             for k in range(len(samples) - 1):
-                verdict = self._interval(samples[k], samples[k + 1])
+                verdict = interval_verdict(samples[k], samples[k + 1], self._dips)
                 if verdict is None:
                     bad.append(k)
                 elif isinstance(verdict, PairTask):
@@ -343,26 +254,6 @@ class CoilScan:
         closest = contact if contact is not None else self._closest
         trace = np.array(sorted(self._trace), dtype=float).reshape(-1, 2)
         return ScanResult(contact, closest, self.whole_samples, self.pair_samples, (trace[:, 0], trace[:, 1]))
-
-    def _interval(self, a: WholeSample, b: WholeSample):
-        """Check [a, b]: True when free, a PairTask for its failing pairs, None when it needs whole samples."""
-        h = b.time_s - a.time_s
-        rate = (1.0 + RATE_ALLOWANCE) * max(a.rate, b.rate)
-        budget = rate * h
-        if a.detection_m + b.detection_m <= budget:
-            return None
-        if b.value >= 0 and a.value + b.value > budget:
-            return True
-        keys = np.union1d(a.pairs[:, 0] * PAIR_KEY + a.pairs[:, 1], b.pairs[:, 0] * PAIR_KEY + b.pairs[:, 1])
-        pairs = np.column_stack(np.divmod(keys, PAIR_KEY))
-        (va, ea), (vb, eb) = a.lookup(pairs), b.lookup(pairs)
-        failing = (va + vb <= budget) | (vb < 0)
-        if not np.any(failing):
-            return True
-        if np.count_nonzero(failing) > MAX_FAILING_PAIRS:
-            return None
-        return PairTask(pairs[failing], a.time_s, b.time_s, va[failing], vb[failing], rate, self._dips,
-                     bool(np.all(ea[failing] & eb[failing])))
 
     def _run_tasks(self, tasks: list[PairTask], need_root: bool) -> Event | None:
         """Resolve the tasks (in time order) together; the first contact among them, or None."""
