@@ -2,7 +2,12 @@
 
 from dragon_mj.cli import startup
 
-if __name__ == "__main__":
-    startup.install("nothing shown")
+
+def _load_main():
+    """The command's ``main``, imported (MuJoCo once its GL backend is chosen)."""
     from dragon_mj.cli.view import main
-    startup.finish(main())
+    return main
+
+
+if __name__ == "__main__":
+    startup.run_command(_load_main, "nothing shown")

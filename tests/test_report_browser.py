@@ -38,13 +38,13 @@ _HEAD_BENCH_ON_SCREEN = """() => {
 @pytest.fixture(scope="module")
 def page_path(tmp_path_factory, dragon) -> Path:
     from dragon_mj import api
-    from dragon_mj.outputs import report
+    from dragon_mj.cli import run
     from dragon_mj.scenario import Scenario
 
     scenario = Scenario()
     answers = [api.QUESTIONS[q](dragon, scenario) for q in (1, 2, 4)]
     out = tmp_path_factory.mktemp("report")
-    report.write_figures_and_report(out, answers, dragon, scenario)
+    run.write_figures_and_page(out, answers, dragon, scenario)
     return out / "report.html"
 
 

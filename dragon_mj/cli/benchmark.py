@@ -12,7 +12,6 @@ process. With ``--json`` the last line is one JSON object of these figures.
 
 from __future__ import annotations
 
-from dragon_mj.cli import startup
 
 
 import json
@@ -23,7 +22,7 @@ import time
 from pathlib import Path
 
 from dragon_mj import api
-from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, signal_exit, sigterm_as_exception
+from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, signal_exit, signals_unwrapped
 from dragon_mj.errors import DragonError
 from dragon_mj.model.loading import model_from_text
 from dragon_mj.model.generate import FLAGS, MAX_BENCHES, DragonDesign, default_model_path, model_text
@@ -71,10 +70,9 @@ def _questions(text: str) -> list[int]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    startup.release()
     args = _parser().parse_args(argv)
     try:
-        with sigterm_as_exception():
+        with signals_unwrapped():
             return _bench(args)
     except (DragonError, ValueError) as err:
         print(f"error: {err}", file=sys.stderr)

@@ -1,4 +1,4 @@
-"""Shared command-line plumbing: one-line errors (exit 2), the scenario flags, signals as exceptions.
+"""Shared command-line plumbing: one-line errors (exit 2), the scenario flags, signals' one lines.
 
 The scenario flags are generated from the metadata of :class:`~dragon_mj.scenario.Scenario`'s
 fields (flag, unit, range, help); a command offers the subset it uses.
@@ -9,17 +9,18 @@ from __future__ import annotations
 import argparse
 import contextlib
 import re
-import signal
 import sys
 from typing import Iterable, Iterator
 
-from dragon_mj.cli import startup
+from dragon_mj.cli.startup import (EXIT_INTERRUPTED, EXIT_TERMINATED, Terminated, signal_behind, signal_exit,
+                                   signal_status, signal_words)
 from dragon_mj.scenario import Scenario, flag_fields
-from dragon_mj.cli.startup import SIGNAL_WORDS
+
+__all__ = ["EXIT_BAD_INPUT", "EXIT_INTERRUPTED", "EXIT_TERMINATED", "OneLineParser", "SCENARIO_FLAGS", "Terminated",
+           "add_scenario_flags", "decimal", "scenario_argv", "scenario_from_args", "signal_behind", "signal_exit",
+           "signal_status", "signal_words", "signals_unwrapped"]
 
 EXIT_BAD_INPUT = 2
-EXIT_INTERRUPTED = 130  # 128 + SIGINT
-EXIT_TERMINATED = 143  # 128 + SIGTERM
 
 _DECIMAL = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
 
@@ -75,54 +76,10 @@ def scenario_argv(scenario: Scenario, fields: Iterable[str] | None = None) -> li
     return argv
 
 
-class Terminated(KeyboardInterrupt):
-    """SIGTERM arrived: raised in the main thread as KeyboardInterrupt is for SIGINT, and one (whatever cleans up
-    after a Ctrl-C cleans up after it), with its own exit status."""
-
-
-def signal_behind(err: BaseException) -> BaseException | None:
-    """The KeyboardInterrupt or :class:`Terminated` that ``err`` was raised from or while handling, if any.
-
-    Python wraps an exception raised inside some of its own machinery (a class's ``__set_name__`` while a
-    module is imported, say) in a RuntimeError: a Ctrl-C that lands there surfaces as that error.
-    """
-    seen = set()
-    while err is not None and id(err) not in seen:
-        if isinstance(err, KeyboardInterrupt):          # Terminated is one too
-            return err
-        seen.add(id(err))
-        err = err.__cause__ or err.__context__
-    return None
-
-
-def _raise_terminated(signum, frame):
-    raise Terminated()
-
-
-def signal_words(err: BaseException) -> str:
-    """What the one line calls a Ctrl-C or SIGTERM (``err``, a KeyboardInterrupt or :class:`Terminated`)."""
-    return SIGNAL_WORDS[signal.SIGTERM if isinstance(err, Terminated) else signal.SIGINT]
-
-
-def signal_status(err: BaseException) -> int:
-    """The exit status of a Ctrl-C (130) or SIGTERM (:class:`Terminated`, 143)."""
-    return EXIT_TERMINATED if isinstance(err, Terminated) else EXIT_INTERRUPTED
-
-
-def signal_exit(err: BaseException, outcome: str, separator: str = "; ") -> int:
-    """Print the one line of a Ctrl-C or SIGTERM (``err``), ``error: interrupted; <outcome>``, and return its exit
-    status; ``outcome`` says what the command leaves, e.g. ``"nothing written"``."""
-    # On a terminal the line starts after the echoed ^C.
-    print(("\n" if sys.stderr.isatty() else "") + f"error: {signal_words(err)}{separator}{outcome}", file=sys.stderr)
-    return signal_status(err)
-
-
 @contextlib.contextmanager
-def sigterm_as_exception() -> Iterator[None]:
-    """While inside, SIGTERM raises :class:`Terminated` (so ``finally`` blocks and cleanups run); an error
-    raised from or while handling a Ctrl-C or SIGTERM (:func:`signal_behind`) leaves as that signal, so a
-    command's handler of KeyboardInterrupt sees every signal."""
-    previous = signal.signal(signal.SIGTERM, _raise_terminated)
+def signals_unwrapped() -> Iterator[None]:
+    """An error raised from or while handling a Ctrl-C or SIGTERM (:func:`signal_behind`) leaves as that
+    signal, so a command's handler of KeyboardInterrupt sees every signal."""
     try:
         yield
     except Exception as err:
@@ -130,6 +87,3 @@ def sigterm_as_exception() -> Iterator[None]:
         if signalled is None:
             raise
         raise signalled from None
-    finally:
-        startup.hold_late_signals()     # a command's process: held until startup.finish discards them
-        signal.signal(signal.SIGTERM, previous)

@@ -5,8 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from dragon_mj.cli import startup
-from dragon_mj.cli.common import OneLineParser, signal_exit, sigterm_as_exception
+from dragon_mj.cli.common import OneLineParser, signal_exit, signals_unwrapped
 from dragon_mj.model.generate import FLAGS, MAX_BENCHES, REPO_MODEL_PATH, DragonDesign, model_text
 from dragon_mj.outputs.files import write_text_atomic
 
@@ -37,10 +36,9 @@ def _parser() -> OneLineParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    startup.release()
     written = None
     try:
-        with sigterm_as_exception():
+        with signals_unwrapped():
             args = _parser().parse_args(argv)
             design = DragonDesign(benches=args.benches, head_length_m=args.head_length,
                                   body_length_m=args.body_length, tail_length_m=args.tail_length,

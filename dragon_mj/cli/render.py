@@ -1,5 +1,5 @@
-"""The command line ``python -m dragon_mj.render``: its flags, both ways (parsed, and written for a
-:class:`ClipSpec`), and :func:`main`.
+"""The command line ``python -m dragon_mj.render``: its flags (written for a :class:`ClipSpec` by
+:mod:`dragon_mj.outputs.render.argv`), and :func:`main`.
 
 Exit status: 0 on success, 2 on bad input (one line on stderr), 1 when this
 machine cannot render (one line naming the missing Debian packages) or ffmpeg
@@ -14,21 +14,19 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
-from dragon_mj.cli import startup
-from dragon_mj.cli.common import EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_argv, scenario_from_args, signal_exit, sigterm_as_exception
+from dragon_mj.cli.common import EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_from_args, signal_exit, signals_unwrapped
 from dragon_mj.errors import DragonError
 from dragon_mj.scenario import Scenario
 from dragon_mj.outputs.render.cameras import CAMERAS
 from dragon_mj.outputs.render.clip import render_clip
 from dragon_mj.outputs.render.encode import EncodeError
 from dragon_mj.outputs.render.gl import GLUnavailable
+from dragon_mj.outputs.render.locations import DEFAULT_MODEL_PATH
+from dragon_mj.outputs.render.argv import EXIT_CANNOT_RENDER, UNUSED_SCENARIO_FLAGS, clip_argv, render_scenario_argv
 from dragon_mj.outputs.render.scenes import SCENES
 from dragon_mj.outputs.render.spec import DEFAULT_FPS, DEFAULT_HEIGHT, DEFAULT_SPEEDUP, DEFAULT_WIDTH, ClipSpec
 
 EXIT_OK = 0
-EXIT_CANNOT_RENDER = 1
-# Scenario flags that change nothing in a picture (question 5's speed limit), not offered by the render commands.
-UNUSED_SCENARIO_FLAGS = ("--speed-limit",)
 
 
 def add_render_scenario_flags(parser: argparse.ArgumentParser) -> None:
@@ -44,28 +42,6 @@ def add_render_scenario_flags(parser: argparse.ArgumentParser) -> None:
                            metavar=flag[2:].upper().replace("-", "_"), help=f"{text} (%(default)s)")
 
 
-def render_scenario_argv(scenario: Scenario) -> list[str]:
-    """The flags of :func:`add_render_scenario_flags` that reproduce ``scenario``."""
-    argv = scenario_argv(scenario)
-    pairs = [argv[k:k + 2] for k in range(0, len(argv), 2)]
-    return [word for pair in pairs if pair[0] not in UNUSED_SCENARIO_FLAGS for word in pair]
-
-
-def clip_argv(spec: ClipSpec, model_path: Path | None, scenario: Scenario) -> list[str]:
-    """The command-line flags that ask for ``spec`` on ``model_path`` with ``scenario``."""
-    argv = ["--scene", spec.scene, "--camera", spec.camera, "--fps", repr(spec.fps), "--speedup",
-            repr(spec.speedup), "--width", str(spec.width), "--height", str(spec.height),
-            "--out", str(spec.out_path())]
-    if spec.hold_s is not None:
-        argv += ["--hold", repr(spec.hold_s)]
-    if model_path is not None:
-        argv += ["--model", str(model_path)]
-    for flag, value in (("--start", spec.start_s), ("--end", spec.end_s)):
-        if value is not None:
-            argv += [flag, repr(value)]
-    return argv + render_scenario_argv(scenario)
-
-
 def add_dragon_flags(parser: argparse.ArgumentParser, start_help: str, end_help: str) -> None:
     """Add the flags of every command that shows the dragon's motion (``python -m dragon_mj.render``,
     ``dragon_mj.view``, ``dragon_mj.cli.render_timing``): ``--model``, ``--scene``, ``--start`` and ``--end``
@@ -75,7 +51,7 @@ def add_dragon_flags(parser: argparse.ArgumentParser, start_help: str, end_help:
     added to them.
     """
     defaults = Scenario()
-    parser.add_argument("--model", type=Path, default=None, help="dragon MJCF model (default: models/bench_dragon.xml)")
+    parser.add_argument("--model", type=Path, default=None, help=f"dragon MJCF model (default: {DEFAULT_MODEL_PATH})")
     parser.add_argument("--scene", choices=SCENES, default="coil", help="coil (questions 1-2) or turn (question 4)")
     parser.add_argument("--start", type=float, default=None,
                         help=f"{start_help} (default: coil 0, turn {defaults.q4_start_s:g})")
@@ -116,7 +92,8 @@ def clip_parser(prog: str, description: str, end_help: str) -> OneLineParser:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The parser of ``python -m dragon_mj.render`` (its flags mirror :class:`ClipSpec` and the scenario's)."""
+    """The parser of ``python -m dragon_mj.render`` (its flags mirror :class:`ClipSpec` and the scenario's;
+    :func:`dragon_mj.outputs.render.argv.clip_argv` writes them)."""
     p = clip_parser("python -m dragon_mj.render", "Render the bench dragon's coil-in or turn-around to an MP4, "
                     "off-screen (EGL, else OSMesa).", "end of the clip, s, not itself a frame")
     p.add_argument("--out", type=Path, default=None, help="output MP4 (default: render/<scene>_<camera>.mp4)")
@@ -130,13 +107,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command on ``argv`` (default: ``sys.argv[1:]``); return its exit status (EXIT_*)."""
-    startup.release()
     args = build_parser().parse_args(argv)
     spec = clip_spec(args, out=args.out, hold_s=args.hold)
     try:
         # (A signal can surface wrapped, by ctypes converting a GL call's arguments under EGL, say: the block
         # raises it as the signal.)
-        with sigterm_as_exception():
+        with signals_unwrapped():
             scenario = scenario_from_args(args)
             result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
     except (GLUnavailable, EncodeError) as err:

@@ -29,7 +29,6 @@ figure, so its load average is printed with them.
 
 from __future__ import annotations
 
-from dragon_mj.cli import startup
 
 
 import argparse
@@ -43,7 +42,7 @@ from typing import Sequence
 
 import numpy as np
 
-from dragon_mj.cli.common import EXIT_BAD_INPUT, scenario_from_args, signal_exit, sigterm_as_exception
+from dragon_mj.cli.common import EXIT_BAD_INPUT, scenario_from_args, signal_exit, signals_unwrapped
 from dragon_mj.errors import DragonError
 from dragon_mj.cli.render import EXIT_CANNOT_RENDER, add_render_scenario_flags, clip_parser, clip_spec
 from dragon_mj.outputs.render.encode import EncodeError, LoopTimes, cpu_s, encode_frames, import_mediapy, video_writer
@@ -257,10 +256,9 @@ def run(args: argparse.Namespace, folder: Path) -> list[str]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command on ``argv`` (default: ``sys.argv[1:]``); return its exit status."""
-    startup.release()
     args = build_parser().parse_args(argv)
     try:
-        with sigterm_as_exception(), tempfile.TemporaryDirectory(prefix="dragon_timing_") as folder:
+        with signals_unwrapped(), tempfile.TemporaryDirectory(prefix="dragon_timing_") as folder:
             lines = run(args, Path(folder))
     except KeyboardInterrupt as err:          # Ctrl-C, or SIGTERM (cli.Terminated): the clips were temporary
         return signal_exit(err, "nothing written")

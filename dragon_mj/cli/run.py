@@ -9,33 +9,36 @@ is writing refuses in one line. Errors are one line on stderr and exit status
 2; SIGINT and SIGTERM leave the earlier results as they were and exit with
 130 and 143.
 
-Where there are two cores, forked second processes (:mod:`dragon_mj.cli.forked`)
-answer question 3 beside the others, share the figures and the page, and
-write the workbooks meanwhile; the same files as in one process
-(``--one-process``).
+Where there are two cores, a second process (a fork) answers question 3, the
+longest, beside the others; the same files as in one process (``--one-process``).
 """
 
 from __future__ import annotations
 
-from dragon_mj.cli import startup
-
-
 import argparse
 import json
+import multiprocessing
+import os
 import re
+import signal
 import sys
 import time
+import traceback
 from pathlib import Path
 
 from dragon_mj import api
-from dragon_mj.cli import forked
-from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args, signal_exit, sigterm_as_exception
+from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args, signal_exit, signals_unwrapped
 from dragon_mj.errors import DragonError
-from dragon_mj.outputs.files import ResultSet, publish_set
-from dragon_mj.model.readback import ignored_collision_geoms
 from dragon_mj.model.generate import default_model_path
-from dragon_mj.scenario import Scenario
+from dragon_mj.model.readback import ignored_collision_geoms
+from dragon_mj.outputs import report
+from dragon_mj.outputs.files import ResultSet, publish_set
+from dragon_mj.outputs.render.argv import EXIT_CANNOT_RENDER
 from dragon_mj.outputs.xlsx import write_workbook
+from dragon_mj.scenario import Scenario
+
+# The figures' folder inside the output folder.
+FIGURES_DIR = "figures"
 
 _QUESTION_LIST = re.compile(r"[0-9]+(,[0-9]+)*")
 
@@ -64,8 +67,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--lang", choices=("en", "zh"), default="en",
                    help="language of the figures' labels (zh needs Noto Sans CJK; default: %(default)s)")
     p.add_argument("--one-process", action="store_true",
-                   help="do everything in this process (by default, where there are two cores, question 3, "
-                        "half the figures and the workbooks are done by second processes beside it)")
+                   help="do everything in this process (by default, where there are two cores, question 3 is "
+                        "answered by a second process beside it)")
     add_scenario_flags(p)
     return p
 
@@ -103,56 +106,69 @@ def workbook_properties(question: int, run_id: str) -> dict:
             "keywords": f"run_id={run_id}", "comments": f"written by dragon_mj.run, run {run_id}"}
 
 
-def write_results(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer],
-                  beside: bool = False) -> forked.Forked | None:
-    """Write every answer's workbook and summary.json (this run's answers only) into the set.
-
-    With ``beside``, the workbooks are written by a forked second process, returned (the caller collects it
-    with ``result()`` and cancels it on its way out); else here, and None is returned.
-    """
-    books = [(results.path(a.workbook), a.tables, workbook_properties(a.question, results.run_id))
-             for a in answers if a.workbook]
+def write_results(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer]) -> None:
+    """Write every answer's workbook and summary.json (this run's answers only) into the set."""
+    books = [(results.path(a.workbook), a) for a in answers if a.workbook]     # (the set lists them first)
     summary = {"run_id": results.run_id, "model": str(model_path), "benches": benches}
     summary.update({f"q{a.question}": a.summary for a in answers})
     results.write_text("summary.json", json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
-    if beside and books:
-        return forked.Forked(_write_workbooks, books)
-    _write_workbooks(books)
-    return None
-
-
-def _write_workbooks(books: list) -> None:
-    """Write each (path, sheets, properties) workbook."""
-    for path, sheets, properties in books:
-        write_workbook(path, sheets, properties=properties)
+    for path, a in books:
+        write_workbook(path, a.tables, properties=workbook_properties(a.question, results.run_id))
 
 
 class QuestionFailed(DragonError):
     """A question cannot be answered for this input; the message names the question."""
 
 
-# The question answered in a second process beside the others (dragon_mj.cli.forked), where there are two
-# cores: the longest one.
+# The question answered in a second process beside the others, where there are two cores: the longest one.
 BESIDE = 3
+# The second process's dragon and scenario (set in it by _start_worker).
+_WORKER_INPUT: list = []
 
 
-def start_beside(dragon, scenario: Scenario, questions: list[int], parallel: bool = True) -> forked.Forked | None:
-    """Question ``BESIDE`` started in a forked second process, with ``parallel`` where
-    :func:`dragon_mj.cli.forked.available` and there are other questions to answer meanwhile; else None.
-    (Started before the output folder is locked: the second process holds no file of the run.)"""
-    if parallel and BESIDE in questions and len(questions) > 1 and forked.available():
-        return forked.Forked(_timed, BESIDE, dragon, scenario)
-    return None
+def start_beside(dragon, scenario: Scenario, questions: list[int], parallel: bool = True):
+    """Question ``BESIDE`` started in a second process, with ``parallel`` where there are other questions to
+    answer meanwhile: (the pool, the answer to come), else (None, None); the caller terminates the pool.
+
+    The process is a fork (a :class:`multiprocessing.pool.Pool` of one), so it has the dragon already, and
+    none of this process's open files of the run (it is started before the output folder is locked)."""
+    if not (parallel and BESIDE in questions and len(questions) > 1):
+        return None, None
+    pool = multiprocessing.get_context("fork").Pool(1, initializer=_start_worker, initargs=(dragon, scenario))
+    return pool, pool.apply_async(_answer_beside)
+
+
+def _start_worker(dragon, scenario: Scenario) -> None:
+    """The second process's start: Ctrl-C is its command's to handle (which terminates it), SIGTERM ends it,
+    and it holds none of the command's standard streams (a reader of them waits for no one else)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    null = os.open(os.devnull, os.O_RDWR)
+    for fd in (0, 1, 2):
+        os.dup2(null, fd)
+    os.close(null)
+    _WORKER_INPUT[:] = [dragon, scenario]
+
+
+def _answer_beside() -> tuple[api.Answer, float]:
+    """Question ``BESIDE`` in the second process; a DragonError comes back as one with its message, a bug
+    as a RuntimeError holding its traceback (whatever its class, it travels)."""
+    try:
+        return _timed(BESIDE, *_WORKER_INPUT)
+    except DragonError as err:
+        raise DragonError(str(err)) from None
+    except Exception:  # noqa: BLE001 (a bug: its traceback goes to the command)
+        raise RuntimeError("in the second process:\n" + traceback.format_exc()) from None
 
 
 def answer_all(dragon, scenario: Scenario, questions: list[int],
-               beside: forked.Forked | None = None) -> tuple[list[api.Answer], dict[int, float]]:
+               beside=None) -> tuple[list[api.Answer], dict[int, float]]:
     """Compute the answers; return them in question order, and each one's time (s).
 
-    ``beside``: question ``BESIDE`` already started in a second process (:func:`start_beside`), whose answer
-    is collected here; the caller cancels it on its way out. Errors are those of the serial order: when
-    questions fail, the first one's. Progress goes to stderr only on a terminal (and a failed question's
-    line is erased there), so that on error stderr holds only the one error line.
+    ``beside``: question ``BESIDE``'s answer to come from the second process (:func:`start_beside`), collected
+    here. Errors are those of the serial order: when questions fail, the first one's. Progress goes to stderr
+    only on a terminal (and a failed question's line is erased there), so that on error stderr holds only the
+    one error line.
     """
     tty = sys.stderr.isatty()
     answers, seconds = {}, {}
@@ -184,10 +200,10 @@ def _answer(q: int, dragon, scenario: Scenario, tty: bool) -> tuple[api.Answer, 
     return _with_progress(q, f"question {q}", lambda: _timed(q, dragon, scenario), tty)
 
 
-def _collect(beside: forked.Forked, answers: dict, seconds: dict, tty: bool) -> None:
+def _collect(beside, answers: dict, seconds: dict, tty: bool) -> None:
     """Question ``BESIDE``'s answer from the second process, with its progress line on a terminal."""
     answers[BESIDE], seconds[BESIDE] = _with_progress(BESIDE, f"question {BESIDE} (in a second process)",
-                                                      beside.result, tty)
+                                                      beside.get, tty)
 
 
 def _with_progress(q: int, label: str, compute, tty: bool) -> tuple[api.Answer, float]:
@@ -209,93 +225,111 @@ def _with_progress(q: int, label: str, compute, tty: bool) -> tuple[api.Answer, 
 
 
 def main(argv: list[str] | None = None) -> int:
-    startup.release()
     results = None
     try:
-        # (Inside the try: a signal as the block ends, on its way out, is still one line.)
-        with sigterm_as_exception():
+        with signals_unwrapped():
             args = _parser().parse_args(argv)
-            questions = parse_questions(args.questions)
-            scenario = scenario_from_args(args)
-            if not args.out.strip():
-                raise UsageError("--out is empty; give a folder")
-            model_path = (Path(args.model) if args.model is not None else default_model_path()).resolve()
-            if not args.no_figures:
-                from dragon_mj.outputs.figures import check_language  # (imports matplotlib: only when figures are wanted)
-
-                check_language(args.lang)
+            questions, scenario, model_path = _inputs(args)
             dragon = api.load(model_path)
             ignored = ignored_collision_geoms(dragon.model, dragon.geometry)
             if ignored:
                 print(f"warning: {ignored}", file=sys.stderr)
-            videos: list[Path] = []
-            parallel = not args.one_process and forked.available()
-            beside = start_beside(dragon, scenario, questions, parallel)
+            pool, beside = start_beside(dragon, scenario, questions, parallel=not args.one_process and two_cores())
             try:
                 with publish_set(Path(args.out)) as results:
                     answers, seconds = answer_all(dragon, scenario, questions, beside)
-                    status = write_outputs(results, args, answers, dragon, scenario, model_path, videos, parallel)
+                    status = write_outputs(results, args, answers, dragon, scenario, model_path)
             finally:
-                if beside is not None:
-                    beside.cancel()
-            print(f"model: {model_path} ({dragon.geometry.benches} benches)")
-            for answer in answers:
-                print_report(answer)
-            print("\nanswered in " + ", ".join(f"question {q} {s:.3f} s" for q, s in seconds.items()))
-            print(f"wrote {', '.join(str(results.final(f)) for f in results.files)} (run {results.run_id})")
-            if results.moved_to is not None:
-                print(f"moved the earlier results into {results.moved_to}, since this run does not rewrite "
-                      f"{', '.join(results.moved)}")
+                if pool is not None:
+                    pool.terminate()
+            print_run(model_path, dragon.geometry.benches, answers, seconds, results)
             # Freed here, where a signal is still one line: freeing the dragon and its answers takes a moment.
             del dragon, answers
     except (DragonError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except KeyboardInterrupt as err:    # Ctrl-C, or SIGTERM (cli.Terminated), wrapped or not (cli.sigterm_as_exception)
+    except KeyboardInterrupt as err:    # Ctrl-C, or SIGTERM (cli.Terminated), wrapped or not
         if results is not None and results.published:
             return signal_exit(err, f"after the results were written into {results.out}", separator=" ")
         return signal_exit(err, "no result written")
     return status
 
 
-def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario, model_path: Path,
-                  videos: list[Path], parallel: bool) -> int:
+def _inputs(args) -> tuple[list[int], Scenario, Path]:
+    """The questions, the scenario and the model's absolute path that ``args`` ask for, checked (and the
+    figures' language, when figures are wanted)."""
+    questions = parse_questions(args.questions)
+    scenario = scenario_from_args(args)
+    if not args.out.strip():
+        raise UsageError("--out is empty; give a folder")
+    if not args.no_figures:
+        from dragon_mj.outputs.figures import check_language  # (imports matplotlib: only when figures are wanted)
+
+        check_language(args.lang)
+    return questions, scenario, (Path(args.model) if args.model is not None else default_model_path()).resolve()
+
+
+def two_cores() -> bool:
+    """Whether a second process can run beside this one: ``fork`` exists and there are two cores."""
+    return "fork" in multiprocessing.get_all_start_methods() and (os.cpu_count() or 1) >= 2
+
+
+def print_run(model_path: Path, benches: int, answers: list[api.Answer], seconds: dict[int, float],
+              results: ResultSet) -> None:
+    """The run's lines on stdout: the model, each answer's report, the times, the files written."""
+    print(f"model: {model_path} ({benches} benches)")
+    for answer in answers:
+        print_report(answer)
+    print("\nanswered in " + ", ".join(f"question {q} {s:.3f} s" for q, s in seconds.items()))
+    print(f"wrote {', '.join(str(results.final(f)) for f in results.files)} (run {results.run_id})")
+    if results.moved_to is not None:
+        print(f"moved the earlier results into {results.moved_to}, since this run does not rewrite "
+              f"{', '.join(results.moved)}")
+
+
+def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario, model_path: Path) -> int:
     """The set's files: the workbooks and summary.json, the clips (``--render``), the figures and the page; the
-    run's exit status. With ``parallel`` (two cores), the workbooks are written by a second process while the
-    figures are made (it is cancelled on the way out of an error or a signal, before the set is dropped)."""
+    run's exit status."""
     status = 0
-    books = write_results(results, model_path, dragon.geometry.benches, answers,
-                          beside=parallel and not args.no_figures)
-    try:
-        if args.render:
-            status = render_default_clips(model_path, scenario, videos)
-        if not args.no_figures:
-            write_figures(results, answers, dragon, scenario, args.lang, videos, model_path, parallel)
-        if books is not None:
-            books.result()
-    finally:
-        if books is not None:
-            books.cancel()
+    videos: list[Path] = []
+    write_results(results, model_path, dragon.geometry.benches, answers)
+    if args.render:
+        status = render_default_clips(model_path, scenario, videos)
+    if not args.no_figures:
+        write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
     return status
 
 
 def write_figures(results: ResultSet, answers, dragon, scenario: Scenario, lang: str, videos: list[Path],
-                  model_path: Path, parallel: bool = True) -> None:
+                  model_path: Path) -> None:
     """The figures and report.html, into the set (their links are relative, and the staging folder lies
-    beside the output folder, so they hold once it is published); half the figures in a second process with
-    ``parallel`` (where there are two cores)."""
-    from dragon_mj.outputs.report import write_figures_and_report
+    beside the output folder, so they hold once it is published)."""
+    for path in write_figures_and_page(results.staging, answers, dragon, scenario, lang, videos, model_path):
+        results.path(path.relative_to(results.staging).as_posix())
 
-    for path in write_figures_and_report(results.staging, answers, dragon, scenario, lang, videos, model_path,
-                                         beside=parallel):
-        results.path(Path(path).relative_to(results.staging).as_posix())
+
+def write_figures_and_page(out_dir: Path, answers, dragon, scenario: Scenario, lang: str = "en",
+                           videos: list[Path] = (), model_path: Path | None = None) -> list[Path]:
+    """``out_dir/figures/*.png|svg``, then ``out_dir/report.html``; return their paths, the figures' in
+    :data:`dragon_mj.outputs.figures.FIGURES` order.
+
+    Raises:
+      FontMissing: for ``lang="zh"`` without a CJK font (checked before anything is written).
+    """
+    from dragon_mj.outputs import figures  # (imports matplotlib: only when figures are wanted)
+
+    figures.check_language(lang)
+    folder = Path(out_dir) / FIGURES_DIR
+    names = figures.figure_names(answers)
+    written = [path for name in names for path in figures.figure_files(folder / name)]
+    figures.make_and_write(names, folder, dragon, answers, scenario, lang)
+    return written + [report.write_report(out_dir, answers, dragon, scenario, written, videos, model_path)]
 
 
 def render_default_clips(model_path: Path, scenario: Scenario, clips: list[Path] | None = None) -> int:
     """Render the default clips (``--render``), appending their paths to ``clips``; the exit status of the run."""
     from dragon_mj.outputs.render.batch_clips import default_clips
     from dragon_mj.outputs.render.gl import GLUnavailable
-    from dragon_mj.cli.render import EXIT_CANNOT_RENDER
 
     try:
         made = default_clips(model_path, None, scenario)
@@ -309,4 +343,3 @@ def render_default_clips(model_path: Path, scenario: Scenario, clips: list[Path]
         clips.extend(made)
     print("rendered " + ", ".join(str(p) for p in made))
     return 0
-

@@ -1,21 +1,10 @@
-"""A Ctrl-C or SIGTERM while a command is still importing: one line, and the signal's exit status.
+"""A command's signals from its first line: SIGINT and SIGTERM raise exceptions its own handling catches.
 
-Every command's ``__main__`` (run, model, bench and its old name timing, render, view, sweep, and the
-render and sweep timing scripts) imports this first and calls :func:`prepare` (or :func:`install`, where
-MuJoCo needs its window library) before numpy, pandas and MuJoCo are imported (about 0.3 s), and
-:func:`finish` at the end (:func:`ignore_signals`; a signal after its own handling ends is held by
-:func:`hold_late_signals` until then: a late signal does not turn its status into a kill). Until the command
-sets its own handling (:func:`release`, then :func:`dragon_mj.cli.common.sigterm_as_exception`),
-a signal prints ``error: interrupted; no result written`` (or ``terminated
-(SIGTERM)``) and ends the process at once, with 130 or 143. Nothing has been
-written by then. (Without it, SIGINT there printed a KeyboardInterrupt
-traceback and SIGTERM killed the process by the signal.)
-
-:func:`import_mujoco_without_gl` then imports MuJoCo without its OpenGL
-window library: glfw's import runs a version check in a child process (0.05
-s), which a signal at that moment left writing a BrokenPipeError traceback to
-the command's stderr. The batch command renders in subprocesses of its own; the
-model and bench commands do not render.
+Every command's ``__main__`` imports this (it imports no numpy) and calls :func:`run_command` with a loader
+of its ``main``: the loader's imports (numpy, pandas, MuJoCo: about 0.3 s) run with the handlers set, so a
+signal while the command still imports is one line, ``error: interrupted; <outcome>`` (or ``terminated
+(SIGTERM)``), and 130 or 143. Then ``main`` runs; its own handling prints the line of a later signal.
+:func:`import_mujoco_without_gl` imports MuJoCo without its window library (see docs/cli.md).
 """
 
 from __future__ import annotations
@@ -23,52 +12,80 @@ from __future__ import annotations
 import os
 import signal
 import sys
+from typing import Callable, NoReturn
 
-# What each signal's one line calls it (dragon_mj.cli.common's lines too).
+# What each signal's one line calls it.
 SIGNAL_WORDS = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated (SIGTERM)"}
-_OUTCOME = ["nothing written"]
-_COMMAND = [False]          # whether install() made this process a command's
+EXIT_INTERRUPTED = 130  # 128 + SIGINT
+EXIT_TERMINATED = 143  # 128 + SIGTERM
 
 
-def _exit_now(signum, frame) -> None:
+class Terminated(KeyboardInterrupt):
+    """SIGTERM arrived: raised in the main thread as KeyboardInterrupt is for SIGINT, and one (whatever cleans up
+    after a Ctrl-C cleans up after it), with its own exit status."""
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated()
+
+
+def install() -> None:
+    """From here on SIGINT raises KeyboardInterrupt and SIGTERM :class:`Terminated` (in the main thread)."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, _raise_terminated)
+
+
+def signal_behind(err: BaseException | None) -> BaseException | None:
+    """The KeyboardInterrupt or :class:`Terminated` that ``err`` is, or was raised from or while handling.
+
+    Python wraps an exception raised inside some of its own machinery (a class's ``__set_name__`` while a
+    module is imported, say) in a RuntimeError: a Ctrl-C that lands there surfaces as that error."""
+    seen = set()
+    while err is not None and id(err) not in seen:
+        if isinstance(err, KeyboardInterrupt):          # Terminated is one too
+            return err
+        seen.add(id(err))
+        err = err.__cause__ or err.__context__
+    return None
+
+
+def signal_words(err: BaseException) -> str:
+    """What the one line calls a Ctrl-C or SIGTERM (``err``, a KeyboardInterrupt or :class:`Terminated`)."""
+    return SIGNAL_WORDS[signal.SIGTERM if isinstance(err, Terminated) else signal.SIGINT]
+
+
+def signal_status(err: BaseException) -> int:
+    """The exit status of a Ctrl-C (130) or SIGTERM (:class:`Terminated`, 143)."""
+    return EXIT_TERMINATED if isinstance(err, Terminated) else EXIT_INTERRUPTED
+
+
+def signal_exit(err: BaseException, outcome: str, separator: str = "; ") -> int:
+    """Print the one line of a Ctrl-C or SIGTERM (``err``), ``error: interrupted; <outcome>``, and return its exit
+    status; ``outcome`` says what the command leaves, e.g. ``"nothing written"``."""
+    # On a terminal the line starts after the echoed ^C.
+    print(("\n" if sys.stderr.isatty() else "") + f"error: {signal_words(err)}{separator}{outcome}", file=sys.stderr)
+    return signal_status(err)
+
+
+def run_command(load_main: Callable[[], Callable[[], int]], outcome: str) -> NoReturn:
+    """A command's whole life as ``__main__``: :func:`install`, ``load_main()`` (its imports; a signal there is
+    the one line with ``outcome``), then exit with ``main()``'s status."""
+    install()
     try:
-        # On a terminal the line starts after the echoed ^C.
-        sys.stderr.write(("\n" if sys.stderr.isatty() else "") + f"error: {SIGNAL_WORDS[signum]}; {_OUTCOME[0]}\n")
-        sys.stderr.flush()
-    finally:
-        os._exit(128 + signum)
-
-
-def install(outcome: str = "nothing written") -> None:
-    """Until :func:`release`, SIGINT and SIGTERM end the process in one line, ``error: interrupted;
-    <outcome>`` (nothing has been written then). Marks this process a command's (:func:`hold_late_signals`)."""
-    _OUTCOME[0] = outcome
-    _COMMAND[0] = True
+        main = load_main()
+    except BaseException as err:
+        signalled = signal_behind(err)
+        if signalled is None:
+            raise
+        sys.exit(signal_exit(signalled, outcome))
+    try:
+        status = main()
+    except KeyboardInterrupt as err:    # after main's own handling ended: its lines are out
+        status = signal_status(err)
+    # Ignored from here: a signal in the interpreter's teardown (atexit, threads) would print a traceback.
     for signum in SIGNAL_WORDS:
-        signal.signal(signum, _exit_now)
-
-
-def hold_late_signals() -> None:
-    """In a command's process (:func:`install`): from here on SIGINT and SIGTERM are blocked, and
-    :func:`finish` discards them. For the end of the command's own handling (its
-    :func:`dragon_mj.cli.common.sigterm_as_exception` block), which gives SIGTERM its default action back: a signal
-    between there and :func:`finish` would otherwise kill the process, its status lost. Nothing elsewhere."""
-    if _COMMAND[0]:
-        signal.pthread_sigmask(signal.SIG_BLOCK, set(SIGNAL_WORDS))
-
-
-def prepare(outcome: str = "nothing written") -> None:
-    """A command's first step as ``__main__``: :func:`install`, then :func:`import_mujoco_without_gl`."""
-    install(outcome)
-    import_mujoco_without_gl()
-
-
-def release() -> None:
-    """Python's own SIGINT handling (KeyboardInterrupt) and the default SIGTERM back, where :func:`install`
-    set them (a command called from Python keeps its caller's handlers)."""
-    for signum, default in ((signal.SIGINT, signal.default_int_handler), (signal.SIGTERM, signal.SIG_DFL)):
-        if signal.getsignal(signum) is _exit_now:
-            signal.signal(signum, default)
+        signal.signal(signum, signal.SIG_IGN)
+    sys.exit(status)
 
 
 def import_mujoco_without_gl() -> None:
@@ -81,18 +98,3 @@ def import_mujoco_without_gl() -> None:
         import mujoco  # noqa: F401
     finally:
         del os.environ["MUJOCO_GL"]
-
-
-def ignore_signals() -> None:
-    """From here on SIGINT and SIGTERM are ignored (and discarded, if :func:`hold_late_signals` held one): for
-    a command that has ended (its lines printed, its status known) and only exits, so that a late signal does
-    not turn its status into a kill."""
-    for signum in SIGNAL_WORDS:
-        signal.signal(signum, signal.SIG_IGN)
-
-
-def finish(status: int) -> None:
-    """A command's last step as ``__main__``: :func:`ignore_signals` (its teardown takes a moment), then exit
-    with ``status``."""
-    ignore_signals()
-    sys.exit(status)

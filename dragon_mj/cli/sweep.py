@@ -8,13 +8,12 @@ its traceback is printed, and it is not saved, so a rerun tries it again).
 
 from __future__ import annotations
 
-from dragon_mj.cli import startup
 
 
 import sys
 from pathlib import Path
 
-from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, signal_status, signal_words, sigterm_as_exception
+from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, signal_status, signal_words, signals_unwrapped
 from dragon_mj.errors import DragonError
 from dragon_mj.outputs.sweep.axes import parameters
 from dragon_mj.outputs.sweep.engine import MAX_CONFIGURATIONS, SweepError, default_workers, plan, run_sweep
@@ -54,12 +53,11 @@ def _count(n: int, noun: str) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    startup.release()
     args = _parser().parse_args(argv)
     axes = {flag: getattr(args, f"axis_{p.column}") for flag, p in parameters().items()
             if getattr(args, f"axis_{p.column}") is not None}
     try:
-        with sigterm_as_exception():         # SIGTERM as Ctrl-C: the cluster is shut down, the parts kept
+        with signals_unwrapped():         # a signal: the cluster is shut down, the parts kept
             _, questions, configs = plan(axes, args.questions, args.yes)
             if args.workers is not None and args.workers < 1:
                 raise SweepError(f"--workers must be at least 1, got {args.workers}")

@@ -16,7 +16,6 @@ with two workers, overhead under 20%.
 
 from __future__ import annotations
 
-from dragon_mj.cli import startup
 
 
 import argparse
@@ -24,7 +23,7 @@ import json
 import tempfile
 import time
 
-from dragon_mj.cli.common import signal_exit, sigterm_as_exception
+from dragon_mj.cli.common import signal_exit, signals_unwrapped
 from dragon_mj.outputs.sweep.engine import run_sweep
 
 GRID = {"--width": "0.26:0.35:0.03", "--body-length": "2.0:2.6:0.2"}
@@ -48,9 +47,8 @@ def measure(workers: int, axes=GRID, questions=(2,)) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    startup.release()
     try:
-        with sigterm_as_exception():
+        with signals_unwrapped():
             return _timing(argv)
     except KeyboardInterrupt as err:          # Ctrl-C, or SIGTERM (cli.Terminated): the sweeps were temporary
         return signal_exit(err, "nothing written")

@@ -2,23 +2,17 @@
 
 The staged dragon (``render/stage.xml``: floor, lights, cameras) follows the
 coil-in (to its first contact, questions 1-2) or the turn-around (question 4),
-coloured as in the videos (speed over the head's on the motion's own range;
-head, tail and the touching pair in their own colours). The viewer's overlay
-shows the time, the head's speed, the current smallest clearance between
-non-neighbour benches, and the playback speed.
-
-Keys: space pauses (at the end it starts again), left/right arrows step 1 s
-back/forth, ``[``/``]`` halve/double the playback speed. The mouse moves the
-viewer's camera as usual (MuJoCo's own ``[``/``]`` also cycle its cameras).
+coloured as in the videos; the overlay shows the time, the head's speed, the
+smallest clearance and the playback speed. Keys: space pauses, left/right step
+1 s, ``[``/``]`` halve/double the playback speed (docs/cli.md).
 
 Needs a display with OpenGL (GLFW); on a machine without one, run it under
 Debian's ``xvfb-run``. Exit status 0 (window closed, or ``--exit-after``), 2 on
-bad input (one line on stderr), 1 when no window can open.
+bad input (one line on stderr), 1 when no window can open, 143 on SIGTERM.
 """
 
 from __future__ import annotations
 
-from dragon_mj.cli import startup
 
 
 import argparse
@@ -33,7 +27,7 @@ from typing import Sequence
 
 import numpy as np
 
-from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, scenario_from_args
+from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, Terminated, scenario_from_args, signal_status
 from dragon_mj.errors import DragonError
 
 EXIT_NO_WINDOW = 1
@@ -229,12 +223,11 @@ def run(args: argparse.Namespace) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command on ``argv`` (default: ``sys.argv[1:]``); return its exit status."""
-    startup.release()
     args = build_parser().parse_args(argv)
     try:
         return run(args)
-    except KeyboardInterrupt:
-        return 0
+    except KeyboardInterrupt as err:           # Ctrl-C closes the viewer; SIGTERM ends it with its status
+        return signal_status(err) if isinstance(err, Terminated) else 0
     except DragonError as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -2,7 +2,13 @@
 
 from dragon_mj.cli import startup
 
-if __name__ == "__main__":
-    startup.prepare("nothing written")
+
+def _load_main():
+    """The command's ``main``, imported (MuJoCo without its window library)."""
+    startup.import_mujoco_without_gl()
     from dragon_mj.cli.model import main
-    startup.finish(main())
+    return main
+
+
+if __name__ == "__main__":
+    startup.run_command(_load_main, "nothing written")

@@ -24,14 +24,17 @@ from typing import Iterator
 import numpy as np
 import pandas as pd
 
+from dragon_mj.kinematics.benches import board_corners, board_frame
 from dragon_mj.kinematics.coil import CoilIn
 from dragon_mj.outputs.files import atomic_path
-from dragon_mj.outputs.figures.colormap import SPEED_COLOR_STOPS, bench_speed_ratios, speed_colors, speed_ratio_to_unit, unit_to_speed_ratio
+from dragon_mj.outputs.colors import SPEED_COLOR_STOPS, bench_speed_ratios, speed_colors, speed_ratio_to_unit, unit_to_speed_ratio
 from dragon_mj.scenario import Scenario
 from dragon_mj.driver.sim import DragonSim
 from dragon_mj.questions.tables import handle_names
 from dragon_mj.kinematics.turn import TurnMotion
 
+# The page's file in the output folder.
+PAGE = "report.html"
 # Seconds between the top view's frames.
 FRAME_STEP_S = 10.0
 # Speed colours are drawn in this many steps of the colour map (one plotly trace each).
@@ -127,10 +130,8 @@ def _nearest_partners(pairs: np.ndarray, distance_m: np.ndarray):
 
 def _view(key: str, title: str, motion, times_s: np.ndarray, sim: DragonSim, circle_m: float | None = None) -> TopView:
     """One motion's :class:`TopView` at ``times_s`` (s): benches, speeds, closest neighbours, the head's path."""
-    from dragon_mj.outputs.figures.draw import bench_corners
-
     state = motion.states(times_s)
-    corners = np.stack([bench_corners(sim.geometry, state.xy_m[:, k]) for k in range(len(times_s))])
+    corners = np.stack([_bench_corners(sim.geometry, state.xy_m[:, k]) for k in range(len(times_s))])
     speed = 0.5 * (state.speed_mps[:-1] + state.speed_mps[1:])
     ratio = bench_speed_ratios(state.speed_mps).T
     closest, partner = closest_neighbours(sim, state.xy_m)
@@ -138,6 +139,13 @@ def _view(key: str, title: str, motion, times_s: np.ndarray, sim: DragonSim, cir
     head = _head_path(motion, path_t)
     return TopView(key, title, np.asarray(times_s, dtype=float), corners, speed.T, ratio, closest, partner, head,
                    circle_m)
+
+
+def _bench_corners(geometry, xy_m: np.ndarray) -> np.ndarray:
+    """Corners (m) of every bench's rectangle, shape (benches, 4, 2), from handle centres (m, shape (handles, 2))."""
+    front, rear = xy_m[:-1], xy_m[1:]
+    unit, _ = board_frame(front, rear)
+    return board_corners(front, rear, unit, geometry.front_reach_m, geometry.rear_reach_m, geometry.half_width_m)
 
 
 def _head_path(motion, times_s: np.ndarray) -> np.ndarray:
@@ -365,84 +373,3 @@ def write_report(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, 
             page.write(line)
             page.write("\n")
     return path
-
-
-def write_figures_and_report(out_dir: Path, answers, dragon: DragonSim, scenario: Scenario, lang: str = "en",
-                             videos: list[Path] = (), model_path: str | None = None,
-                             beside: bool | None = None) -> list[Path]:
-    """The batch command's figures and page: ``out_dir/figures/*.png|svg``, then ``out_dir/report.html``.
-
-    With ``beside`` (default: where :func:`dragon_mj.cli.forked.available`), a forked second process makes and
-    writes about half of them (:func:`share_work`) while this one makes the rest (the same files).
-
-    Returns the paths written, the figures' in :data:`dragon_mj.outputs.figures.FIGURES` order.
-
-    Raises:
-      FontMissing: for ``lang="zh"`` without a CJK font (check first with
-        :func:`dragon_mj.outputs.figures.check_language`, before anything is written).
-    """
-    from dragon_mj.outputs import figures
-    from dragon_mj.cli import forked
-
-    figures.check_language(lang)
-    folder = Path(out_dir) / FIGURES_DIR
-    names = figures.figure_names(answers)
-    # The page links the figures' files by name: whichever process writes it need not wait for them.
-    written = [path for name in names for path in figures.figure_files(folder / name)]
-    if beside is None:
-        beside = forked.available()
-    here, theirs = share_work(names + [PAGE], dragon.geometry.benches) if beside else (names + [PAGE], [])
-    share = (out_dir, folder, answers, dragon, scenario, lang, written, videos, model_path)
-    job = forked.Forked(_make_share, theirs, *share) if theirs else None
-    try:
-        _make_share(here, *share)
-        if job is not None:
-            job.result()
-    finally:
-        if job is not None:
-            job.cancel()                        # (on the way out of an error or a signal: before the set is dropped)
-    return written + [Path(out_dir) / PAGE]
-
-
-def _make_share(items: list[str], out_dir, folder, answers, dragon, scenario, lang, written, videos, model_path):
-    """Make and write the figures among ``items``, and the page if it is one of them."""
-    from dragon_mj.outputs import figures
-
-    figures.make_and_write([n for n in items if n != PAGE], folder, dragon, answers, scenario, lang)
-    if PAGE in items:
-        write_report(out_dir, answers, dragon, scenario, written, videos, model_path)
-
-
-def share_work(items: list[str], benches: int) -> tuple[list[str], list[str]]:
-    """``items`` (figure names and ``PAGE``) split into (this process's, the second process's): the longest
-    first, each to the side with less estimated work so far (:data:`WORK_S`, interpolated linearly in the
-    benches and at least a tenth of its time at the fewer; the second process's taken ``BESIDE_SLOWER`` times
-    longer)."""
-    few, many = WORK_AT_BENCHES
-    typical = tuple(np.mean(list(WORK_S.values()), axis=0))         # (a piece not measured)
-
-    def estimate(item: str) -> float:
-        at_few, at_many = WORK_S.get(item, typical)
-        return max(0.1 * at_few, at_few + (at_many - at_few) * (benches - few) / (many - few))
-
-    shares, load = ([], []), [0.0, 0.0]
-    for item in sorted(items, key=estimate, reverse=True):
-        side = 0 if load[0] <= load[1] else 1
-        shares[side].append(item)
-        load[side] += estimate(item) * (1.0 if side == 0 else BESIDE_SLOWER)
-    return shares
-
-
-# The page's file in the output folder, and its name among the work the figures share.
-PAGE = "report.html"
-# Seconds each piece of that work took here (a figure made and written, the page written) with dragons of
-# WORK_AT_BENCHES benches: only their ratios matter, to share the work between two processes (the page's top
-# views grow with the dragon, the figures hardly).
-WORK_AT_BENCHES = (223, 2000)
-WORK_S = {"q1_coil_in": (0.37, 0.94), "q2_clearance": (0.17, 0.28), "q2_termination": (0.26, 0.31),
-          "q3_min_pitch": (0.61, 1.02), "q4_turn": (0.21, 0.23), "q5_speed_ratio": (0.41, 0.70),
-          PAGE: (0.22, 1.89)}
-# How much longer the same work takes the second process (a fork: its first touch of each page copies it).
-BESIDE_SLOWER = 1.2
-# The figures' folder inside the output folder.
-FIGURES_DIR = "figures"

@@ -8,7 +8,7 @@ from matplotlib.axes import Axes
 from matplotlib.collections import PolyCollection
 
 from dragon_mj.kinematics.benches import DragonGeometry, board_corners, board_frame
-from dragon_mj.outputs.figures.colormap import CONTACT_RGBA as COLLISION_RGBA, bench_speed_ratios, speed_colors
+from dragon_mj.outputs.colors import CONTACT_RGBA as COLLISION_RGBA, bench_speed_ratios, speed_colors, speed_ratio_to_unit, unit_to_speed_ratio
 
 EDGE_RGBA = (0.15, 0.15, 0.15, 0.9)
 # A bench is drawn when its bounding box meets the axes' view grown by this share of the view's span each
@@ -121,8 +121,6 @@ def speed_colorbar(fig, axes, label: str):
     """A colour bar of the speed colour map beside ``axes``, ticks at :data:`COLORBAR_RATIOS`."""
     from matplotlib.cm import ScalarMappable
     from matplotlib.colors import ListedColormap, Normalize
-
-    from dragon_mj.outputs.figures.colormap import speed_ratio_to_unit, unit_to_speed_ratio
 
     t = np.linspace(-1.0, 1.0, 256)
     cmap = ListedColormap(speed_colors(unit_to_speed_ratio(t))[:, :3])

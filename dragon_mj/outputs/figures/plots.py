@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from dragon_mj.kinematics.coil import CoilIn
-from dragon_mj.outputs.figures.colormap import CONTACT_RGBA as COLLISION_RGBA
+from dragon_mj.outputs.colors import CONTACT_RGBA as COLLISION_RGBA
 from dragon_mj.outputs.figures import data, draw
 from dragon_mj.outputs.figures.labels import bench_name, handle_name, text
 from dragon_mj.outputs.figures.style import new_figure

@@ -10,7 +10,7 @@ from typing import Sequence
 
 from dragon_mj.scenario import Scenario
 from dragon_mj.outputs.render.clip import render_clip
-from dragon_mj.cli.render import EXIT_CANNOT_RENDER, clip_argv
+from dragon_mj.outputs.render.argv import EXIT_CANNOT_RENDER, clip_argv
 from dragon_mj.outputs.render.errors import RenderError
 from dragon_mj.outputs.render.gl import GL_BACKENDS, GLUnavailable
 from dragon_mj.outputs.render.locations import DEFAULT_OUT_DIR, REPO

@@ -13,6 +13,11 @@ import math
 
 import numpy as np
 
+from dragon_mj.outputs.colors import CONTACT_RGBA, bench_speed_ratios
+
+__all__ = ["CONTACT_RGBA", "CONTACT_TEXT_RGB", "HEAD_RGBA", "MIN_SPAN", "SPEED_COLOR_STOPS", "TAIL_RGBA", "SpeedScale",
+           "bench_colors", "bench_speed_ratios", "rgb255"]
+
 # The ramp along u in [0, 1]: slowest dark blue, through teal, to fastest pale mint.
 SPEED_COLOR_STOPS = (
     (0.00, (0.26, 0.22, 0.62)),
@@ -21,10 +26,9 @@ SPEED_COLOR_STOPS = (
     (0.75, (0.40, 0.80, 0.66)),
     (1.00, (0.86, 0.97, 0.84)),
 )
-# Colours of their own (RGBA in [0, 1]), and as 0-255 RGB for text.
+# Colours of their own (RGBA in [0, 1]; the touching pair's is outputs.colors.CONTACT_RGBA).
 HEAD_RGBA = (1.00, 0.62, 0.08, 1.0)
 TAIL_RGBA = (0.78, 0.36, 0.90, 1.0)
-CONTACT_RGBA = (0.95, 0.06, 0.06, 1.0)
 # The smallest span of x a scale shows (a dragon whose benches all move at the head's speed).
 MIN_SPAN = 1e-3
 
@@ -35,18 +39,6 @@ def rgb255(rgba) -> tuple[int, int, int]:
 
 
 CONTACT_TEXT_RGB = (255, 70, 60)  # the contact's red, lightened to read on the dark floor
-
-
-def bench_speed_ratios(speed_mps: np.ndarray) -> np.ndarray:
-    """Each bench's speed over the head's, shape (benches, T), from handle speeds (m/s, shape (H, T)).
-
-    A bench's speed is the mean of its two handles' speeds; the head's is its
-    front handle's (handle 0). The problem's speeds are handle speeds; the
-    board centre, on the chord inside the curve, would be slower by the cosine
-    of half the bench's turn and colour the curvature rather than the speed.
-    """
-    speed_mps = np.asarray(speed_mps, dtype=float)
-    return 0.5 * (speed_mps[:-1] + speed_mps[1:]) / speed_mps[:1]
 
 
 @dataclasses.dataclass(frozen=True)

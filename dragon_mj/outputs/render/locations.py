@@ -11,3 +11,7 @@ _REPO_STAGE = REPO / "render" / "stage.xml"
 STAGE_PATH = _REPO_STAGE if _REPO_STAGE.is_file() else Path(__file__).resolve().parents[2] / "data" / "stage.xml"
 # Renders go to the checkout's render/ folder, else to ./render.
 DEFAULT_OUT_DIR = REPO / "render" if (REPO / "render").is_dir() else Path("render")
+# The default dragon model, as dragon_mj.model.generate.default_model_path finds it (without importing MuJoCo,
+# which the render imports only once it has chosen its GL backend).
+_REPO_MODEL = REPO / "models" / "bench_dragon.xml"
+DEFAULT_MODEL_PATH = _REPO_MODEL if _REPO_MODEL.is_file() else Path(__file__).resolve().parents[2] / "data" / "bench_dragon.xml"

@@ -1,12 +1,12 @@
-"""The figures' and the report page's speed colour map: each bench's speed over the head's on one fixed scale.
+"""The colours the figures, the page and the videos share: speed over the head's, and the touching pair's red.
 
-The videos fit their scale to each clip (:mod:`dragon_mj.outputs.render.colors`); a
-figure or the page shows the coil-in and the turn-around side by side, so it
-keeps one fixed diverging map, symmetric in log scale about x = 1:
+x = bench speed / head speed (:func:`bench_speed_ratios`). A figure or the page
+shows the coil-in and the turn-around side by side, so it keeps one fixed
+diverging map, symmetric in log scale about x = 1:
 t = sign(x-1) log10(1 + |x-1|/W) / log10(1 + S/W), clipped to [-1, 1], so that
 both the coil-in's small differences (x within 3 % of 1) and the
-turn-around's large ones (x up to about 1.6) read on it. The touching pair
-is drawn in the videos' contact red.
+turn-around's large ones (x up to about 1.6) read on it. The videos fit their
+own scale to each clip (:mod:`dragon_mj.outputs.render.colors`).
 """
 
 from __future__ import annotations
@@ -15,11 +15,8 @@ import math
 
 import numpy as np
 
-from dragon_mj.outputs.render.colors import CONTACT_RGBA, bench_speed_ratios
-
-__all__ = ["CONTACT_RGBA", "SPEED_COLOR_STOPS", "bench_speed_ratios", "speed_colors", "speed_ratio_to_unit",
-           "unit_to_speed_ratio"]
-
+# The touching pair (RGBA in [0, 1]), in the figures and the videos.
+CONTACT_RGBA = (0.95, 0.06, 0.06, 1.0)
 SPEED_RATIO_LINEAR_WIDTH = 1e-3  # W: |x - 1| below this is near-linear
 SPEED_RATIO_SPAN = 1.0  # S: |x - 1| at the ends of the map (x = 0 and x = 2)
 # Diverging colours along t: slower than the head blue, as fast light grey, faster orange to red.
@@ -32,8 +29,20 @@ SPEED_COLOR_STOPS = (
 )
 
 
+def bench_speed_ratios(speed_mps: np.ndarray) -> np.ndarray:
+    """Each bench's speed over the head's, shape (benches, T), from handle speeds (m/s, shape (H, T)).
+
+    A bench's speed is the mean of its two handles' speeds; the head's is its
+    front handle's (handle 0). The problem's speeds are handle speeds; the
+    board centre, on the chord inside the curve, would be slower by the cosine
+    of half the bench's turn and colour the curvature rather than the speed.
+    """
+    speed_mps = np.asarray(speed_mps, dtype=float)
+    return 0.5 * (speed_mps[:-1] + speed_mps[1:]) / speed_mps[:1]
+
+
 def speed_ratio_to_unit(ratio: np.ndarray) -> np.ndarray:
-    """Position t in [-1, 1] of speed ratios on the colour map (see the module docstring)."""
+    """Position t in [-1, 1] of speed ratios on the fixed colour map (see the module docstring)."""
     d = np.asarray(ratio, dtype=float) - 1.0
     t = np.sign(d) * np.log10(1.0 + np.abs(d) / SPEED_RATIO_LINEAR_WIDTH)
     return np.clip(t / math.log10(1.0 + SPEED_RATIO_SPAN / SPEED_RATIO_LINEAR_WIDTH), -1.0, 1.0)
@@ -47,7 +56,7 @@ def unit_to_speed_ratio(t: np.ndarray) -> np.ndarray:
 
 
 def speed_colors(ratio: np.ndarray) -> np.ndarray:
-    """RGBA in [0, 1] of speed ratios (bench speed / head speed), shape ``ratio.shape + (4,)``."""
+    """RGBA in [0, 1] of speed ratios (bench speed / head speed) on the fixed map, shape ``ratio.shape + (4,)``."""
     t = speed_ratio_to_unit(ratio)
     stops = np.array([s for s, _ in SPEED_COLOR_STOPS])
     colors = np.array([c for _, c in SPEED_COLOR_STOPS])
