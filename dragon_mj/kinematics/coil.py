@@ -10,7 +10,7 @@ import numpy as np
 
 from dragon_mj.kinematics import chain
 from dragon_mj.kinematics.benches import DragonGeometry
-from dragon_mj.kinematics.paths import ArchimedeanSpiral
+from dragon_mj.kinematics.spiral import ArchimedeanSpiral
 from dragon_mj.scenario import Scenario
 
 

@@ -1,10 +1,10 @@
-"""Exact planar paths the dragon walks: the Archimedean spiral, circular arcs
-and the composite turn-around path.
+"""Exact planar paths the dragon walks: the path interface, circular arcs and the composite turn-around path.
 
 Every path is walked towards increasing arc length ``s`` (metres). Each path
 also has a parameter ``u`` that increases with ``s`` and in which its points
 are closed-form (radians for a spiral, metres for an arc); the chain solver
-works in ``u`` so that it never inverts an arc length per handle.
+works in ``u`` so that it never inverts an arc length per handle. The spiral
+is :mod:`.spiral`, a path in a rescaled parameter :mod:`.scaled_path`.
 
 All functions take numpy arrays of any shape; points have a trailing axis 2.
 """
@@ -15,7 +15,6 @@ import abc
 
 import numpy as np
 
-_NEWTON_MAX_ITER = 60
 # x (x^2 + 4) / (x^2 + 1)^3 is largest at x = sqrt((sqrt(337) - 17) / 6) = 0.47567 (a root of
 # 3 x^4 + 17 x^2 - 4); the maximum is flat, so rounding it moves the value by about 1e-32.
 _RATE_PEAK = float(np.sqrt((np.sqrt(337.0) - 17.0) / 6.0))
@@ -64,102 +63,6 @@ class Path(abc.ABC):
 def unit(v: np.ndarray) -> np.ndarray:
     """``v`` divided by its length along the last axis."""
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
-def spiral_arclength(b: float, theta: np.ndarray) -> np.ndarray:
-    """Arc length (m) of r = b*theta from theta = 0 to ``theta`` >= 0 (radians).
-
-    S(theta) = b/2 * (theta*sqrt(1 + theta^2) + asinh(theta)).
-    """
-    return 0.5 * b * (theta * np.sqrt(1.0 + theta * theta) + np.arcsinh(theta))
-
-
-def spiral_theta(b: float, s: np.ndarray) -> np.ndarray:
-    """Inverse of :func:`spiral_arclength`: theta (radians) at arc length ``s`` >= 0 (m).
-
-    Newton's method from theta0 = sqrt(2 s / b), an upper bound (S(theta) >= b
-    theta^2 / 2); S is convex, so the iterates decrease monotonically to the root.
-    Each element stops at its own converged step, so its value does not depend
-    on the others computed with it.
-    """
-    s = np.asarray(s, dtype=float)
-    if np.any(s < 0):
-        raise ValueError("spiral arc length must be >= 0 (the centre is at s = 0)")
-    theta = np.sqrt(2.0 * s / b)
-    moving = np.ones(theta.shape, dtype=bool)
-    for _ in range(_NEWTON_MAX_ITER):
-        step = np.where(moving, (spiral_arclength(b, theta) - s) / (b * np.sqrt(1.0 + theta * theta)), 0.0)
-        theta = theta - step
-        moving &= np.abs(step) > 1e-15 * np.maximum(theta, 1.0)
-        if not moving.any():
-            break
-    return theta
-
-
-class ArchimedeanSpiral(Path):
-    """The spiral r = p*theta/(2 pi), turned by ``rotation`` about the centre.
-
-    Points: (r cos(theta + rotation), r sin(theta + rotation)), r = b*theta,
-    b = pitch/(2 pi). Walked inward (clockwise, theta decreasing) by default:
-    then u = -theta and s = -S(theta) <= 0, s = 0 at the centre. Walked
-    outward: u = theta, s = S(theta).
-
-    Args:
-      pitch_m: distance between successive turns (m), > 0.
-      outward: walk it from the centre outward.
-      rotation_rad: rotation of the whole spiral about the centre (radians).
-    """
-
-    def __init__(self, pitch_m: float, outward: bool = False, rotation_rad: float = 0.0):
-        if not pitch_m > 0:
-            raise ValueError(f"pitch must be positive, got {pitch_m}")
-        self.pitch_m = float(pitch_m)
-        self.b = self.pitch_m / (2.0 * np.pi)
-        self.sign = 1.0 if outward else -1.0
-        self.rotation_rad = float(rotation_rad)
-
-    def theta(self, u: np.ndarray) -> np.ndarray:
-        """Polar angle of the spiral (radians, before rotation) at parameter ``u``."""
-        return self.sign * np.asarray(u, dtype=float)
-
-    def u_at_theta(self, theta: np.ndarray) -> np.ndarray:
-        """Parameter at polar angle ``theta`` (radians)."""
-        return self.sign * np.asarray(theta, dtype=float)
-
-    def u_at_radius(self, radius_m: np.ndarray) -> np.ndarray:
-        """Parameter where the spiral is ``radius_m`` from the centre."""
-        return self.u_at_theta(np.asarray(radius_m, dtype=float) / self.b)
-
-    def point_at(self, u):
-        theta = self.theta(u)
-        phi = theta + self.rotation_rad
-        r = self.b * theta
-        return np.stack((r * np.cos(phi), r * np.sin(phi)), axis=-1)
-
-    def velocity_at(self, u):
-        theta = self.theta(u)
-        phi = theta + self.rotation_rad
-        c, s = np.cos(phi), np.sin(phi)
-        k = self.sign * self.b
-        return np.stack((k * (c - theta * s), k * (s + theta * c)), axis=-1)
-
-    def frame_at(self, u):
-        theta = self.sign * u
-        phi = theta + self.rotation_rad if self.rotation_rad else theta
-        c, s = np.cos(phi), np.sin(phi)
-        k = self.sign * self.b
-        r = self.b * theta
-        return r * c, r * s, k * (c - theta * s), k * (s + theta * c)
-
-    def polar_form(self):
-        """rho = b theta = b sign u, phi = theta + rotation = sign u + rotation."""
-        return 0.0, 0.0, 0.0, self.sign * self.b, self.rotation_rad, self.sign
-
-    def arclength(self, u):
-        return self.sign * spiral_arclength(self.b, self.theta(u))
-
-    def param(self, s):
-        return self.u_at_theta(spiral_theta(self.b, self.sign * np.asarray(s, dtype=float)))
 
 
 class CircularArc(Path):
@@ -440,46 +343,3 @@ class CompositePath(Path):
                 local = piece.param(self.ref_local_s[k] + (s[mask] - self.ref_s[k]))
                 out[mask] = self.ref_u[k] + (local - self.ref_local_u[k])
         return out
-
-
-class ScaledPath(Path):
-    """The same curve as ``path`` in the parameter u = ``scale`` * (the path's own u).
-
-    A composite path whose pieces have parameters in different units (radians
-    on a spiral, metres on an arc) is smoother in its global parameter when
-    each piece is scaled so that ds/du matches at the joints; the chain
-    solver's parameter extrapolation then carries across the joints.
-
-    Args:
-      path: the curve.
-      scale: the factor, > 0 (keeps the walking direction).
-    """
-
-    def __init__(self, path: Path, scale: float):
-        if not scale > 0:
-            raise ValueError(f"the parameter scale must be positive, got {scale}")
-        self.path = path
-        self.scale = float(scale)
-
-    def point_at(self, u):
-        return self.path.point_at(np.asarray(u, dtype=float) / self.scale)
-
-    def velocity_at(self, u):
-        return self.path.velocity_at(np.asarray(u, dtype=float) / self.scale) / self.scale
-
-    def frame_at(self, u):
-        x, y, dx, dy = self.path.frame_at(np.asarray(u, dtype=float) / self.scale)
-        return x, y, dx / self.scale, dy / self.scale
-
-    def arclength(self, u):
-        return self.path.arclength(np.asarray(u, dtype=float) / self.scale)
-
-    def param(self, s):
-        return self.scale * self.path.param(s)
-
-    def polar_form(self):
-        form = self.path.polar_form()
-        if form is None:
-            return None
-        cx, cy, rho0, rho1, phi0, phi1 = form
-        return cx, cy, rho0, rho1 / self.scale, phi0, phi1 / self.scale

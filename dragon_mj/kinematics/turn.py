@@ -1,28 +1,10 @@
 """Turning around (question 4): the S-shaped turn-around curve and the motion on it.
 
-The coil-in spiral r = p*theta/(2 pi) is walked inward (clockwise) until it
-meets the boundary of the turn-around disc, radius R, at the entry point A.
-The coil-out spiral is the coil-in one turned by pi about the centre, walked
-outward; it leaves the disc at the exit point B = -A. Inside the disc the path
-is two circular arcs, S-shaped (turning opposite ways), tangent to each other,
-arc 1 tangent to the coil-in spiral at A and arc 2 tangent to the coil-out
-spiral at B, with radii r1 = ratio * r2.
-
-Derivation. Walking inward on the coil-in spiral at A and walking outward on
-the coil-out spiral at B have the same unit tangent t (the turned spiral's
-derivative is minus the original's, and both are walked the other way round),
-so the arcs start and end on parallel tangents. Let D = B - A and n the unit
-normal of t with D.n > 0. Then the centres are C1 = A + r1 n and
-C2 = B - r2 n, and the arcs touch externally when |C2 - C1| = r1 + r2:
-
-    |D - (r1 + r2) n|^2 = (r1 + r2)^2   =>   r1 + r2 = |D|^2 / (2 D.n).
-
-The tangent point is T = C1 + r1 w, w = (C2 - C1)/(r1 + r2). Arc 1 turns from
-the radial direction -n to w, arc 2 from -w back to n: both sweep the same
-angle alpha, which depends on n and w only. The sum r1 + r2, w and alpha are
-fixed by A, B and t, whatever the ratio, so the length (r1 + r2) * alpha is
-the same for every ratio: the turn cannot be shortened by re-proportioning
-the arcs while keeping all the tangencies.
+The coil-in spiral is walked inward until it meets the turn-around disc (radius R) at the entry A; the
+coil-out spiral, the coil-in one turned by pi about the centre and walked outward, leaves the disc at the
+exit B = -A. Inside the disc the path is two tangent circular arcs, S-shaped, with radii r1 = ratio * r2:
+:func:`build_turn` constructs them exactly, and their length (r1 + r2) * alpha is the same for every
+ratio (the derivation: docs/kinematics/turn.md). :class:`TurnMotion` is the dragon walking that path.
 
 Time 0 is the moment the head's front handle reaches A; the path's arc length
 s is 0 there, negative on the coil-in spiral and growing through the arcs and
@@ -38,7 +20,9 @@ import numpy as np
 from dragon_mj.kinematics import chain
 from dragon_mj.errors import DragonError
 from dragon_mj.kinematics.benches import DragonGeometry
-from dragon_mj.kinematics.paths import ArchimedeanSpiral, CircularArc, CompositePath, ScaledPath
+from dragon_mj.kinematics.paths import CircularArc, CompositePath
+from dragon_mj.kinematics.scaled_path import ScaledPath
+from dragon_mj.kinematics.spiral import ArchimedeanSpiral
 from dragon_mj.scenario import Scenario
 
 PIECE_NAMES = ("coil-in spiral", "arc 1", "arc 2", "coil-out spiral")
@@ -178,7 +162,7 @@ def _pair(v: np.ndarray) -> tuple[float, float]:
 
 
 def build_turn(pitch_m: float, radius_m: float, ratio: float) -> TurnGeometry:
-    """The two-arc turn-around curve, by the exact construction in the module docstring.
+    """The two-arc turn-around curve, by the exact construction of docs/kinematics/turn.md.
 
     Args:
       pitch_m: spiral pitch (m), > 0.
