@@ -1,33 +1,11 @@
 """The coil-in's clearance scan on the front of the dragon only, where a proof covers the rest.
 
-With benches 1 .. N-1 alike (:mod:`dragon_mj.proofs.strands`), bench pair
-(i, j), i >= 1, at time t is pair (1, j - i + 1) when handle 1 was where
-handle i is. So over a window [start, end] of the coil-in, every pair is one
-of:
-
-* a pair among the first K benches at a moment of the window: scanned, by
-  :class:`dragon_mj.proofs.clearance.CoilScan` on a driver of those K benches;
-* a pair of bench 0 or 1 with a bench from K on: farther apart than
-  ``keep_m`` (:func:`dragon_mj.proofs.probe.benches_near_fronts`, which picks K);
-* a pair whose front bench is behind where bench 1 is at ``start``: at
-  least ``keep_m`` apart, by bench 1's walk
-  (:func:`dragon_mj.proofs.walk.certify_coil_walk`).
-
-So the front scan's first contact is the dragon's, and no pair it leaves out
-comes within ``keep_m`` (``KEEP_M`` by default: enough to rule out a contact;
-a caller that needs the smallest clearance too takes the front's closest
-approach where it is no farther than ``keep_m``). Where a part does not hold,
-the whole dragon is scanned.
-
-A caller that needs only the first contact, or only the window's closest
-approach, can ask for the *front pairs* alone (``fronts_only``): pairs (0, j)
-and (1, j). A pair (i, j), i >= 2, of the first K benches at a moment of the
-window is pair (1, j - i + 1) at the earlier moment handle 1 was where handle
-i is: a moment of the window (a front pair there), or one before it (the
-walk's). So the front pairs' first contact and closest approach over the
-window are the dragon's; their clearance at one moment need not be. Their
-rate bound is theirs alone, several times tighter than every pair's, so the
-scan takes about a third of the samples.
+:func:`coil_scan` scans the pairs among the first K benches with MuJoCo; the pairs of benches 0 and 1 with
+a bench from K on are farther apart than ``keep_m`` (:func:`dragon_mj.proofs.front_bounds.benches_near_fronts`
+picks K), and those behind bench 1's start by its walk (:func:`dragon_mj.proofs.walk.certify_coil_walk`);
+where a part does not hold, the whole dragon is scanned. With ``fronts_only`` only the front pairs (0, j)
+and (1, j) are scanned: their first contact and closest approach over the window are the dragon's.
+Derivation: ``docs/proofs/coil-front.md``.
 """
 
 from __future__ import annotations

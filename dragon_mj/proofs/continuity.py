@@ -1,46 +1,11 @@
 """Continuity of the chain along a path: every handle follows it without a jump or a fold.
 
-Each rear handle is the first point behind the handle ahead at its bench's
-handle distance d (the nearest root). Following a path continuously means
-that, as the head moves, every rear handle stays on one branch of roots; it
-fails in two ways:
-
-* a **fold**: the branch followed ends where the chord becomes perpendicular
-  to the path's tangent at the rear handle (fold margin
-  mu = t_rear . e -> 0, e the unit chord from the rear handle to the front
-  one); the rigid-bench speed ratio (t_front . e) / (t_rear . e) diverges
-  just before, and the nearest root then lies elsewhere;
-* a **jump forward**: another point of the path between the two handles
-  comes within d of the front handle, so a nearer root appears.
-
-Certificate, in the head's arc length s (m), interval by interval of the
-scanned window:
-
-* **Tangent cone.** If the tangent directions of the path from the rear
-  handle's position at the interval's start to the front handle's position
-  at its end span less than pi/2, then along that stretch the distance from
-  any point to any point ahead of it grows strictly (each chord lies in the
-  cone of tangents, less than pi/2 from the tangent at either end), so
-  throughout the interval the rear handle is the one, simple root there,
-  moving forward continuously (the front handle doing so, by the same
-  argument one bench ahead). The spread is exact
-  (:meth:`dragon_mj.kinematics.paths.CompositePath.tangent_spread`). On a stretch
-  within one circular arc the same holds up to a turning of pi (the chord
-  of a circle grows up to the diameter). This covers every bench that lies
-  on gently curved path or on one arc, i.e. nearly all of them.
-* **Moments and continuation**, for the benches the cone does not cover (a
-  long bench on a small arc): at both ends of a short interval the rear
-  handle is proved the nearest, simple root (mu > 0; the path between the
-  handles sampled, with the distance 1-Lipschitz in arc length and the
-  second-order bound d^2 - 2 d mu sigma + (1 + d kappa) sigma^2 on the
-  squared distance within arc length sigma of the rear handle, kappa the
-  path's largest curvature), Newton's iteration from the earlier position
-  converges to the later one, and the displacement along the path agrees
-  with the trapezoid rule of the handle's speed.
-
-An interval that passes neither is split, down to ``RESOLUTION_M``; one
-that still fails there holds the discontinuity, which is reported with the
-bench, the moment and its kind.
+Each rear handle is the nearest root behind the handle ahead; :func:`check_continuity` certifies, interval
+by interval of the head's arc length, that it stays on one branch of roots: by the tangent cone of the
+stretch between the handles (less than pi/2, or pi on one arc), else by the root proved nearest and simple
+at both ends and Newton's continuation between them. An interval that passes neither is split down to
+``RESOLUTION_M``; one that still fails holds the discontinuity (a fold or a jump forward), reported with
+the bench, the moment and its kind. Derivation: ``docs/proofs/continuity.md``.
 """
 
 from __future__ import annotations

@@ -1,43 +1,9 @@
 """A certificate in the spiral's own coordinates: which bench pairs cannot come near each other.
 
-On the turn-around the benches walk two interleaved spirals, the coil-in
-one r = b theta and the coil-out one (the same turned by pi), b = p / (2 pi).
-A point at polar radius rho and angle phi has the *spiral coordinates*
-(Theta, eta): Theta = phi + 2 pi k, unwrapped continuously over a board, and
-eta = rho - b Theta. The coil-in spiral is eta = 0 and the coil-out one
-eta = p/2 (for the right k): a bench on either keeps eta in a narrow band
-while it walks, so two benches on different spirals are far apart in eta,
-and two on one spiral far apart in Theta unless they are neighbours.
-
-The certificate. Two boards i, j sharing a point are represented there by
-(Theta_i, eta_i) and (Theta_j, eta_j) with Theta_i = Theta_j + 2 pi m and
-eta_i = eta_j - m p for some integer m (the windings differ). More: when they
-are closer than delta, a segment of length < delta joins them, along which
-|d rho| <= |dP|, |d phi| <= |dP| / rho and |d eta| <= g |dP| with
-g = sqrt(1 + b^2 / rho^2) (rho >= rho0, the smallest radius within delta of
-the boards). So the pair is at least delta apart when its radial ranges are
-at least delta apart, or when for every m its eta ranges are at least g delta
-apart or its Theta ranges at least delta / rho0 apart.
-
-Each board's ranges come from its outline: Theta's extremes lie at corners
-(the board is convex and misses the centre), rho's are exact
-(:func:`dragon_mj.proofs.bounds.bench_extents`), and eta (which has no
-critical point, |grad eta| >= 1) is sampled along the edges with the bound
-|eta''| <= 1/rho + 2 b / rho^2 along a line on the gaps between samples.
-
-Over an interval [a, b] of the motion each board stays inside its *swept box*:
-a coordinate q whose rate is at most R changes by at most R (t - a) from a and
-R (b - t) from b, so between them it stays within the ends' range widened by
-(R (b - a) - |q(b) - q(a)|) / 2. With a planar twist written as a rotation
-omega about the centre plus the velocity c the centre would have:
-|rho'| <= |c|, |phi'| <= |omega| + |c| / rho, |eta'| <= b |omega| + g |c|; each
-also at most the board's largest point speed (over rho, or times g). A board
-walking a spiral keeps |c| and the eta rate small, so its swept box barely
-exceeds its two end boxes. Sharper for eta: at a point P, eta' = -b omega +
-c.w(P) with w = P^ - (b / rho) P^perp, and w varies little over a board:
-|w(P) - w(C)| <= g |phi - phi_C| + b |rho - rho_C| / rho_lo^2 from its centre
-C, so every point's eta' lies within a board's drift (its centre's) plus or
-minus a small spread.
+Each board's ranges of rho, Theta (the unwrapped polar angle) and eta = rho - b Theta, at moments and
+swept over intervals of the motion (:func:`spiral_boxes`): two boards are at least delta apart when their
+radial ranges are, or when for every winding difference m their eta ranges are g delta apart or their
+Theta ranges delta / rho0 apart. Derivation: ``docs/proofs/spiral.md``.
 """
 
 from __future__ import annotations

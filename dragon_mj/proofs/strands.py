@@ -1,34 +1,12 @@
 """The turn-around's strands, certified clear without MuJoCo: the pairs the front benches' proof leaves.
 
-Why so few pairs need MuJoCo. When benches 1 .. N-1 are alike (same handle
-distance, reaches and width: the body and the tail of the problem), the
-handle behind each of them is the same function of the handle ahead, so the
-configuration of benches i .. j (i >= 1) is fixed by where handle i is. Bench
-pair (i, j) at time t is then bench pair (1, j - i + 1) at the moment tau when
-handle 1 was where handle i is now. So the pairs of the head and of bench 1
-over [start, t*] (:mod:`dragon_mj.proofs.probe`) cover every pair whose front
-bench i >= 1 has its front handle between where handle 1 was at ``start`` and
-at t*, at any moment. What is left are the pairs with a front bench *inner*
-(its front handle behind handle 1's position at ``start``: on the coil-in
-spiral, as are all benches behind it), at any moment, and after t* those with
-a front bench *outer* (its front handle past handle 1's position at t*, two
-windings out on the coil-out spiral: the head is outer then). This module
-proves those stay at least ``delta`` apart, with the spiral coordinates of
-:mod:`dragon_mj.proofs.spiral`, on intervals of the window, in four parts:
-
-1. pairs of benches both on the coil-in spiral: every board's eta range lies
-   in one band narrower than the pitch (so different windings are apart),
-   and along the strand the boards follow each other in Theta (benches up to
-   ``RELATIVE_REACH`` + 1 places apart by their relative motion, farther ones
-   by their swept ranges);
-2. after t*, the same for pairs on the coil-out spiral;
-3. after t*, outer boards against coil-in boards: apart in eta modulo the
-   pitch (the two spirals interleave half a pitch apart) or in Theta;
-4. after t*, outer boards against the boards on the turn: apart radially.
-
-An interval where a part fails is split in two, a few times; a part that
-still fails returns the reason, and the caller scans the whole dragon with
-MuJoCo instead.
+With benches 1 .. N-1 alike, pair (i, j), i >= 1, is pair (1, j - i + 1) at an earlier moment, so the
+front benches' proof (:mod:`dragon_mj.proofs.probe`) covers all but the pairs with an *inner* front bench
+(at any moment) and, after the horizon, an *outer* one. :func:`certify_strands` proves those at least
+``delta`` apart in the spiral coordinates of :mod:`dragon_mj.proofs.spiral`, in four parts (the coil-in
+strand, the coil-out strand, outer against coil-in boards, outer against the turn's), splitting a failing
+interval a few times; a part that still fails returns its reason, and the caller scans with MuJoCo.
+Derivation: ``docs/proofs/strands.md``.
 """
 
 from __future__ import annotations
@@ -210,9 +188,25 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     prefix maxima and suffix minima bound them); each candidate pair must be
     apart in eta or in Theta for every winding difference m.
     """
-    b = pitch_m / (2.0 * np.pi)
-    k, n = outer.shape
-    fails = np.zeros(n, dtype=bool)
+    fails = np.zeros(outer.shape[1], dtype=bool)
+    reach = _radial_reach(sw, in_strand, delta_m)
+    banded = _bands_apart(sw, outer, in_strand, delta_m, pitch_m)
+    i, col = np.nonzero(outer & ~banded[None, :])
+    if i.size == 0:
+        return fails
+    candidates = _radial_candidates(sw, in_strand, reach, i, col, delta_m)
+    if candidates is None:
+        return fails
+    ii, jj, cc = candidates
+    bad = _candidates_close(sw, ii, jj, cc, h, delta_m, pitch_m)
+    np.logical_or.at(fails, cc[bad], True)
+    return fails
+
+
+def _radial_reach(sw: _Swept, in_strand: np.ndarray, delta_m: float):
+    """The coil-in boards' radial reach along the strand, each interval's shifted apart by ``offset`` and
+    flattened: (the prefix maxima of rho_hi, the suffix minima of rho_lo, the offsets) (m)."""
+    n = in_strand.shape[1]
     lowest = float(np.min(sw.rho_lo)) - 1.0
     reach_out = np.maximum.accumulate(_masked(sw.rho_hi, in_strand, lowest), axis=0)       # rises along k
     reach_in = np.minimum.accumulate(_masked(sw.rho_lo, in_strand, np.inf)[::-1], axis=0)[::-1]
@@ -220,8 +214,14 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     offset = np.arange(n) * span
     flat_out = (reach_out + offset).T.ravel()
     flat_in = (np.minimum(reach_in, float(np.max(sw.rho_hi)) + 5.0 * (1.0 + delta_m)) + offset).T.ravel()
-    # Intervals where the outer boards' eta band and the coil-in boards' are apart modulo the pitch (by
-    # g delta, g at the smallest radius) need no pair at all.
+    return flat_out, flat_in, offset
+
+
+def _bands_apart(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, delta_m: float,
+                 pitch_m: float) -> np.ndarray:
+    """Per interval: whether the outer boards' eta band and the coil-in boards' are apart modulo the pitch
+    (by g delta, g at the smallest radius), so that no pair needs checking."""
+    b = pitch_m / (2.0 * np.pi)
     floor = np.minimum(_masked(sw.rho_floor, outer, np.inf).min(axis=0),
                        _masked(sw.rho_floor, in_strand, np.inf).min(axis=0)) - delta_m
     g_band = np.sqrt(1.0 + (b / np.maximum(floor, RHO_FLOOR_M)) ** 2)
@@ -234,20 +234,40 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     banded = present & narrow & (floor >= RHO_FLOOR_M)
     for m in (m0 - 1.0, m0, m0 + 1.0):
         banded &= np.maximum(lo_o + m * pitch_m - hi_i, lo_i - hi_o - m * pitch_m) >= g_band * delta_m
-    i, col = np.nonzero(outer & ~banded[None, :])
-    if i.size == 0:
-        return fails
+    return banded
+
+
+def _radial_candidates(sw: _Swept, in_strand: np.ndarray, reach, i: np.ndarray, col: np.ndarray,
+                       delta_m: float):
+    """The pairs (outer board ii, coil-in board jj, interval cc) whose radial ranges may come within
+    ``delta_m``, from :func:`_radial_reach`'s ``reach``; None where there are none."""
+    k = in_strand.shape[0]
+    flat_out, flat_in, offset = reach
     first = np.searchsorted(flat_out, sw.rho_lo[i, col] - delta_m + offset[col], side="left") - col * k
     last = np.searchsorted(flat_in, sw.rho_hi[i, col] + delta_m + offset[col], side="right") - col * k
     first, last = np.clip(first, 0, k), np.clip(last, 0, k)
     count = np.maximum(last - first, 0)
     if not count.sum():
-        return fails
+        return None
     ii, cc = np.repeat(i, count), np.repeat(col, count)
     starts = np.repeat(first - np.concatenate(([0], np.cumsum(count)[:-1])), count)
     jj = starts + np.arange(int(count.sum()))
     keep = in_strand[jj, cc]
-    ii, jj, cc = ii[keep], jj[keep], cc[keep]
+    return ii[keep], jj[keep], cc[keep]
+
+
+def _closing(i_ends, j_ends, shift, rate):
+    """The smallest the gap between i's range and j's (shifted) can close to over the interval."""
+    a, b = (np.maximum(j_ends[2 * e] + shift - i_ends[2 * e + 1], i_ends[2 * e] - (j_ends[2 * e + 1] + shift))
+            for e in (0, 1))
+    return 0.5 * (a + b - rate)
+
+
+def _candidates_close(sw: _Swept, ii: np.ndarray, jj: np.ndarray, cc: np.ndarray, h: np.ndarray, delta_m: float,
+                      pitch_m: float) -> np.ndarray:
+    """Per candidate pair: whether it may come within ``delta_m`` (not apart radially, in eta nor in Theta
+    for some winding difference m)."""
+    b = pitch_m / (2.0 * np.pi)
     apart = np.maximum(sw.rho_lo[jj, cc] - sw.rho_hi[ii, cc], sw.rho_lo[ii, cc] - sw.rho_hi[jj, cc]) >= delta_m
     rho0 = np.maximum(sw.rho_floor[ii, cc], sw.rho_floor[jj, cc]) - delta_m
     bad = ~apart & (np.minimum(sw.rho_floor[ii, cc], sw.rho_floor[jj, cc]) - delta_m < RHO_FLOOR_M)
@@ -270,20 +290,12 @@ def _outer_fails(sw: _Swept, outer: np.ndarray, in_strand: np.ndarray, h: np.nda
     # Both ends' ranges of i and of j (lo_a, hi_a, lo_b, hi_b), gathered once.
     eta_i, eta_j = [x[ii, cc] for x in sw.eta], [x[jj, cc] for x in sw.eta]
     theta_i, theta_j = [x[ii, cc] for x in sw.theta], [x[jj, cc] for x in sw.theta]
-
-    def closing(i_ends, j_ends, shift, rate):
-        # The smallest the gap between i's range and j's (shifted) can close to over the interval.
-        a, b = (np.maximum(j_ends[2 * e] + shift - i_ends[2 * e + 1], i_ends[2 * e] - (j_ends[2 * e + 1] + shift))
-                for e in (0, 1))
-        return 0.5 * (a + b - rate)
-
     m0 = np.round(0.5 * ((e_lo_j + e_hi_j) - (e_lo_i + e_hi_i)) / pitch_m)
     for m in (m0 - 1.0, m0, m0 + 1.0):
-        eta_gap = closing(eta_i, eta_j, -m * pitch_m, eta_rate)
-        theta_gap = closing(theta_i, theta_j, 2.0 * np.pi * m, theta_rate)
+        eta_gap = _closing(eta_i, eta_j, -m * pitch_m, eta_rate)
+        theta_gap = _closing(theta_i, theta_j, 2.0 * np.pi * m, theta_rate)
         bad |= ~apart & (eta_gap < g * delta_m) & (theta_gap < delta_m / rho0)
-    np.logical_or.at(fails, cc[bad], True)
-    return fails
+    return bad
 
 
 def certify_strands(geometry, motion, times_s: np.ndarray, delta_m: float, outer_from_m: float,

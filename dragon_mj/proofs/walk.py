@@ -1,38 +1,11 @@
 """The strands certified on one bench's walk: :mod:`dragon_mj.proofs.strands`'s proof at a cost linear in
 the dragon's length.
 
-Why one bench will do. With benches 1 .. N-1 alike, the benches behind a
-body bench are fixed by where its front handle is (see
-:mod:`dragon_mj.proofs.strands`). So every body bench of the window, at
-every moment, has the configuration bench 1 has when its front handle is
-at the same place; and bench 1, walked from where the tail's front handle
-is at the window's start to where it is at the window's end, takes every
-such place. The head, outer after the horizon, is walked over the window's
-last part. :func:`certify_walk` samples only the first ``WALK_BENCHES`` benches along
-that walk and proves, in the spiral coordinates of :mod:`dragon_mj.proofs.spiral`,
-on every interval between samples:
-
-1. *bands*: every coil-in board's eta lies in one band [L_in, H_in], every
-   coil-out board's in [L_out, H_out], each narrower than the pitch by
-   g delta; so two boards of one strand on different windings, and (the
-   bands apart modulo the pitch) an outer board and a coil-in board, are at
-   least delta apart;
-2. *neighbours*: on either strand, the front bench against each of the
-   ``RELATIVE_REACH`` + 1 benches behind it, apart in Theta by their
-   relative motion (inner ones on the coil-in; outer ones, and the head
-   after the horizon, on the coil-out);
-3. *order*: along either strand the boards' lowest Theta (highest on the
-   coil-out) only rises along the chain; so a bench farther behind than
-   those of 2 is farther in Theta than the last of them;
-4. *radii*: every outer board is farther from the centre than every board
-   on the turn, by delta.
-
-These are properties of one place of the walk each, so together they cover
-the pairs :func:`dragon_mj.proofs.strands.certify_strands` proves (inner
-front benches at every moment; outer ones after the horizon), on samples
-that grow with the dragon's length, not its square. Parts 1 and 4 compare
-the whole walk's ranges at once: a stronger statement than the strands'
-moment by moment, so where it fails the caller falls back to that proof.
+With benches 1 .. N-1 alike, every body bench at every moment has the configuration bench 1 has when its
+front handle is at the same place, so :func:`certify_walk` samples only the first ``WALK_BENCHES`` benches
+along bench 1's walk and proves, on every interval between samples, four properties of one place of the
+walk each (bands, neighbours, order, radii); :func:`certify_coil_walk` does the same on the coil-in. Where
+it fails the caller falls back to the strands' proof. Derivation: ``docs/proofs/walk.md``.
 """
 
 from __future__ import annotations
@@ -40,7 +13,8 @@ from __future__ import annotations
 import numpy as np
 
 from dragon_mj.proofs.spiral import RHO_FLOOR_M, coil_in_end_u, coil_out_start_u, spiral_boxes, spiral_pitch
-from dragon_mj.proofs.strands import MAX_SPLITS, MIN_STEP_S, RELATIVE_REACH, STEP_S, StrandProof, alike_behind_head, sweep, theta_ends, theta_gap_rate
+from dragon_mj.proofs.strands import (MAX_SPLITS, MIN_STEP_S, RELATIVE_REACH, STEP_S, StrandProof, alike_behind_head,
+                                      sweep, theta_ends, theta_gap_rate)
 
 # Benches solved along the walk: bench 1 and the RELATIVE_REACH + 2 benches behind it, with the head.
 WALK_BENCHES = RELATIVE_REACH + 4
