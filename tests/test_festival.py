@@ -71,7 +71,7 @@ def test_speed_limit_is_the_same(long_dragon, answers):
 
 def test_the_speed_curve_of_a_long_dragon_keeps_to_its_budget(long_dragon):
     from dragon_mj.outputs.figures import data
-    from dragon_mj.questions.speed import fastest_handles, scan_window_m, unit_speed_motion
+    from dragon_mj.kinematics.turn_window import fastest_handles, scan_window_m, unit_speed_motion
 
     motion = unit_speed_motion(long_dragon.geometry, Scenario())
     lo, hi = scan_window_m(motion)

@@ -144,7 +144,7 @@ def test_figures_draw_the_answers(made, answers, dragon):
 
 def test_the_speed_curve_solves_only_the_handles_that_can_be_fastest(dragon, answers, monkeypatch):
     from dragon_mj.kinematics import chain
-    from dragon_mj.questions.speed import fastest_handles, unit_speed_motion
+    from dragon_mj.kinematics.turn_window import fastest_handles, unit_speed_motion
 
     limit = _answer(answers, 5).detail
     motion = unit_speed_motion(dragon.geometry, SCENARIO)

@@ -26,7 +26,7 @@ def installed(tmp_path_factory):
 def test_wheel_holds_every_module_and_the_data(installed):
     wheel, _ = installed
     names = set(zipfile.ZipFile(wheel).namelist())
-    for module in ("dragon_mj/questions/termination.py", "dragon_mj/questions/pitch.py", "dragon_mj/questions/speed.py",
+    for module in ("dragon_mj/questions/termination.py", "dragon_mj/questions/pitch.py", "dragon_mj/questions/speed/__init__.py",
                    "dragon_mj/data/bench_dragon.xml", "dragon_mj/data/stage.xml", "dragon_mj/run.py"):
         assert module in names
 

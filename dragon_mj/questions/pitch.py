@@ -1,21 +1,11 @@
 """Question 3: the smallest pitch at which the head coils in to the turn-around circle.
 
-For a pitch p the coil-in starts as in question 1 (head on the positive x
-axis, ``scenario.start_turn`` turns out) and lasts until the head's front
-handle reaches the circle of radius ``scenario.turn_radius_m``. The pitch is
-feasible when no two non-neighbour benches touch at any moment of that
-(not only at its end): the whole range is scanned by
-:class:`dragon_mj.proofs.clearance.CoilScan`.
-
-Feasibility need not be monotone in p, so the pitches of
-``scenario.min_pitch_bounds_m`` are scanned from the top down in steps of
-``PITCH_SCAN_STEP_M`` to the first infeasible one (the last sign change), and
-that bracket is refined on a continuous signal: the smallest clearance m(p)
-of the close approaches found at its two ends (each one pair's distance,
-minimised over a window that follows the approach's head angle). The root
-is then checked by a full scan just above it, with those approaches proved
-by their minimisation; a contact found elsewhere joins them and the root is
-refined again.
+For a pitch p the coil-in starts as in question 1 and lasts until the head's front handle reaches the
+circle of radius ``scenario.turn_radius_m``; the pitch is feasible when no two non-neighbour benches touch
+at any moment of that (scanned by :class:`dragon_mj.proofs.clearance.CoilScan`). Feasibility need not be
+monotone in p: the range is scanned from the top down to the last sign change, the bracket refined on the
+smallest clearance of the close approaches at its ends, and the root checked by a full scan just above
+it. The method in full: docs/questions/pitch.md.
 """
 
 from __future__ import annotations

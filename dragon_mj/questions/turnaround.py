@@ -24,6 +24,7 @@ import numpy as np
 from dragon_mj.errors import DragonError
 from dragon_mj.questions.tables import bench_name
 from dragon_mj.kinematics.turn import TurnGeometry
+from dragon_mj.kinematics.turn_window import scan_window_m, unit_speed_motion
 from dragon_mj.scenario import Scenario
 from dragon_mj.driver.sim import DragonSim
 from dragon_mj.proofs.certify import ScanError
@@ -33,7 +34,6 @@ from dragon_mj.proofs.continuity import Continuity, check_continuity
 from dragon_mj.proofs.strands import STEP_S as STRAND_STEP_S
 from dragon_mj.proofs.strands import alike_behind_head, certify_strands
 from dragon_mj.proofs.walk import certify_walk
-from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
 
 # The closest approach is minimised over this many metres of head arc length either side of its sample.
 CLOSEST_HALF_WINDOW_M = 0.5

@@ -15,9 +15,10 @@ from dragon_mj.scenario import Scenario
 from dragon_mj.proofs.clearance import CoilScan
 from dragon_mj.proofs.coil_front import coil_scan
 from dragon_mj.questions.pitch import MinPitch
-from dragon_mj.questions.speed import BLOCK_HANDLE_MOMENTS, fastest_handles
+from dragon_mj.questions.speed import BLOCK_HANDLE_MOMENTS
 from dragon_mj.driver.sim import DragonSim
 from dragon_mj.kinematics.turn import TurnMotion
+from dragon_mj.kinematics.turn_window import fastest_handles
 
 # Pitches above the minimum whose whole coil-in is scanned for question 3's curve, as shares of the way
 # from the minimum pitch to the top of the range searched (the minimum pitch itself and the infeasible
