@@ -15,10 +15,11 @@ from dragon_mj.kinematics import chain
 from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
 from dragon_mj.proofs import peak_bounds
-from dragon_mj.questions import speed
 from dragon_mj.proofs.peak_bounds import interval_bounds
 from dragon_mj.proofs.peak_proof import Samples, prove_peak
-from dragon_mj.questions.speed import _maximise, find_speed_limit, scan_window_m, unit_speed_motion
+from dragon_mj.questions.speed import find_speed_limit, scan_window_m, unit_speed_motion
+from dragon_mj.questions.speed.reduced import reduced_plan
+from dragon_mj.questions.speed.search import UnitChain, coarse_grid, maximise
 
 # The wide dragon with a long head bench, on the gentler S-curve it can walk.
 OTHER_DESIGN = DragonDesign(width_m=0.35, hole_offset_m=0.30, head_length_m=3.0)
@@ -135,7 +136,7 @@ def test_a_peak_between_two_samples_is_found(answers, geometry):
     assert best < 0.99 * q5.peak_speed_ratio
     handle, column = np.unravel_index(int(np.argmax(coarse.ratio)), coarse.ratio.shape)
     proof = prove_peak(motion.path, geometry.handle_distance_m, coarse, best, float(s[column]), int(handle),
-                       lambda h, lo, hi: _maximise(motion, h, lo, hi))
+                       lambda h, lo, hi: maximise(motion, h, lo, hi))
     assert proof.peak_ratio == pytest.approx(q5.peak_speed_ratio, rel=1e-12)
     assert proof.peak_head_s_m == pytest.approx(q5.peak_head_s_m, abs=1e-6)
     assert proof.peak_handle in q5.tied_handles
@@ -148,11 +149,11 @@ def test_the_proof_raises_the_peak_only_above_rounding(answers, geometry):
     start, end = scan_window_m(motion)
     coarse = samples(motion, np.linspace(start, end, int(math.ceil((end - start) / (0.25 * 1.65))) + 1))
     proof = prove_peak(motion.path, geometry.handle_distance_m, coarse, q5.peak_speed_ratio, q5.peak_head_s_m,
-                       q5.peak_handle, lambda h, lo, hi: _maximise(motion, h, lo, hi))
+                       q5.peak_handle, lambda h, lo, hi: maximise(motion, h, lo, hi))
     assert proof.peak_ratio == q5.peak_speed_ratio and proof.from_head == 0
     # A peak claimed 1e-6 too low is corrected upward by the proof.
     low = prove_peak(motion.path, geometry.handle_distance_m, coarse, q5.peak_speed_ratio * (1 - 1e-6),
-                     q5.peak_head_s_m, q5.peak_handle, lambda h, lo, hi: _maximise(motion, h, lo, hi))
+                     q5.peak_head_s_m, q5.peak_handle, lambda h, lo, hi: maximise(motion, h, lo, hi))
     assert low.peak_ratio == pytest.approx(q5.peak_speed_ratio, rel=1e-12)
 
 
@@ -165,7 +166,7 @@ def test_the_reduced_proofs_three_facts_hold_on_dense_samples(geometry):
     motion = unit_speed_motion(geometry, Scenario())
     path, d = motion.path, geometry.handle_distance_m
     start, end = scan_window_m(motion)
-    plan = speed._plan(motion, speed._coarse_grid(motion, start, end))
+    plan = reduced_plan(motion, coarse_grid(motion, start, end))
     assert plan is not None
     s = np.arange(start, end, 0.1)
     state = motion.states(s)
@@ -188,7 +189,7 @@ def test_the_reduced_proofs_three_facts_hold_on_dense_samples(geometry):
     late = np.flatnonzero((K >= 1) & (K + plan.body_handles <= geometry.handles))
     x = path.arclength(u[K[late], late])
     assert plan.stretch_m[0] <= x.min() and x.max() <= plan.stretch_m[1]
-    body = speed._Chain(path, np.full(plan.body_handles - 1, d[1])).states(x).speed_mps
+    body = UnitChain(path, np.full(plan.body_handles - 1, d[1])).states(x).speed_mps
     ours = r[K[late][None, :] + np.arange(plan.body_handles)[:, None], late[None, :]] / r[K[late], late][None, :]
     np.testing.assert_allclose(ours, body, rtol=1e-9)
 
