@@ -10,36 +10,8 @@
       </default>
       <default class="segment_look">
         <geom size="1.1 0.15 0.02" type="box" rgba="0.9 0.65 0.2 1" />
-      </default>
-      <default class="tail_look">
-        <geom size="1.1 0.15 0.02" type="box" rgba="0.55 0.3 0.15 1" />
-      </default>
-      <default class="handle">
-        <geom size="0.0275 0.35 0" type="cylinder" rgba="0.25 0.18 0.12 1" />
-        <site size="0.0275 0 0" />
-        <default class="head_front">
-          <geom pos="1.43 0 0.35" />
-          <site pos="1.43 0 0" />
-        </default>
-        <default class="head_rear">
-          <geom pos="-1.43 0 0.35" />
-          <site pos="-1.43 0 0" />
-        </default>
-        <default class="segment_front">
-          <geom pos="0.825 0 0.35" />
-          <site pos="0.825 0 0" />
-        </default>
-        <default class="segment_rear">
-          <geom pos="-0.825 0 0.35" />
-          <site pos="-0.825 0 0" />
-        </default>
-        <default class="tail_front">
-          <geom pos="0.825 0 0.35" />
-          <site pos="0.825 0 0" />
-        </default>
-        <default class="tail_rear">
-          <geom pos="-0.825 0 0.35" />
-          <site pos="-0.825 0 0" />
+        <default class="tail_look">
+          <geom rgba="0.55 0.3 0.15 1" />
         </default>
       </default>
     </default>
@@ -51,8 +23,20 @@
       <default class="segment_board">
         <geom size="1.1 0.15 1" />
       </default>
-      <default class="tail_board">
-        <geom size="1.1 0.15 1" />
+    </default>
+    <default class="handle">
+      <site size="0.0275 0.7 0" type="cylinder" group="2" rgba="0.25 0.18 0.12 1" />
+      <default class="head_front">
+        <site pos="1.43 0 0" />
+      </default>
+      <default class="head_rear">
+        <site pos="-1.43 0 0" />
+      </default>
+      <default class="segment_front">
+        <site pos="0.825 0 0" />
+      </default>
+      <default class="segment_rear">
+        <site pos="-0.825 0 0" />
       </default>
     </default>
   </default>
@@ -63,8 +47,6 @@
       <joint name="head_yaw" type="hinge" axis="0 0 1" />
       <geom name="head_board" class="head_board" />
       <geom name="head_look" class="head_look" pos="0 0 0.5" />
-      <geom name="head_front_handle" class="head_front" />
-      <geom name="head_rear_handle" class="head_rear" />
       <site name="head_front" class="head_front" />
       <site name="head_rear" class="head_rear" />
     </body>
@@ -74,8 +56,6 @@
       <joint name="body_001_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_001_board" class="segment_board" />
       <geom name="body_001_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_001_front_handle" class="segment_front" />
-      <geom name="body_001_rear_handle" class="segment_rear" />
       <site name="body_001_front" class="segment_front" />
       <site name="body_001_rear" class="segment_rear" />
     </body>
@@ -85,8 +65,6 @@
       <joint name="body_002_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_002_board" class="segment_board" />
       <geom name="body_002_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_002_front_handle" class="segment_front" />
-      <geom name="body_002_rear_handle" class="segment_rear" />
       <site name="body_002_front" class="segment_front" />
       <site name="body_002_rear" class="segment_rear" />
     </body>
@@ -96,8 +74,6 @@
       <joint name="body_003_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_003_board" class="segment_board" />
       <geom name="body_003_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_003_front_handle" class="segment_front" />
-      <geom name="body_003_rear_handle" class="segment_rear" />
       <site name="body_003_front" class="segment_front" />
       <site name="body_003_rear" class="segment_rear" />
     </body>
@@ -107,8 +83,6 @@
       <joint name="body_004_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_004_board" class="segment_board" />
       <geom name="body_004_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_004_front_handle" class="segment_front" />
-      <geom name="body_004_rear_handle" class="segment_rear" />
       <site name="body_004_front" class="segment_front" />
       <site name="body_004_rear" class="segment_rear" />
     </body>
@@ -118,8 +92,6 @@
       <joint name="body_005_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_005_board" class="segment_board" />
       <geom name="body_005_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_005_front_handle" class="segment_front" />
-      <geom name="body_005_rear_handle" class="segment_rear" />
       <site name="body_005_front" class="segment_front" />
       <site name="body_005_rear" class="segment_rear" />
     </body>
@@ -129,8 +101,6 @@
       <joint name="body_006_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_006_board" class="segment_board" />
       <geom name="body_006_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_006_front_handle" class="segment_front" />
-      <geom name="body_006_rear_handle" class="segment_rear" />
       <site name="body_006_front" class="segment_front" />
       <site name="body_006_rear" class="segment_rear" />
     </body>
@@ -140,8 +110,6 @@
       <joint name="body_007_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_007_board" class="segment_board" />
       <geom name="body_007_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_007_front_handle" class="segment_front" />
-      <geom name="body_007_rear_handle" class="segment_rear" />
       <site name="body_007_front" class="segment_front" />
       <site name="body_007_rear" class="segment_rear" />
     </body>
@@ -151,8 +119,6 @@
       <joint name="body_008_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_008_board" class="segment_board" />
       <geom name="body_008_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_008_front_handle" class="segment_front" />
-      <geom name="body_008_rear_handle" class="segment_rear" />
       <site name="body_008_front" class="segment_front" />
       <site name="body_008_rear" class="segment_rear" />
     </body>
@@ -162,8 +128,6 @@
       <joint name="body_009_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_009_board" class="segment_board" />
       <geom name="body_009_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_009_front_handle" class="segment_front" />
-      <geom name="body_009_rear_handle" class="segment_rear" />
       <site name="body_009_front" class="segment_front" />
       <site name="body_009_rear" class="segment_rear" />
     </body>
@@ -173,8 +137,6 @@
       <joint name="body_010_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_010_board" class="segment_board" />
       <geom name="body_010_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_010_front_handle" class="segment_front" />
-      <geom name="body_010_rear_handle" class="segment_rear" />
       <site name="body_010_front" class="segment_front" />
       <site name="body_010_rear" class="segment_rear" />
     </body>
@@ -184,8 +146,6 @@
       <joint name="body_011_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_011_board" class="segment_board" />
       <geom name="body_011_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_011_front_handle" class="segment_front" />
-      <geom name="body_011_rear_handle" class="segment_rear" />
       <site name="body_011_front" class="segment_front" />
       <site name="body_011_rear" class="segment_rear" />
     </body>
@@ -195,8 +155,6 @@
       <joint name="body_012_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_012_board" class="segment_board" />
       <geom name="body_012_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_012_front_handle" class="segment_front" />
-      <geom name="body_012_rear_handle" class="segment_rear" />
       <site name="body_012_front" class="segment_front" />
       <site name="body_012_rear" class="segment_rear" />
     </body>
@@ -206,8 +164,6 @@
       <joint name="body_013_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_013_board" class="segment_board" />
       <geom name="body_013_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_013_front_handle" class="segment_front" />
-      <geom name="body_013_rear_handle" class="segment_rear" />
       <site name="body_013_front" class="segment_front" />
       <site name="body_013_rear" class="segment_rear" />
     </body>
@@ -217,8 +173,6 @@
       <joint name="body_014_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_014_board" class="segment_board" />
       <geom name="body_014_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_014_front_handle" class="segment_front" />
-      <geom name="body_014_rear_handle" class="segment_rear" />
       <site name="body_014_front" class="segment_front" />
       <site name="body_014_rear" class="segment_rear" />
     </body>
@@ -228,8 +182,6 @@
       <joint name="body_015_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_015_board" class="segment_board" />
       <geom name="body_015_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_015_front_handle" class="segment_front" />
-      <geom name="body_015_rear_handle" class="segment_rear" />
       <site name="body_015_front" class="segment_front" />
       <site name="body_015_rear" class="segment_rear" />
     </body>
@@ -239,8 +191,6 @@
       <joint name="body_016_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_016_board" class="segment_board" />
       <geom name="body_016_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_016_front_handle" class="segment_front" />
-      <geom name="body_016_rear_handle" class="segment_rear" />
       <site name="body_016_front" class="segment_front" />
       <site name="body_016_rear" class="segment_rear" />
     </body>
@@ -250,8 +200,6 @@
       <joint name="body_017_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_017_board" class="segment_board" />
       <geom name="body_017_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_017_front_handle" class="segment_front" />
-      <geom name="body_017_rear_handle" class="segment_rear" />
       <site name="body_017_front" class="segment_front" />
       <site name="body_017_rear" class="segment_rear" />
     </body>
@@ -261,8 +209,6 @@
       <joint name="body_018_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_018_board" class="segment_board" />
       <geom name="body_018_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_018_front_handle" class="segment_front" />
-      <geom name="body_018_rear_handle" class="segment_rear" />
       <site name="body_018_front" class="segment_front" />
       <site name="body_018_rear" class="segment_rear" />
     </body>
@@ -272,8 +218,6 @@
       <joint name="body_019_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_019_board" class="segment_board" />
       <geom name="body_019_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_019_front_handle" class="segment_front" />
-      <geom name="body_019_rear_handle" class="segment_rear" />
       <site name="body_019_front" class="segment_front" />
       <site name="body_019_rear" class="segment_rear" />
     </body>
@@ -283,8 +227,6 @@
       <joint name="body_020_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_020_board" class="segment_board" />
       <geom name="body_020_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_020_front_handle" class="segment_front" />
-      <geom name="body_020_rear_handle" class="segment_rear" />
       <site name="body_020_front" class="segment_front" />
       <site name="body_020_rear" class="segment_rear" />
     </body>
@@ -294,8 +236,6 @@
       <joint name="body_021_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_021_board" class="segment_board" />
       <geom name="body_021_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_021_front_handle" class="segment_front" />
-      <geom name="body_021_rear_handle" class="segment_rear" />
       <site name="body_021_front" class="segment_front" />
       <site name="body_021_rear" class="segment_rear" />
     </body>
@@ -305,8 +245,6 @@
       <joint name="body_022_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_022_board" class="segment_board" />
       <geom name="body_022_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_022_front_handle" class="segment_front" />
-      <geom name="body_022_rear_handle" class="segment_rear" />
       <site name="body_022_front" class="segment_front" />
       <site name="body_022_rear" class="segment_rear" />
     </body>
@@ -316,8 +254,6 @@
       <joint name="body_023_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_023_board" class="segment_board" />
       <geom name="body_023_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_023_front_handle" class="segment_front" />
-      <geom name="body_023_rear_handle" class="segment_rear" />
       <site name="body_023_front" class="segment_front" />
       <site name="body_023_rear" class="segment_rear" />
     </body>
@@ -327,8 +263,6 @@
       <joint name="body_024_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_024_board" class="segment_board" />
       <geom name="body_024_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_024_front_handle" class="segment_front" />
-      <geom name="body_024_rear_handle" class="segment_rear" />
       <site name="body_024_front" class="segment_front" />
       <site name="body_024_rear" class="segment_rear" />
     </body>
@@ -338,8 +272,6 @@
       <joint name="body_025_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_025_board" class="segment_board" />
       <geom name="body_025_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_025_front_handle" class="segment_front" />
-      <geom name="body_025_rear_handle" class="segment_rear" />
       <site name="body_025_front" class="segment_front" />
       <site name="body_025_rear" class="segment_rear" />
     </body>
@@ -349,8 +281,6 @@
       <joint name="body_026_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_026_board" class="segment_board" />
       <geom name="body_026_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_026_front_handle" class="segment_front" />
-      <geom name="body_026_rear_handle" class="segment_rear" />
       <site name="body_026_front" class="segment_front" />
       <site name="body_026_rear" class="segment_rear" />
     </body>
@@ -360,8 +290,6 @@
       <joint name="body_027_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_027_board" class="segment_board" />
       <geom name="body_027_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_027_front_handle" class="segment_front" />
-      <geom name="body_027_rear_handle" class="segment_rear" />
       <site name="body_027_front" class="segment_front" />
       <site name="body_027_rear" class="segment_rear" />
     </body>
@@ -371,8 +299,6 @@
       <joint name="body_028_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_028_board" class="segment_board" />
       <geom name="body_028_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_028_front_handle" class="segment_front" />
-      <geom name="body_028_rear_handle" class="segment_rear" />
       <site name="body_028_front" class="segment_front" />
       <site name="body_028_rear" class="segment_rear" />
     </body>
@@ -382,8 +308,6 @@
       <joint name="body_029_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_029_board" class="segment_board" />
       <geom name="body_029_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_029_front_handle" class="segment_front" />
-      <geom name="body_029_rear_handle" class="segment_rear" />
       <site name="body_029_front" class="segment_front" />
       <site name="body_029_rear" class="segment_rear" />
     </body>
@@ -393,8 +317,6 @@
       <joint name="body_030_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_030_board" class="segment_board" />
       <geom name="body_030_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_030_front_handle" class="segment_front" />
-      <geom name="body_030_rear_handle" class="segment_rear" />
       <site name="body_030_front" class="segment_front" />
       <site name="body_030_rear" class="segment_rear" />
     </body>
@@ -404,8 +326,6 @@
       <joint name="body_031_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_031_board" class="segment_board" />
       <geom name="body_031_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_031_front_handle" class="segment_front" />
-      <geom name="body_031_rear_handle" class="segment_rear" />
       <site name="body_031_front" class="segment_front" />
       <site name="body_031_rear" class="segment_rear" />
     </body>
@@ -415,8 +335,6 @@
       <joint name="body_032_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_032_board" class="segment_board" />
       <geom name="body_032_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_032_front_handle" class="segment_front" />
-      <geom name="body_032_rear_handle" class="segment_rear" />
       <site name="body_032_front" class="segment_front" />
       <site name="body_032_rear" class="segment_rear" />
     </body>
@@ -426,8 +344,6 @@
       <joint name="body_033_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_033_board" class="segment_board" />
       <geom name="body_033_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_033_front_handle" class="segment_front" />
-      <geom name="body_033_rear_handle" class="segment_rear" />
       <site name="body_033_front" class="segment_front" />
       <site name="body_033_rear" class="segment_rear" />
     </body>
@@ -437,8 +353,6 @@
       <joint name="body_034_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_034_board" class="segment_board" />
       <geom name="body_034_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_034_front_handle" class="segment_front" />
-      <geom name="body_034_rear_handle" class="segment_rear" />
       <site name="body_034_front" class="segment_front" />
       <site name="body_034_rear" class="segment_rear" />
     </body>
@@ -448,8 +362,6 @@
       <joint name="body_035_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_035_board" class="segment_board" />
       <geom name="body_035_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_035_front_handle" class="segment_front" />
-      <geom name="body_035_rear_handle" class="segment_rear" />
       <site name="body_035_front" class="segment_front" />
       <site name="body_035_rear" class="segment_rear" />
     </body>
@@ -459,8 +371,6 @@
       <joint name="body_036_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_036_board" class="segment_board" />
       <geom name="body_036_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_036_front_handle" class="segment_front" />
-      <geom name="body_036_rear_handle" class="segment_rear" />
       <site name="body_036_front" class="segment_front" />
       <site name="body_036_rear" class="segment_rear" />
     </body>
@@ -470,8 +380,6 @@
       <joint name="body_037_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_037_board" class="segment_board" />
       <geom name="body_037_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_037_front_handle" class="segment_front" />
-      <geom name="body_037_rear_handle" class="segment_rear" />
       <site name="body_037_front" class="segment_front" />
       <site name="body_037_rear" class="segment_rear" />
     </body>
@@ -481,8 +389,6 @@
       <joint name="body_038_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_038_board" class="segment_board" />
       <geom name="body_038_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_038_front_handle" class="segment_front" />
-      <geom name="body_038_rear_handle" class="segment_rear" />
       <site name="body_038_front" class="segment_front" />
       <site name="body_038_rear" class="segment_rear" />
     </body>
@@ -492,8 +398,6 @@
       <joint name="body_039_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_039_board" class="segment_board" />
       <geom name="body_039_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_039_front_handle" class="segment_front" />
-      <geom name="body_039_rear_handle" class="segment_rear" />
       <site name="body_039_front" class="segment_front" />
       <site name="body_039_rear" class="segment_rear" />
     </body>
@@ -503,8 +407,6 @@
       <joint name="body_040_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_040_board" class="segment_board" />
       <geom name="body_040_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_040_front_handle" class="segment_front" />
-      <geom name="body_040_rear_handle" class="segment_rear" />
       <site name="body_040_front" class="segment_front" />
       <site name="body_040_rear" class="segment_rear" />
     </body>
@@ -514,8 +416,6 @@
       <joint name="body_041_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_041_board" class="segment_board" />
       <geom name="body_041_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_041_front_handle" class="segment_front" />
-      <geom name="body_041_rear_handle" class="segment_rear" />
       <site name="body_041_front" class="segment_front" />
       <site name="body_041_rear" class="segment_rear" />
     </body>
@@ -525,8 +425,6 @@
       <joint name="body_042_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_042_board" class="segment_board" />
       <geom name="body_042_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_042_front_handle" class="segment_front" />
-      <geom name="body_042_rear_handle" class="segment_rear" />
       <site name="body_042_front" class="segment_front" />
       <site name="body_042_rear" class="segment_rear" />
     </body>
@@ -536,8 +434,6 @@
       <joint name="body_043_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_043_board" class="segment_board" />
       <geom name="body_043_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_043_front_handle" class="segment_front" />
-      <geom name="body_043_rear_handle" class="segment_rear" />
       <site name="body_043_front" class="segment_front" />
       <site name="body_043_rear" class="segment_rear" />
     </body>
@@ -547,8 +443,6 @@
       <joint name="body_044_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_044_board" class="segment_board" />
       <geom name="body_044_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_044_front_handle" class="segment_front" />
-      <geom name="body_044_rear_handle" class="segment_rear" />
       <site name="body_044_front" class="segment_front" />
       <site name="body_044_rear" class="segment_rear" />
     </body>
@@ -558,8 +452,6 @@
       <joint name="body_045_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_045_board" class="segment_board" />
       <geom name="body_045_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_045_front_handle" class="segment_front" />
-      <geom name="body_045_rear_handle" class="segment_rear" />
       <site name="body_045_front" class="segment_front" />
       <site name="body_045_rear" class="segment_rear" />
     </body>
@@ -569,8 +461,6 @@
       <joint name="body_046_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_046_board" class="segment_board" />
       <geom name="body_046_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_046_front_handle" class="segment_front" />
-      <geom name="body_046_rear_handle" class="segment_rear" />
       <site name="body_046_front" class="segment_front" />
       <site name="body_046_rear" class="segment_rear" />
     </body>
@@ -580,8 +470,6 @@
       <joint name="body_047_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_047_board" class="segment_board" />
       <geom name="body_047_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_047_front_handle" class="segment_front" />
-      <geom name="body_047_rear_handle" class="segment_rear" />
       <site name="body_047_front" class="segment_front" />
       <site name="body_047_rear" class="segment_rear" />
     </body>
@@ -591,8 +479,6 @@
       <joint name="body_048_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_048_board" class="segment_board" />
       <geom name="body_048_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_048_front_handle" class="segment_front" />
-      <geom name="body_048_rear_handle" class="segment_rear" />
       <site name="body_048_front" class="segment_front" />
       <site name="body_048_rear" class="segment_rear" />
     </body>
@@ -602,8 +488,6 @@
       <joint name="body_049_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_049_board" class="segment_board" />
       <geom name="body_049_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_049_front_handle" class="segment_front" />
-      <geom name="body_049_rear_handle" class="segment_rear" />
       <site name="body_049_front" class="segment_front" />
       <site name="body_049_rear" class="segment_rear" />
     </body>
@@ -613,8 +497,6 @@
       <joint name="body_050_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_050_board" class="segment_board" />
       <geom name="body_050_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_050_front_handle" class="segment_front" />
-      <geom name="body_050_rear_handle" class="segment_rear" />
       <site name="body_050_front" class="segment_front" />
       <site name="body_050_rear" class="segment_rear" />
     </body>
@@ -624,8 +506,6 @@
       <joint name="body_051_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_051_board" class="segment_board" />
       <geom name="body_051_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_051_front_handle" class="segment_front" />
-      <geom name="body_051_rear_handle" class="segment_rear" />
       <site name="body_051_front" class="segment_front" />
       <site name="body_051_rear" class="segment_rear" />
     </body>
@@ -635,8 +515,6 @@
       <joint name="body_052_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_052_board" class="segment_board" />
       <geom name="body_052_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_052_front_handle" class="segment_front" />
-      <geom name="body_052_rear_handle" class="segment_rear" />
       <site name="body_052_front" class="segment_front" />
       <site name="body_052_rear" class="segment_rear" />
     </body>
@@ -646,8 +524,6 @@
       <joint name="body_053_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_053_board" class="segment_board" />
       <geom name="body_053_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_053_front_handle" class="segment_front" />
-      <geom name="body_053_rear_handle" class="segment_rear" />
       <site name="body_053_front" class="segment_front" />
       <site name="body_053_rear" class="segment_rear" />
     </body>
@@ -657,8 +533,6 @@
       <joint name="body_054_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_054_board" class="segment_board" />
       <geom name="body_054_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_054_front_handle" class="segment_front" />
-      <geom name="body_054_rear_handle" class="segment_rear" />
       <site name="body_054_front" class="segment_front" />
       <site name="body_054_rear" class="segment_rear" />
     </body>
@@ -668,8 +542,6 @@
       <joint name="body_055_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_055_board" class="segment_board" />
       <geom name="body_055_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_055_front_handle" class="segment_front" />
-      <geom name="body_055_rear_handle" class="segment_rear" />
       <site name="body_055_front" class="segment_front" />
       <site name="body_055_rear" class="segment_rear" />
     </body>
@@ -679,8 +551,6 @@
       <joint name="body_056_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_056_board" class="segment_board" />
       <geom name="body_056_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_056_front_handle" class="segment_front" />
-      <geom name="body_056_rear_handle" class="segment_rear" />
       <site name="body_056_front" class="segment_front" />
       <site name="body_056_rear" class="segment_rear" />
     </body>
@@ -690,8 +560,6 @@
       <joint name="body_057_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_057_board" class="segment_board" />
       <geom name="body_057_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_057_front_handle" class="segment_front" />
-      <geom name="body_057_rear_handle" class="segment_rear" />
       <site name="body_057_front" class="segment_front" />
       <site name="body_057_rear" class="segment_rear" />
     </body>
@@ -701,8 +569,6 @@
       <joint name="body_058_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_058_board" class="segment_board" />
       <geom name="body_058_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_058_front_handle" class="segment_front" />
-      <geom name="body_058_rear_handle" class="segment_rear" />
       <site name="body_058_front" class="segment_front" />
       <site name="body_058_rear" class="segment_rear" />
     </body>
@@ -712,8 +578,6 @@
       <joint name="body_059_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_059_board" class="segment_board" />
       <geom name="body_059_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_059_front_handle" class="segment_front" />
-      <geom name="body_059_rear_handle" class="segment_rear" />
       <site name="body_059_front" class="segment_front" />
       <site name="body_059_rear" class="segment_rear" />
     </body>
@@ -723,8 +587,6 @@
       <joint name="body_060_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_060_board" class="segment_board" />
       <geom name="body_060_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_060_front_handle" class="segment_front" />
-      <geom name="body_060_rear_handle" class="segment_rear" />
       <site name="body_060_front" class="segment_front" />
       <site name="body_060_rear" class="segment_rear" />
     </body>
@@ -734,8 +596,6 @@
       <joint name="body_061_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_061_board" class="segment_board" />
       <geom name="body_061_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_061_front_handle" class="segment_front" />
-      <geom name="body_061_rear_handle" class="segment_rear" />
       <site name="body_061_front" class="segment_front" />
       <site name="body_061_rear" class="segment_rear" />
     </body>
@@ -745,8 +605,6 @@
       <joint name="body_062_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_062_board" class="segment_board" />
       <geom name="body_062_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_062_front_handle" class="segment_front" />
-      <geom name="body_062_rear_handle" class="segment_rear" />
       <site name="body_062_front" class="segment_front" />
       <site name="body_062_rear" class="segment_rear" />
     </body>
@@ -756,8 +614,6 @@
       <joint name="body_063_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_063_board" class="segment_board" />
       <geom name="body_063_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_063_front_handle" class="segment_front" />
-      <geom name="body_063_rear_handle" class="segment_rear" />
       <site name="body_063_front" class="segment_front" />
       <site name="body_063_rear" class="segment_rear" />
     </body>
@@ -767,8 +623,6 @@
       <joint name="body_064_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_064_board" class="segment_board" />
       <geom name="body_064_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_064_front_handle" class="segment_front" />
-      <geom name="body_064_rear_handle" class="segment_rear" />
       <site name="body_064_front" class="segment_front" />
       <site name="body_064_rear" class="segment_rear" />
     </body>
@@ -778,8 +632,6 @@
       <joint name="body_065_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_065_board" class="segment_board" />
       <geom name="body_065_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_065_front_handle" class="segment_front" />
-      <geom name="body_065_rear_handle" class="segment_rear" />
       <site name="body_065_front" class="segment_front" />
       <site name="body_065_rear" class="segment_rear" />
     </body>
@@ -789,8 +641,6 @@
       <joint name="body_066_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_066_board" class="segment_board" />
       <geom name="body_066_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_066_front_handle" class="segment_front" />
-      <geom name="body_066_rear_handle" class="segment_rear" />
       <site name="body_066_front" class="segment_front" />
       <site name="body_066_rear" class="segment_rear" />
     </body>
@@ -800,8 +650,6 @@
       <joint name="body_067_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_067_board" class="segment_board" />
       <geom name="body_067_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_067_front_handle" class="segment_front" />
-      <geom name="body_067_rear_handle" class="segment_rear" />
       <site name="body_067_front" class="segment_front" />
       <site name="body_067_rear" class="segment_rear" />
     </body>
@@ -811,8 +659,6 @@
       <joint name="body_068_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_068_board" class="segment_board" />
       <geom name="body_068_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_068_front_handle" class="segment_front" />
-      <geom name="body_068_rear_handle" class="segment_rear" />
       <site name="body_068_front" class="segment_front" />
       <site name="body_068_rear" class="segment_rear" />
     </body>
@@ -822,8 +668,6 @@
       <joint name="body_069_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_069_board" class="segment_board" />
       <geom name="body_069_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_069_front_handle" class="segment_front" />
-      <geom name="body_069_rear_handle" class="segment_rear" />
       <site name="body_069_front" class="segment_front" />
       <site name="body_069_rear" class="segment_rear" />
     </body>
@@ -833,8 +677,6 @@
       <joint name="body_070_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_070_board" class="segment_board" />
       <geom name="body_070_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_070_front_handle" class="segment_front" />
-      <geom name="body_070_rear_handle" class="segment_rear" />
       <site name="body_070_front" class="segment_front" />
       <site name="body_070_rear" class="segment_rear" />
     </body>
@@ -844,8 +686,6 @@
       <joint name="body_071_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_071_board" class="segment_board" />
       <geom name="body_071_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_071_front_handle" class="segment_front" />
-      <geom name="body_071_rear_handle" class="segment_rear" />
       <site name="body_071_front" class="segment_front" />
       <site name="body_071_rear" class="segment_rear" />
     </body>
@@ -855,8 +695,6 @@
       <joint name="body_072_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_072_board" class="segment_board" />
       <geom name="body_072_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_072_front_handle" class="segment_front" />
-      <geom name="body_072_rear_handle" class="segment_rear" />
       <site name="body_072_front" class="segment_front" />
       <site name="body_072_rear" class="segment_rear" />
     </body>
@@ -866,8 +704,6 @@
       <joint name="body_073_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_073_board" class="segment_board" />
       <geom name="body_073_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_073_front_handle" class="segment_front" />
-      <geom name="body_073_rear_handle" class="segment_rear" />
       <site name="body_073_front" class="segment_front" />
       <site name="body_073_rear" class="segment_rear" />
     </body>
@@ -877,8 +713,6 @@
       <joint name="body_074_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_074_board" class="segment_board" />
       <geom name="body_074_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_074_front_handle" class="segment_front" />
-      <geom name="body_074_rear_handle" class="segment_rear" />
       <site name="body_074_front" class="segment_front" />
       <site name="body_074_rear" class="segment_rear" />
     </body>
@@ -888,8 +722,6 @@
       <joint name="body_075_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_075_board" class="segment_board" />
       <geom name="body_075_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_075_front_handle" class="segment_front" />
-      <geom name="body_075_rear_handle" class="segment_rear" />
       <site name="body_075_front" class="segment_front" />
       <site name="body_075_rear" class="segment_rear" />
     </body>
@@ -899,8 +731,6 @@
       <joint name="body_076_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_076_board" class="segment_board" />
       <geom name="body_076_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_076_front_handle" class="segment_front" />
-      <geom name="body_076_rear_handle" class="segment_rear" />
       <site name="body_076_front" class="segment_front" />
       <site name="body_076_rear" class="segment_rear" />
     </body>
@@ -910,8 +740,6 @@
       <joint name="body_077_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_077_board" class="segment_board" />
       <geom name="body_077_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_077_front_handle" class="segment_front" />
-      <geom name="body_077_rear_handle" class="segment_rear" />
       <site name="body_077_front" class="segment_front" />
       <site name="body_077_rear" class="segment_rear" />
     </body>
@@ -921,8 +749,6 @@
       <joint name="body_078_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_078_board" class="segment_board" />
       <geom name="body_078_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_078_front_handle" class="segment_front" />
-      <geom name="body_078_rear_handle" class="segment_rear" />
       <site name="body_078_front" class="segment_front" />
       <site name="body_078_rear" class="segment_rear" />
     </body>
@@ -932,8 +758,6 @@
       <joint name="body_079_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_079_board" class="segment_board" />
       <geom name="body_079_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_079_front_handle" class="segment_front" />
-      <geom name="body_079_rear_handle" class="segment_rear" />
       <site name="body_079_front" class="segment_front" />
       <site name="body_079_rear" class="segment_rear" />
     </body>
@@ -943,8 +767,6 @@
       <joint name="body_080_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_080_board" class="segment_board" />
       <geom name="body_080_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_080_front_handle" class="segment_front" />
-      <geom name="body_080_rear_handle" class="segment_rear" />
       <site name="body_080_front" class="segment_front" />
       <site name="body_080_rear" class="segment_rear" />
     </body>
@@ -954,8 +776,6 @@
       <joint name="body_081_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_081_board" class="segment_board" />
       <geom name="body_081_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_081_front_handle" class="segment_front" />
-      <geom name="body_081_rear_handle" class="segment_rear" />
       <site name="body_081_front" class="segment_front" />
       <site name="body_081_rear" class="segment_rear" />
     </body>
@@ -965,8 +785,6 @@
       <joint name="body_082_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_082_board" class="segment_board" />
       <geom name="body_082_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_082_front_handle" class="segment_front" />
-      <geom name="body_082_rear_handle" class="segment_rear" />
       <site name="body_082_front" class="segment_front" />
       <site name="body_082_rear" class="segment_rear" />
     </body>
@@ -976,8 +794,6 @@
       <joint name="body_083_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_083_board" class="segment_board" />
       <geom name="body_083_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_083_front_handle" class="segment_front" />
-      <geom name="body_083_rear_handle" class="segment_rear" />
       <site name="body_083_front" class="segment_front" />
       <site name="body_083_rear" class="segment_rear" />
     </body>
@@ -987,8 +803,6 @@
       <joint name="body_084_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_084_board" class="segment_board" />
       <geom name="body_084_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_084_front_handle" class="segment_front" />
-      <geom name="body_084_rear_handle" class="segment_rear" />
       <site name="body_084_front" class="segment_front" />
       <site name="body_084_rear" class="segment_rear" />
     </body>
@@ -998,8 +812,6 @@
       <joint name="body_085_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_085_board" class="segment_board" />
       <geom name="body_085_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_085_front_handle" class="segment_front" />
-      <geom name="body_085_rear_handle" class="segment_rear" />
       <site name="body_085_front" class="segment_front" />
       <site name="body_085_rear" class="segment_rear" />
     </body>
@@ -1009,8 +821,6 @@
       <joint name="body_086_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_086_board" class="segment_board" />
       <geom name="body_086_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_086_front_handle" class="segment_front" />
-      <geom name="body_086_rear_handle" class="segment_rear" />
       <site name="body_086_front" class="segment_front" />
       <site name="body_086_rear" class="segment_rear" />
     </body>
@@ -1020,8 +830,6 @@
       <joint name="body_087_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_087_board" class="segment_board" />
       <geom name="body_087_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_087_front_handle" class="segment_front" />
-      <geom name="body_087_rear_handle" class="segment_rear" />
       <site name="body_087_front" class="segment_front" />
       <site name="body_087_rear" class="segment_rear" />
     </body>
@@ -1031,8 +839,6 @@
       <joint name="body_088_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_088_board" class="segment_board" />
       <geom name="body_088_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_088_front_handle" class="segment_front" />
-      <geom name="body_088_rear_handle" class="segment_rear" />
       <site name="body_088_front" class="segment_front" />
       <site name="body_088_rear" class="segment_rear" />
     </body>
@@ -1042,8 +848,6 @@
       <joint name="body_089_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_089_board" class="segment_board" />
       <geom name="body_089_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_089_front_handle" class="segment_front" />
-      <geom name="body_089_rear_handle" class="segment_rear" />
       <site name="body_089_front" class="segment_front" />
       <site name="body_089_rear" class="segment_rear" />
     </body>
@@ -1053,8 +857,6 @@
       <joint name="body_090_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_090_board" class="segment_board" />
       <geom name="body_090_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_090_front_handle" class="segment_front" />
-      <geom name="body_090_rear_handle" class="segment_rear" />
       <site name="body_090_front" class="segment_front" />
       <site name="body_090_rear" class="segment_rear" />
     </body>
@@ -1064,8 +866,6 @@
       <joint name="body_091_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_091_board" class="segment_board" />
       <geom name="body_091_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_091_front_handle" class="segment_front" />
-      <geom name="body_091_rear_handle" class="segment_rear" />
       <site name="body_091_front" class="segment_front" />
       <site name="body_091_rear" class="segment_rear" />
     </body>
@@ -1075,8 +875,6 @@
       <joint name="body_092_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_092_board" class="segment_board" />
       <geom name="body_092_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_092_front_handle" class="segment_front" />
-      <geom name="body_092_rear_handle" class="segment_rear" />
       <site name="body_092_front" class="segment_front" />
       <site name="body_092_rear" class="segment_rear" />
     </body>
@@ -1086,8 +884,6 @@
       <joint name="body_093_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_093_board" class="segment_board" />
       <geom name="body_093_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_093_front_handle" class="segment_front" />
-      <geom name="body_093_rear_handle" class="segment_rear" />
       <site name="body_093_front" class="segment_front" />
       <site name="body_093_rear" class="segment_rear" />
     </body>
@@ -1097,8 +893,6 @@
       <joint name="body_094_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_094_board" class="segment_board" />
       <geom name="body_094_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_094_front_handle" class="segment_front" />
-      <geom name="body_094_rear_handle" class="segment_rear" />
       <site name="body_094_front" class="segment_front" />
       <site name="body_094_rear" class="segment_rear" />
     </body>
@@ -1108,8 +902,6 @@
       <joint name="body_095_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_095_board" class="segment_board" />
       <geom name="body_095_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_095_front_handle" class="segment_front" />
-      <geom name="body_095_rear_handle" class="segment_rear" />
       <site name="body_095_front" class="segment_front" />
       <site name="body_095_rear" class="segment_rear" />
     </body>
@@ -1119,8 +911,6 @@
       <joint name="body_096_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_096_board" class="segment_board" />
       <geom name="body_096_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_096_front_handle" class="segment_front" />
-      <geom name="body_096_rear_handle" class="segment_rear" />
       <site name="body_096_front" class="segment_front" />
       <site name="body_096_rear" class="segment_rear" />
     </body>
@@ -1130,8 +920,6 @@
       <joint name="body_097_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_097_board" class="segment_board" />
       <geom name="body_097_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_097_front_handle" class="segment_front" />
-      <geom name="body_097_rear_handle" class="segment_rear" />
       <site name="body_097_front" class="segment_front" />
       <site name="body_097_rear" class="segment_rear" />
     </body>
@@ -1141,8 +929,6 @@
       <joint name="body_098_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_098_board" class="segment_board" />
       <geom name="body_098_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_098_front_handle" class="segment_front" />
-      <geom name="body_098_rear_handle" class="segment_rear" />
       <site name="body_098_front" class="segment_front" />
       <site name="body_098_rear" class="segment_rear" />
     </body>
@@ -1152,8 +938,6 @@
       <joint name="body_099_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_099_board" class="segment_board" />
       <geom name="body_099_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_099_front_handle" class="segment_front" />
-      <geom name="body_099_rear_handle" class="segment_rear" />
       <site name="body_099_front" class="segment_front" />
       <site name="body_099_rear" class="segment_rear" />
     </body>
@@ -1163,8 +947,6 @@
       <joint name="body_100_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_100_board" class="segment_board" />
       <geom name="body_100_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_100_front_handle" class="segment_front" />
-      <geom name="body_100_rear_handle" class="segment_rear" />
       <site name="body_100_front" class="segment_front" />
       <site name="body_100_rear" class="segment_rear" />
     </body>
@@ -1174,8 +956,6 @@
       <joint name="body_101_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_101_board" class="segment_board" />
       <geom name="body_101_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_101_front_handle" class="segment_front" />
-      <geom name="body_101_rear_handle" class="segment_rear" />
       <site name="body_101_front" class="segment_front" />
       <site name="body_101_rear" class="segment_rear" />
     </body>
@@ -1185,8 +965,6 @@
       <joint name="body_102_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_102_board" class="segment_board" />
       <geom name="body_102_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_102_front_handle" class="segment_front" />
-      <geom name="body_102_rear_handle" class="segment_rear" />
       <site name="body_102_front" class="segment_front" />
       <site name="body_102_rear" class="segment_rear" />
     </body>
@@ -1196,8 +974,6 @@
       <joint name="body_103_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_103_board" class="segment_board" />
       <geom name="body_103_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_103_front_handle" class="segment_front" />
-      <geom name="body_103_rear_handle" class="segment_rear" />
       <site name="body_103_front" class="segment_front" />
       <site name="body_103_rear" class="segment_rear" />
     </body>
@@ -1207,8 +983,6 @@
       <joint name="body_104_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_104_board" class="segment_board" />
       <geom name="body_104_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_104_front_handle" class="segment_front" />
-      <geom name="body_104_rear_handle" class="segment_rear" />
       <site name="body_104_front" class="segment_front" />
       <site name="body_104_rear" class="segment_rear" />
     </body>
@@ -1218,8 +992,6 @@
       <joint name="body_105_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_105_board" class="segment_board" />
       <geom name="body_105_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_105_front_handle" class="segment_front" />
-      <geom name="body_105_rear_handle" class="segment_rear" />
       <site name="body_105_front" class="segment_front" />
       <site name="body_105_rear" class="segment_rear" />
     </body>
@@ -1229,8 +1001,6 @@
       <joint name="body_106_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_106_board" class="segment_board" />
       <geom name="body_106_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_106_front_handle" class="segment_front" />
-      <geom name="body_106_rear_handle" class="segment_rear" />
       <site name="body_106_front" class="segment_front" />
       <site name="body_106_rear" class="segment_rear" />
     </body>
@@ -1240,8 +1010,6 @@
       <joint name="body_107_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_107_board" class="segment_board" />
       <geom name="body_107_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_107_front_handle" class="segment_front" />
-      <geom name="body_107_rear_handle" class="segment_rear" />
       <site name="body_107_front" class="segment_front" />
       <site name="body_107_rear" class="segment_rear" />
     </body>
@@ -1251,8 +1019,6 @@
       <joint name="body_108_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_108_board" class="segment_board" />
       <geom name="body_108_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_108_front_handle" class="segment_front" />
-      <geom name="body_108_rear_handle" class="segment_rear" />
       <site name="body_108_front" class="segment_front" />
       <site name="body_108_rear" class="segment_rear" />
     </body>
@@ -1262,8 +1028,6 @@
       <joint name="body_109_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_109_board" class="segment_board" />
       <geom name="body_109_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_109_front_handle" class="segment_front" />
-      <geom name="body_109_rear_handle" class="segment_rear" />
       <site name="body_109_front" class="segment_front" />
       <site name="body_109_rear" class="segment_rear" />
     </body>
@@ -1273,8 +1037,6 @@
       <joint name="body_110_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_110_board" class="segment_board" />
       <geom name="body_110_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_110_front_handle" class="segment_front" />
-      <geom name="body_110_rear_handle" class="segment_rear" />
       <site name="body_110_front" class="segment_front" />
       <site name="body_110_rear" class="segment_rear" />
     </body>
@@ -1284,8 +1046,6 @@
       <joint name="body_111_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_111_board" class="segment_board" />
       <geom name="body_111_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_111_front_handle" class="segment_front" />
-      <geom name="body_111_rear_handle" class="segment_rear" />
       <site name="body_111_front" class="segment_front" />
       <site name="body_111_rear" class="segment_rear" />
     </body>
@@ -1295,8 +1055,6 @@
       <joint name="body_112_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_112_board" class="segment_board" />
       <geom name="body_112_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_112_front_handle" class="segment_front" />
-      <geom name="body_112_rear_handle" class="segment_rear" />
       <site name="body_112_front" class="segment_front" />
       <site name="body_112_rear" class="segment_rear" />
     </body>
@@ -1306,8 +1064,6 @@
       <joint name="body_113_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_113_board" class="segment_board" />
       <geom name="body_113_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_113_front_handle" class="segment_front" />
-      <geom name="body_113_rear_handle" class="segment_rear" />
       <site name="body_113_front" class="segment_front" />
       <site name="body_113_rear" class="segment_rear" />
     </body>
@@ -1317,8 +1073,6 @@
       <joint name="body_114_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_114_board" class="segment_board" />
       <geom name="body_114_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_114_front_handle" class="segment_front" />
-      <geom name="body_114_rear_handle" class="segment_rear" />
       <site name="body_114_front" class="segment_front" />
       <site name="body_114_rear" class="segment_rear" />
     </body>
@@ -1328,8 +1082,6 @@
       <joint name="body_115_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_115_board" class="segment_board" />
       <geom name="body_115_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_115_front_handle" class="segment_front" />
-      <geom name="body_115_rear_handle" class="segment_rear" />
       <site name="body_115_front" class="segment_front" />
       <site name="body_115_rear" class="segment_rear" />
     </body>
@@ -1339,8 +1091,6 @@
       <joint name="body_116_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_116_board" class="segment_board" />
       <geom name="body_116_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_116_front_handle" class="segment_front" />
-      <geom name="body_116_rear_handle" class="segment_rear" />
       <site name="body_116_front" class="segment_front" />
       <site name="body_116_rear" class="segment_rear" />
     </body>
@@ -1350,8 +1100,6 @@
       <joint name="body_117_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_117_board" class="segment_board" />
       <geom name="body_117_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_117_front_handle" class="segment_front" />
-      <geom name="body_117_rear_handle" class="segment_rear" />
       <site name="body_117_front" class="segment_front" />
       <site name="body_117_rear" class="segment_rear" />
     </body>
@@ -1361,8 +1109,6 @@
       <joint name="body_118_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_118_board" class="segment_board" />
       <geom name="body_118_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_118_front_handle" class="segment_front" />
-      <geom name="body_118_rear_handle" class="segment_rear" />
       <site name="body_118_front" class="segment_front" />
       <site name="body_118_rear" class="segment_rear" />
     </body>
@@ -1372,8 +1118,6 @@
       <joint name="body_119_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_119_board" class="segment_board" />
       <geom name="body_119_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_119_front_handle" class="segment_front" />
-      <geom name="body_119_rear_handle" class="segment_rear" />
       <site name="body_119_front" class="segment_front" />
       <site name="body_119_rear" class="segment_rear" />
     </body>
@@ -1383,8 +1127,6 @@
       <joint name="body_120_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_120_board" class="segment_board" />
       <geom name="body_120_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_120_front_handle" class="segment_front" />
-      <geom name="body_120_rear_handle" class="segment_rear" />
       <site name="body_120_front" class="segment_front" />
       <site name="body_120_rear" class="segment_rear" />
     </body>
@@ -1394,8 +1136,6 @@
       <joint name="body_121_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_121_board" class="segment_board" />
       <geom name="body_121_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_121_front_handle" class="segment_front" />
-      <geom name="body_121_rear_handle" class="segment_rear" />
       <site name="body_121_front" class="segment_front" />
       <site name="body_121_rear" class="segment_rear" />
     </body>
@@ -1405,8 +1145,6 @@
       <joint name="body_122_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_122_board" class="segment_board" />
       <geom name="body_122_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_122_front_handle" class="segment_front" />
-      <geom name="body_122_rear_handle" class="segment_rear" />
       <site name="body_122_front" class="segment_front" />
       <site name="body_122_rear" class="segment_rear" />
     </body>
@@ -1416,8 +1154,6 @@
       <joint name="body_123_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_123_board" class="segment_board" />
       <geom name="body_123_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_123_front_handle" class="segment_front" />
-      <geom name="body_123_rear_handle" class="segment_rear" />
       <site name="body_123_front" class="segment_front" />
       <site name="body_123_rear" class="segment_rear" />
     </body>
@@ -1427,8 +1163,6 @@
       <joint name="body_124_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_124_board" class="segment_board" />
       <geom name="body_124_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_124_front_handle" class="segment_front" />
-      <geom name="body_124_rear_handle" class="segment_rear" />
       <site name="body_124_front" class="segment_front" />
       <site name="body_124_rear" class="segment_rear" />
     </body>
@@ -1438,8 +1172,6 @@
       <joint name="body_125_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_125_board" class="segment_board" />
       <geom name="body_125_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_125_front_handle" class="segment_front" />
-      <geom name="body_125_rear_handle" class="segment_rear" />
       <site name="body_125_front" class="segment_front" />
       <site name="body_125_rear" class="segment_rear" />
     </body>
@@ -1449,8 +1181,6 @@
       <joint name="body_126_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_126_board" class="segment_board" />
       <geom name="body_126_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_126_front_handle" class="segment_front" />
-      <geom name="body_126_rear_handle" class="segment_rear" />
       <site name="body_126_front" class="segment_front" />
       <site name="body_126_rear" class="segment_rear" />
     </body>
@@ -1460,8 +1190,6 @@
       <joint name="body_127_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_127_board" class="segment_board" />
       <geom name="body_127_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_127_front_handle" class="segment_front" />
-      <geom name="body_127_rear_handle" class="segment_rear" />
       <site name="body_127_front" class="segment_front" />
       <site name="body_127_rear" class="segment_rear" />
     </body>
@@ -1471,8 +1199,6 @@
       <joint name="body_128_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_128_board" class="segment_board" />
       <geom name="body_128_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_128_front_handle" class="segment_front" />
-      <geom name="body_128_rear_handle" class="segment_rear" />
       <site name="body_128_front" class="segment_front" />
       <site name="body_128_rear" class="segment_rear" />
     </body>
@@ -1482,8 +1208,6 @@
       <joint name="body_129_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_129_board" class="segment_board" />
       <geom name="body_129_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_129_front_handle" class="segment_front" />
-      <geom name="body_129_rear_handle" class="segment_rear" />
       <site name="body_129_front" class="segment_front" />
       <site name="body_129_rear" class="segment_rear" />
     </body>
@@ -1493,8 +1217,6 @@
       <joint name="body_130_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_130_board" class="segment_board" />
       <geom name="body_130_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_130_front_handle" class="segment_front" />
-      <geom name="body_130_rear_handle" class="segment_rear" />
       <site name="body_130_front" class="segment_front" />
       <site name="body_130_rear" class="segment_rear" />
     </body>
@@ -1504,8 +1226,6 @@
       <joint name="body_131_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_131_board" class="segment_board" />
       <geom name="body_131_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_131_front_handle" class="segment_front" />
-      <geom name="body_131_rear_handle" class="segment_rear" />
       <site name="body_131_front" class="segment_front" />
       <site name="body_131_rear" class="segment_rear" />
     </body>
@@ -1515,8 +1235,6 @@
       <joint name="body_132_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_132_board" class="segment_board" />
       <geom name="body_132_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_132_front_handle" class="segment_front" />
-      <geom name="body_132_rear_handle" class="segment_rear" />
       <site name="body_132_front" class="segment_front" />
       <site name="body_132_rear" class="segment_rear" />
     </body>
@@ -1526,8 +1244,6 @@
       <joint name="body_133_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_133_board" class="segment_board" />
       <geom name="body_133_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_133_front_handle" class="segment_front" />
-      <geom name="body_133_rear_handle" class="segment_rear" />
       <site name="body_133_front" class="segment_front" />
       <site name="body_133_rear" class="segment_rear" />
     </body>
@@ -1537,8 +1253,6 @@
       <joint name="body_134_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_134_board" class="segment_board" />
       <geom name="body_134_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_134_front_handle" class="segment_front" />
-      <geom name="body_134_rear_handle" class="segment_rear" />
       <site name="body_134_front" class="segment_front" />
       <site name="body_134_rear" class="segment_rear" />
     </body>
@@ -1548,8 +1262,6 @@
       <joint name="body_135_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_135_board" class="segment_board" />
       <geom name="body_135_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_135_front_handle" class="segment_front" />
-      <geom name="body_135_rear_handle" class="segment_rear" />
       <site name="body_135_front" class="segment_front" />
       <site name="body_135_rear" class="segment_rear" />
     </body>
@@ -1559,8 +1271,6 @@
       <joint name="body_136_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_136_board" class="segment_board" />
       <geom name="body_136_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_136_front_handle" class="segment_front" />
-      <geom name="body_136_rear_handle" class="segment_rear" />
       <site name="body_136_front" class="segment_front" />
       <site name="body_136_rear" class="segment_rear" />
     </body>
@@ -1570,8 +1280,6 @@
       <joint name="body_137_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_137_board" class="segment_board" />
       <geom name="body_137_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_137_front_handle" class="segment_front" />
-      <geom name="body_137_rear_handle" class="segment_rear" />
       <site name="body_137_front" class="segment_front" />
       <site name="body_137_rear" class="segment_rear" />
     </body>
@@ -1581,8 +1289,6 @@
       <joint name="body_138_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_138_board" class="segment_board" />
       <geom name="body_138_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_138_front_handle" class="segment_front" />
-      <geom name="body_138_rear_handle" class="segment_rear" />
       <site name="body_138_front" class="segment_front" />
       <site name="body_138_rear" class="segment_rear" />
     </body>
@@ -1592,8 +1298,6 @@
       <joint name="body_139_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_139_board" class="segment_board" />
       <geom name="body_139_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_139_front_handle" class="segment_front" />
-      <geom name="body_139_rear_handle" class="segment_rear" />
       <site name="body_139_front" class="segment_front" />
       <site name="body_139_rear" class="segment_rear" />
     </body>
@@ -1603,8 +1307,6 @@
       <joint name="body_140_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_140_board" class="segment_board" />
       <geom name="body_140_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_140_front_handle" class="segment_front" />
-      <geom name="body_140_rear_handle" class="segment_rear" />
       <site name="body_140_front" class="segment_front" />
       <site name="body_140_rear" class="segment_rear" />
     </body>
@@ -1614,8 +1316,6 @@
       <joint name="body_141_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_141_board" class="segment_board" />
       <geom name="body_141_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_141_front_handle" class="segment_front" />
-      <geom name="body_141_rear_handle" class="segment_rear" />
       <site name="body_141_front" class="segment_front" />
       <site name="body_141_rear" class="segment_rear" />
     </body>
@@ -1625,8 +1325,6 @@
       <joint name="body_142_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_142_board" class="segment_board" />
       <geom name="body_142_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_142_front_handle" class="segment_front" />
-      <geom name="body_142_rear_handle" class="segment_rear" />
       <site name="body_142_front" class="segment_front" />
       <site name="body_142_rear" class="segment_rear" />
     </body>
@@ -1636,8 +1334,6 @@
       <joint name="body_143_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_143_board" class="segment_board" />
       <geom name="body_143_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_143_front_handle" class="segment_front" />
-      <geom name="body_143_rear_handle" class="segment_rear" />
       <site name="body_143_front" class="segment_front" />
       <site name="body_143_rear" class="segment_rear" />
     </body>
@@ -1647,8 +1343,6 @@
       <joint name="body_144_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_144_board" class="segment_board" />
       <geom name="body_144_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_144_front_handle" class="segment_front" />
-      <geom name="body_144_rear_handle" class="segment_rear" />
       <site name="body_144_front" class="segment_front" />
       <site name="body_144_rear" class="segment_rear" />
     </body>
@@ -1658,8 +1352,6 @@
       <joint name="body_145_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_145_board" class="segment_board" />
       <geom name="body_145_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_145_front_handle" class="segment_front" />
-      <geom name="body_145_rear_handle" class="segment_rear" />
       <site name="body_145_front" class="segment_front" />
       <site name="body_145_rear" class="segment_rear" />
     </body>
@@ -1669,8 +1361,6 @@
       <joint name="body_146_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_146_board" class="segment_board" />
       <geom name="body_146_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_146_front_handle" class="segment_front" />
-      <geom name="body_146_rear_handle" class="segment_rear" />
       <site name="body_146_front" class="segment_front" />
       <site name="body_146_rear" class="segment_rear" />
     </body>
@@ -1680,8 +1370,6 @@
       <joint name="body_147_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_147_board" class="segment_board" />
       <geom name="body_147_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_147_front_handle" class="segment_front" />
-      <geom name="body_147_rear_handle" class="segment_rear" />
       <site name="body_147_front" class="segment_front" />
       <site name="body_147_rear" class="segment_rear" />
     </body>
@@ -1691,8 +1379,6 @@
       <joint name="body_148_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_148_board" class="segment_board" />
       <geom name="body_148_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_148_front_handle" class="segment_front" />
-      <geom name="body_148_rear_handle" class="segment_rear" />
       <site name="body_148_front" class="segment_front" />
       <site name="body_148_rear" class="segment_rear" />
     </body>
@@ -1702,8 +1388,6 @@
       <joint name="body_149_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_149_board" class="segment_board" />
       <geom name="body_149_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_149_front_handle" class="segment_front" />
-      <geom name="body_149_rear_handle" class="segment_rear" />
       <site name="body_149_front" class="segment_front" />
       <site name="body_149_rear" class="segment_rear" />
     </body>
@@ -1713,8 +1397,6 @@
       <joint name="body_150_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_150_board" class="segment_board" />
       <geom name="body_150_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_150_front_handle" class="segment_front" />
-      <geom name="body_150_rear_handle" class="segment_rear" />
       <site name="body_150_front" class="segment_front" />
       <site name="body_150_rear" class="segment_rear" />
     </body>
@@ -1724,8 +1406,6 @@
       <joint name="body_151_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_151_board" class="segment_board" />
       <geom name="body_151_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_151_front_handle" class="segment_front" />
-      <geom name="body_151_rear_handle" class="segment_rear" />
       <site name="body_151_front" class="segment_front" />
       <site name="body_151_rear" class="segment_rear" />
     </body>
@@ -1735,8 +1415,6 @@
       <joint name="body_152_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_152_board" class="segment_board" />
       <geom name="body_152_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_152_front_handle" class="segment_front" />
-      <geom name="body_152_rear_handle" class="segment_rear" />
       <site name="body_152_front" class="segment_front" />
       <site name="body_152_rear" class="segment_rear" />
     </body>
@@ -1746,8 +1424,6 @@
       <joint name="body_153_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_153_board" class="segment_board" />
       <geom name="body_153_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_153_front_handle" class="segment_front" />
-      <geom name="body_153_rear_handle" class="segment_rear" />
       <site name="body_153_front" class="segment_front" />
       <site name="body_153_rear" class="segment_rear" />
     </body>
@@ -1757,8 +1433,6 @@
       <joint name="body_154_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_154_board" class="segment_board" />
       <geom name="body_154_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_154_front_handle" class="segment_front" />
-      <geom name="body_154_rear_handle" class="segment_rear" />
       <site name="body_154_front" class="segment_front" />
       <site name="body_154_rear" class="segment_rear" />
     </body>
@@ -1768,8 +1442,6 @@
       <joint name="body_155_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_155_board" class="segment_board" />
       <geom name="body_155_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_155_front_handle" class="segment_front" />
-      <geom name="body_155_rear_handle" class="segment_rear" />
       <site name="body_155_front" class="segment_front" />
       <site name="body_155_rear" class="segment_rear" />
     </body>
@@ -1779,8 +1451,6 @@
       <joint name="body_156_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_156_board" class="segment_board" />
       <geom name="body_156_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_156_front_handle" class="segment_front" />
-      <geom name="body_156_rear_handle" class="segment_rear" />
       <site name="body_156_front" class="segment_front" />
       <site name="body_156_rear" class="segment_rear" />
     </body>
@@ -1790,8 +1460,6 @@
       <joint name="body_157_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_157_board" class="segment_board" />
       <geom name="body_157_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_157_front_handle" class="segment_front" />
-      <geom name="body_157_rear_handle" class="segment_rear" />
       <site name="body_157_front" class="segment_front" />
       <site name="body_157_rear" class="segment_rear" />
     </body>
@@ -1801,8 +1469,6 @@
       <joint name="body_158_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_158_board" class="segment_board" />
       <geom name="body_158_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_158_front_handle" class="segment_front" />
-      <geom name="body_158_rear_handle" class="segment_rear" />
       <site name="body_158_front" class="segment_front" />
       <site name="body_158_rear" class="segment_rear" />
     </body>
@@ -1812,8 +1478,6 @@
       <joint name="body_159_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_159_board" class="segment_board" />
       <geom name="body_159_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_159_front_handle" class="segment_front" />
-      <geom name="body_159_rear_handle" class="segment_rear" />
       <site name="body_159_front" class="segment_front" />
       <site name="body_159_rear" class="segment_rear" />
     </body>
@@ -1823,8 +1487,6 @@
       <joint name="body_160_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_160_board" class="segment_board" />
       <geom name="body_160_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_160_front_handle" class="segment_front" />
-      <geom name="body_160_rear_handle" class="segment_rear" />
       <site name="body_160_front" class="segment_front" />
       <site name="body_160_rear" class="segment_rear" />
     </body>
@@ -1834,8 +1496,6 @@
       <joint name="body_161_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_161_board" class="segment_board" />
       <geom name="body_161_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_161_front_handle" class="segment_front" />
-      <geom name="body_161_rear_handle" class="segment_rear" />
       <site name="body_161_front" class="segment_front" />
       <site name="body_161_rear" class="segment_rear" />
     </body>
@@ -1845,8 +1505,6 @@
       <joint name="body_162_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_162_board" class="segment_board" />
       <geom name="body_162_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_162_front_handle" class="segment_front" />
-      <geom name="body_162_rear_handle" class="segment_rear" />
       <site name="body_162_front" class="segment_front" />
       <site name="body_162_rear" class="segment_rear" />
     </body>
@@ -1856,8 +1514,6 @@
       <joint name="body_163_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_163_board" class="segment_board" />
       <geom name="body_163_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_163_front_handle" class="segment_front" />
-      <geom name="body_163_rear_handle" class="segment_rear" />
       <site name="body_163_front" class="segment_front" />
       <site name="body_163_rear" class="segment_rear" />
     </body>
@@ -1867,8 +1523,6 @@
       <joint name="body_164_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_164_board" class="segment_board" />
       <geom name="body_164_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_164_front_handle" class="segment_front" />
-      <geom name="body_164_rear_handle" class="segment_rear" />
       <site name="body_164_front" class="segment_front" />
       <site name="body_164_rear" class="segment_rear" />
     </body>
@@ -1878,8 +1532,6 @@
       <joint name="body_165_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_165_board" class="segment_board" />
       <geom name="body_165_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_165_front_handle" class="segment_front" />
-      <geom name="body_165_rear_handle" class="segment_rear" />
       <site name="body_165_front" class="segment_front" />
       <site name="body_165_rear" class="segment_rear" />
     </body>
@@ -1889,8 +1541,6 @@
       <joint name="body_166_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_166_board" class="segment_board" />
       <geom name="body_166_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_166_front_handle" class="segment_front" />
-      <geom name="body_166_rear_handle" class="segment_rear" />
       <site name="body_166_front" class="segment_front" />
       <site name="body_166_rear" class="segment_rear" />
     </body>
@@ -1900,8 +1550,6 @@
       <joint name="body_167_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_167_board" class="segment_board" />
       <geom name="body_167_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_167_front_handle" class="segment_front" />
-      <geom name="body_167_rear_handle" class="segment_rear" />
       <site name="body_167_front" class="segment_front" />
       <site name="body_167_rear" class="segment_rear" />
     </body>
@@ -1911,8 +1559,6 @@
       <joint name="body_168_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_168_board" class="segment_board" />
       <geom name="body_168_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_168_front_handle" class="segment_front" />
-      <geom name="body_168_rear_handle" class="segment_rear" />
       <site name="body_168_front" class="segment_front" />
       <site name="body_168_rear" class="segment_rear" />
     </body>
@@ -1922,8 +1568,6 @@
       <joint name="body_169_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_169_board" class="segment_board" />
       <geom name="body_169_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_169_front_handle" class="segment_front" />
-      <geom name="body_169_rear_handle" class="segment_rear" />
       <site name="body_169_front" class="segment_front" />
       <site name="body_169_rear" class="segment_rear" />
     </body>
@@ -1933,8 +1577,6 @@
       <joint name="body_170_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_170_board" class="segment_board" />
       <geom name="body_170_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_170_front_handle" class="segment_front" />
-      <geom name="body_170_rear_handle" class="segment_rear" />
       <site name="body_170_front" class="segment_front" />
       <site name="body_170_rear" class="segment_rear" />
     </body>
@@ -1944,8 +1586,6 @@
       <joint name="body_171_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_171_board" class="segment_board" />
       <geom name="body_171_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_171_front_handle" class="segment_front" />
-      <geom name="body_171_rear_handle" class="segment_rear" />
       <site name="body_171_front" class="segment_front" />
       <site name="body_171_rear" class="segment_rear" />
     </body>
@@ -1955,8 +1595,6 @@
       <joint name="body_172_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_172_board" class="segment_board" />
       <geom name="body_172_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_172_front_handle" class="segment_front" />
-      <geom name="body_172_rear_handle" class="segment_rear" />
       <site name="body_172_front" class="segment_front" />
       <site name="body_172_rear" class="segment_rear" />
     </body>
@@ -1966,8 +1604,6 @@
       <joint name="body_173_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_173_board" class="segment_board" />
       <geom name="body_173_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_173_front_handle" class="segment_front" />
-      <geom name="body_173_rear_handle" class="segment_rear" />
       <site name="body_173_front" class="segment_front" />
       <site name="body_173_rear" class="segment_rear" />
     </body>
@@ -1977,8 +1613,6 @@
       <joint name="body_174_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_174_board" class="segment_board" />
       <geom name="body_174_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_174_front_handle" class="segment_front" />
-      <geom name="body_174_rear_handle" class="segment_rear" />
       <site name="body_174_front" class="segment_front" />
       <site name="body_174_rear" class="segment_rear" />
     </body>
@@ -1988,8 +1622,6 @@
       <joint name="body_175_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_175_board" class="segment_board" />
       <geom name="body_175_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_175_front_handle" class="segment_front" />
-      <geom name="body_175_rear_handle" class="segment_rear" />
       <site name="body_175_front" class="segment_front" />
       <site name="body_175_rear" class="segment_rear" />
     </body>
@@ -1999,8 +1631,6 @@
       <joint name="body_176_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_176_board" class="segment_board" />
       <geom name="body_176_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_176_front_handle" class="segment_front" />
-      <geom name="body_176_rear_handle" class="segment_rear" />
       <site name="body_176_front" class="segment_front" />
       <site name="body_176_rear" class="segment_rear" />
     </body>
@@ -2010,8 +1640,6 @@
       <joint name="body_177_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_177_board" class="segment_board" />
       <geom name="body_177_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_177_front_handle" class="segment_front" />
-      <geom name="body_177_rear_handle" class="segment_rear" />
       <site name="body_177_front" class="segment_front" />
       <site name="body_177_rear" class="segment_rear" />
     </body>
@@ -2021,8 +1649,6 @@
       <joint name="body_178_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_178_board" class="segment_board" />
       <geom name="body_178_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_178_front_handle" class="segment_front" />
-      <geom name="body_178_rear_handle" class="segment_rear" />
       <site name="body_178_front" class="segment_front" />
       <site name="body_178_rear" class="segment_rear" />
     </body>
@@ -2032,8 +1658,6 @@
       <joint name="body_179_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_179_board" class="segment_board" />
       <geom name="body_179_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_179_front_handle" class="segment_front" />
-      <geom name="body_179_rear_handle" class="segment_rear" />
       <site name="body_179_front" class="segment_front" />
       <site name="body_179_rear" class="segment_rear" />
     </body>
@@ -2043,8 +1667,6 @@
       <joint name="body_180_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_180_board" class="segment_board" />
       <geom name="body_180_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_180_front_handle" class="segment_front" />
-      <geom name="body_180_rear_handle" class="segment_rear" />
       <site name="body_180_front" class="segment_front" />
       <site name="body_180_rear" class="segment_rear" />
     </body>
@@ -2054,8 +1676,6 @@
       <joint name="body_181_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_181_board" class="segment_board" />
       <geom name="body_181_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_181_front_handle" class="segment_front" />
-      <geom name="body_181_rear_handle" class="segment_rear" />
       <site name="body_181_front" class="segment_front" />
       <site name="body_181_rear" class="segment_rear" />
     </body>
@@ -2065,8 +1685,6 @@
       <joint name="body_182_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_182_board" class="segment_board" />
       <geom name="body_182_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_182_front_handle" class="segment_front" />
-      <geom name="body_182_rear_handle" class="segment_rear" />
       <site name="body_182_front" class="segment_front" />
       <site name="body_182_rear" class="segment_rear" />
     </body>
@@ -2076,8 +1694,6 @@
       <joint name="body_183_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_183_board" class="segment_board" />
       <geom name="body_183_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_183_front_handle" class="segment_front" />
-      <geom name="body_183_rear_handle" class="segment_rear" />
       <site name="body_183_front" class="segment_front" />
       <site name="body_183_rear" class="segment_rear" />
     </body>
@@ -2087,8 +1703,6 @@
       <joint name="body_184_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_184_board" class="segment_board" />
       <geom name="body_184_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_184_front_handle" class="segment_front" />
-      <geom name="body_184_rear_handle" class="segment_rear" />
       <site name="body_184_front" class="segment_front" />
       <site name="body_184_rear" class="segment_rear" />
     </body>
@@ -2098,8 +1712,6 @@
       <joint name="body_185_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_185_board" class="segment_board" />
       <geom name="body_185_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_185_front_handle" class="segment_front" />
-      <geom name="body_185_rear_handle" class="segment_rear" />
       <site name="body_185_front" class="segment_front" />
       <site name="body_185_rear" class="segment_rear" />
     </body>
@@ -2109,8 +1721,6 @@
       <joint name="body_186_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_186_board" class="segment_board" />
       <geom name="body_186_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_186_front_handle" class="segment_front" />
-      <geom name="body_186_rear_handle" class="segment_rear" />
       <site name="body_186_front" class="segment_front" />
       <site name="body_186_rear" class="segment_rear" />
     </body>
@@ -2120,8 +1730,6 @@
       <joint name="body_187_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_187_board" class="segment_board" />
       <geom name="body_187_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_187_front_handle" class="segment_front" />
-      <geom name="body_187_rear_handle" class="segment_rear" />
       <site name="body_187_front" class="segment_front" />
       <site name="body_187_rear" class="segment_rear" />
     </body>
@@ -2131,8 +1739,6 @@
       <joint name="body_188_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_188_board" class="segment_board" />
       <geom name="body_188_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_188_front_handle" class="segment_front" />
-      <geom name="body_188_rear_handle" class="segment_rear" />
       <site name="body_188_front" class="segment_front" />
       <site name="body_188_rear" class="segment_rear" />
     </body>
@@ -2142,8 +1748,6 @@
       <joint name="body_189_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_189_board" class="segment_board" />
       <geom name="body_189_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_189_front_handle" class="segment_front" />
-      <geom name="body_189_rear_handle" class="segment_rear" />
       <site name="body_189_front" class="segment_front" />
       <site name="body_189_rear" class="segment_rear" />
     </body>
@@ -2153,8 +1757,6 @@
       <joint name="body_190_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_190_board" class="segment_board" />
       <geom name="body_190_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_190_front_handle" class="segment_front" />
-      <geom name="body_190_rear_handle" class="segment_rear" />
       <site name="body_190_front" class="segment_front" />
       <site name="body_190_rear" class="segment_rear" />
     </body>
@@ -2164,8 +1766,6 @@
       <joint name="body_191_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_191_board" class="segment_board" />
       <geom name="body_191_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_191_front_handle" class="segment_front" />
-      <geom name="body_191_rear_handle" class="segment_rear" />
       <site name="body_191_front" class="segment_front" />
       <site name="body_191_rear" class="segment_rear" />
     </body>
@@ -2175,8 +1775,6 @@
       <joint name="body_192_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_192_board" class="segment_board" />
       <geom name="body_192_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_192_front_handle" class="segment_front" />
-      <geom name="body_192_rear_handle" class="segment_rear" />
       <site name="body_192_front" class="segment_front" />
       <site name="body_192_rear" class="segment_rear" />
     </body>
@@ -2186,8 +1784,6 @@
       <joint name="body_193_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_193_board" class="segment_board" />
       <geom name="body_193_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_193_front_handle" class="segment_front" />
-      <geom name="body_193_rear_handle" class="segment_rear" />
       <site name="body_193_front" class="segment_front" />
       <site name="body_193_rear" class="segment_rear" />
     </body>
@@ -2197,8 +1793,6 @@
       <joint name="body_194_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_194_board" class="segment_board" />
       <geom name="body_194_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_194_front_handle" class="segment_front" />
-      <geom name="body_194_rear_handle" class="segment_rear" />
       <site name="body_194_front" class="segment_front" />
       <site name="body_194_rear" class="segment_rear" />
     </body>
@@ -2208,8 +1802,6 @@
       <joint name="body_195_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_195_board" class="segment_board" />
       <geom name="body_195_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_195_front_handle" class="segment_front" />
-      <geom name="body_195_rear_handle" class="segment_rear" />
       <site name="body_195_front" class="segment_front" />
       <site name="body_195_rear" class="segment_rear" />
     </body>
@@ -2219,8 +1811,6 @@
       <joint name="body_196_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_196_board" class="segment_board" />
       <geom name="body_196_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_196_front_handle" class="segment_front" />
-      <geom name="body_196_rear_handle" class="segment_rear" />
       <site name="body_196_front" class="segment_front" />
       <site name="body_196_rear" class="segment_rear" />
     </body>
@@ -2230,8 +1820,6 @@
       <joint name="body_197_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_197_board" class="segment_board" />
       <geom name="body_197_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_197_front_handle" class="segment_front" />
-      <geom name="body_197_rear_handle" class="segment_rear" />
       <site name="body_197_front" class="segment_front" />
       <site name="body_197_rear" class="segment_rear" />
     </body>
@@ -2241,8 +1829,6 @@
       <joint name="body_198_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_198_board" class="segment_board" />
       <geom name="body_198_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_198_front_handle" class="segment_front" />
-      <geom name="body_198_rear_handle" class="segment_rear" />
       <site name="body_198_front" class="segment_front" />
       <site name="body_198_rear" class="segment_rear" />
     </body>
@@ -2252,8 +1838,6 @@
       <joint name="body_199_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_199_board" class="segment_board" />
       <geom name="body_199_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_199_front_handle" class="segment_front" />
-      <geom name="body_199_rear_handle" class="segment_rear" />
       <site name="body_199_front" class="segment_front" />
       <site name="body_199_rear" class="segment_rear" />
     </body>
@@ -2263,8 +1847,6 @@
       <joint name="body_200_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_200_board" class="segment_board" />
       <geom name="body_200_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_200_front_handle" class="segment_front" />
-      <geom name="body_200_rear_handle" class="segment_rear" />
       <site name="body_200_front" class="segment_front" />
       <site name="body_200_rear" class="segment_rear" />
     </body>
@@ -2274,8 +1856,6 @@
       <joint name="body_201_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_201_board" class="segment_board" />
       <geom name="body_201_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_201_front_handle" class="segment_front" />
-      <geom name="body_201_rear_handle" class="segment_rear" />
       <site name="body_201_front" class="segment_front" />
       <site name="body_201_rear" class="segment_rear" />
     </body>
@@ -2285,8 +1865,6 @@
       <joint name="body_202_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_202_board" class="segment_board" />
       <geom name="body_202_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_202_front_handle" class="segment_front" />
-      <geom name="body_202_rear_handle" class="segment_rear" />
       <site name="body_202_front" class="segment_front" />
       <site name="body_202_rear" class="segment_rear" />
     </body>
@@ -2296,8 +1874,6 @@
       <joint name="body_203_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_203_board" class="segment_board" />
       <geom name="body_203_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_203_front_handle" class="segment_front" />
-      <geom name="body_203_rear_handle" class="segment_rear" />
       <site name="body_203_front" class="segment_front" />
       <site name="body_203_rear" class="segment_rear" />
     </body>
@@ -2307,8 +1883,6 @@
       <joint name="body_204_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_204_board" class="segment_board" />
       <geom name="body_204_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_204_front_handle" class="segment_front" />
-      <geom name="body_204_rear_handle" class="segment_rear" />
       <site name="body_204_front" class="segment_front" />
       <site name="body_204_rear" class="segment_rear" />
     </body>
@@ -2318,8 +1892,6 @@
       <joint name="body_205_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_205_board" class="segment_board" />
       <geom name="body_205_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_205_front_handle" class="segment_front" />
-      <geom name="body_205_rear_handle" class="segment_rear" />
       <site name="body_205_front" class="segment_front" />
       <site name="body_205_rear" class="segment_rear" />
     </body>
@@ -2329,8 +1901,6 @@
       <joint name="body_206_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_206_board" class="segment_board" />
       <geom name="body_206_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_206_front_handle" class="segment_front" />
-      <geom name="body_206_rear_handle" class="segment_rear" />
       <site name="body_206_front" class="segment_front" />
       <site name="body_206_rear" class="segment_rear" />
     </body>
@@ -2340,8 +1910,6 @@
       <joint name="body_207_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_207_board" class="segment_board" />
       <geom name="body_207_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_207_front_handle" class="segment_front" />
-      <geom name="body_207_rear_handle" class="segment_rear" />
       <site name="body_207_front" class="segment_front" />
       <site name="body_207_rear" class="segment_rear" />
     </body>
@@ -2351,8 +1919,6 @@
       <joint name="body_208_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_208_board" class="segment_board" />
       <geom name="body_208_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_208_front_handle" class="segment_front" />
-      <geom name="body_208_rear_handle" class="segment_rear" />
       <site name="body_208_front" class="segment_front" />
       <site name="body_208_rear" class="segment_rear" />
     </body>
@@ -2362,8 +1928,6 @@
       <joint name="body_209_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_209_board" class="segment_board" />
       <geom name="body_209_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_209_front_handle" class="segment_front" />
-      <geom name="body_209_rear_handle" class="segment_rear" />
       <site name="body_209_front" class="segment_front" />
       <site name="body_209_rear" class="segment_rear" />
     </body>
@@ -2373,8 +1937,6 @@
       <joint name="body_210_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_210_board" class="segment_board" />
       <geom name="body_210_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_210_front_handle" class="segment_front" />
-      <geom name="body_210_rear_handle" class="segment_rear" />
       <site name="body_210_front" class="segment_front" />
       <site name="body_210_rear" class="segment_rear" />
     </body>
@@ -2384,8 +1946,6 @@
       <joint name="body_211_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_211_board" class="segment_board" />
       <geom name="body_211_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_211_front_handle" class="segment_front" />
-      <geom name="body_211_rear_handle" class="segment_rear" />
       <site name="body_211_front" class="segment_front" />
       <site name="body_211_rear" class="segment_rear" />
     </body>
@@ -2395,8 +1955,6 @@
       <joint name="body_212_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_212_board" class="segment_board" />
       <geom name="body_212_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_212_front_handle" class="segment_front" />
-      <geom name="body_212_rear_handle" class="segment_rear" />
       <site name="body_212_front" class="segment_front" />
       <site name="body_212_rear" class="segment_rear" />
     </body>
@@ -2406,8 +1964,6 @@
       <joint name="body_213_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_213_board" class="segment_board" />
       <geom name="body_213_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_213_front_handle" class="segment_front" />
-      <geom name="body_213_rear_handle" class="segment_rear" />
       <site name="body_213_front" class="segment_front" />
       <site name="body_213_rear" class="segment_rear" />
     </body>
@@ -2417,8 +1973,6 @@
       <joint name="body_214_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_214_board" class="segment_board" />
       <geom name="body_214_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_214_front_handle" class="segment_front" />
-      <geom name="body_214_rear_handle" class="segment_rear" />
       <site name="body_214_front" class="segment_front" />
       <site name="body_214_rear" class="segment_rear" />
     </body>
@@ -2428,8 +1982,6 @@
       <joint name="body_215_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_215_board" class="segment_board" />
       <geom name="body_215_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_215_front_handle" class="segment_front" />
-      <geom name="body_215_rear_handle" class="segment_rear" />
       <site name="body_215_front" class="segment_front" />
       <site name="body_215_rear" class="segment_rear" />
     </body>
@@ -2439,8 +1991,6 @@
       <joint name="body_216_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_216_board" class="segment_board" />
       <geom name="body_216_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_216_front_handle" class="segment_front" />
-      <geom name="body_216_rear_handle" class="segment_rear" />
       <site name="body_216_front" class="segment_front" />
       <site name="body_216_rear" class="segment_rear" />
     </body>
@@ -2450,8 +2000,6 @@
       <joint name="body_217_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_217_board" class="segment_board" />
       <geom name="body_217_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_217_front_handle" class="segment_front" />
-      <geom name="body_217_rear_handle" class="segment_rear" />
       <site name="body_217_front" class="segment_front" />
       <site name="body_217_rear" class="segment_rear" />
     </body>
@@ -2461,8 +2009,6 @@
       <joint name="body_218_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_218_board" class="segment_board" />
       <geom name="body_218_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_218_front_handle" class="segment_front" />
-      <geom name="body_218_rear_handle" class="segment_rear" />
       <site name="body_218_front" class="segment_front" />
       <site name="body_218_rear" class="segment_rear" />
     </body>
@@ -2472,8 +2018,6 @@
       <joint name="body_219_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_219_board" class="segment_board" />
       <geom name="body_219_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_219_front_handle" class="segment_front" />
-      <geom name="body_219_rear_handle" class="segment_rear" />
       <site name="body_219_front" class="segment_front" />
       <site name="body_219_rear" class="segment_rear" />
     </body>
@@ -2483,8 +2027,6 @@
       <joint name="body_220_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_220_board" class="segment_board" />
       <geom name="body_220_look" class="segment_look" pos="0 0 0.5" />
-      <geom name="body_220_front_handle" class="segment_front" />
-      <geom name="body_220_rear_handle" class="segment_rear" />
       <site name="body_220_front" class="segment_front" />
       <site name="body_220_rear" class="segment_rear" />
     </body>
@@ -2494,8 +2036,6 @@
       <joint name="body_221_yaw" type="hinge" axis="0 0 1" />
       <geom name="body_221_board" class="segment_board" />
       <geom name="body_221_look" class="segment_look" pos="0 0 0.55" />
-      <geom name="body_221_front_handle" class="segment_front" />
-      <geom name="body_221_rear_handle" class="segment_rear" />
       <site name="body_221_front" class="segment_front" />
       <site name="body_221_rear" class="segment_rear" />
     </body>
@@ -2503,12 +2043,10 @@
       <joint name="tail_x" type="slide" axis="1 0 0" />
       <joint name="tail_y" type="slide" axis="0 1 0" />
       <joint name="tail_yaw" type="hinge" axis="0 0 1" />
-      <geom name="tail_board" class="tail_board" />
+      <geom name="tail_board" class="segment_board" />
       <geom name="tail_look" class="tail_look" pos="0 0 0.5" />
-      <geom name="tail_front_handle" class="tail_front" />
-      <geom name="tail_rear_handle" class="tail_rear" />
-      <site name="tail_front" class="tail_front" />
-      <site name="tail_rear" class="tail_rear" />
+      <site name="tail_front" class="segment_front" />
+      <site name="tail_rear" class="segment_rear" />
     </body>
     <body name="head_mocap" mocap="true">
       <site name="head_mocap_site" size="0.055" rgba="1 0 0 1" />

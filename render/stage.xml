@@ -15,14 +15,14 @@
   1920x1080 off-screen buffer (dragon_mj.render raises it to the requested
   frame size), no shadow map and no multisampling (each costs about a factor
   of 8 on a CPU renderer), near and far clipping planes as fractions of the
-  extent, 12-sided handles (the 446 handle cylinders dominate the
-  triangle count; MuJoCo's default 28 slices halve the frame rate on a CPU
+  extent, 12-sided handles (the 446 handle sites, drawn as cylinders, dominate
+  the triangle count; MuJoCo's default 28 slices halve the frame rate on a CPU
   renderer for no visible gain at these scales), and box faces drawn as one
   quad each (numquads="1"; MuJoCo's default 4 splits each face into 4x4 for
   lights that vary across it, which the stage's directional lights do not:
   the same frames but for a few edge pixels, and the renderer's CPU time a
-  quarter less at 223 benches, half at 2,000). dragon_mj.render hides the
-  sites (they sit inside the handles).
+  quarter less at 223 benches, half at 2,000). dragon_mj.render draws no
+  sites but the handles (site group 2), and those not in the top view.
 -->
 <mujoco model="dragon_stage">
   <statistic extent="20" center="0 0 0" />

@@ -9,6 +9,7 @@ import pytest
 from conftest import DEFAULT_MODEL, REPO
 from dragon_mj.cli.model import generate
 from dragon_mj.model import generate as gen
+from dragon_mj.model.mjcf_text import to_xml
 from dragon_mj.model.readback import read_geometry
 
 
@@ -29,10 +30,14 @@ def test_every_bench_has_its_parts(default_model):
         assert [int(j.type[0]) for j in joints] == [mujoco.mjtJoint.mjJNT_SLIDE, mujoco.mjtJoint.mjJNT_SLIDE,
                                                     mujoco.mjtJoint.mjJNT_HINGE]
         np.testing.assert_array_equal([j.axis for j in joints], np.eye(3))
-        for geom in (f"{name}_board", f"{name}_look", f"{name}_front_handle", f"{name}_rear_handle"):
-            assert m.geom_bodyid[m.geom(geom).id] == body.id
+        assert [m.geom(body.geomadr[0] + k).name for k in range(body.geomnum[0])] == [f"{name}_board",
+                                                                                     f"{name}_look"]
         for site in (f"{name}_front", f"{name}_rear"):
+            # The handles are their sites, drawn as cylinders from the floor up through the boards.
             assert m.site_bodyid[m.site(site).id] == body.id
+            assert m.site_type[m.site(site).id] == mujoco.mjtGeom.mjGEOM_CYLINDER
+            assert m.site_group[m.site(site).id] == gen.HANDLE_GROUP
+            np.testing.assert_array_equal(m.site_size[m.site(site).id], [0.0275, gen.HANDLE_TOP_M, 0])
     assert m.body("head_mocap").mocapid[0] == 0
 
 
@@ -103,9 +108,10 @@ def test_the_arena_is_sized_from_the_dragon(default_model):
     assert default_model.nv == 3 * 223
 
 
-def test_one_class_edit_changes_every_body_bench():
+def test_one_class_edit_changes_every_body_bench_and_the_tail():
     text = DEFAULT_MODEL.read_text()
-    # Longer body benches: the board's half length and both handle positions, in the body class only.
+    # Longer body benches: the board's half length and both handle positions, in the body classes only,
+    # which the tail shares (it has the body benches' length).
     for cls, old, new in (("segment_board", 'size="1.1 0.15 1"', 'size="1.2 0.15 1"'),
                           ("segment_front", 'pos="0.825 0 0"', 'pos="0.925 0 0"'),
                           ("segment_rear", 'pos="-0.825 0 0"', 'pos="-0.925 0 0"')):
@@ -117,7 +123,16 @@ def test_one_class_edit_changes_every_body_bench():
     assert geometry.handle_distance_m[0] == pytest.approx(2.86)
     np.testing.assert_allclose(geometry.handle_distance_m[1:-1], 1.85, atol=1e-12)
     np.testing.assert_allclose(geometry.front_reach_m[1:-1], 0.275, atol=1e-12)
-    assert geometry.handle_distance_m[-1] == pytest.approx(1.65)  # the tail has its own class
+    assert geometry.handle_distance_m[-1] == pytest.approx(1.85)  # the tail shares the body benches' classes
+
+
+def test_a_tail_of_another_length_has_classes_of_its_own():
+    text = gen.model_text(gen.DragonDesign(benches=6, tail_length_m=2.6))
+    for cls in ("tail_board", "tail_look", "tail_front", "tail_rear"):
+        assert f'<default class="{cls}">' in text
+    shared = gen.model_text(gen.DragonDesign(benches=6))
+    assert '<default class="tail_board">' not in shared and '<default class="tail_front">' not in shared
+    assert '<geom name="tail_board" class="segment_board" />' in shared
 
 
 def test_generator_options(tmp_path):
@@ -142,7 +157,7 @@ def test_generator_rejects_impossible_designs():
                                     gen.DragonDesign(benches=9, tail_length_m=2.6, width_m=0.25)])
 def test_the_repeated_benches_are_what_mjspec_writes(design):
     # model_text builds 4 benches with MjSpec and repeats the body benches in the XML (linear time).
-    assert gen.model_text(design) == gen.to_xml(gen.build_spec(design), design)
+    assert gen.model_text(design) == to_xml(gen.build_spec(design), design)
 
 
 def test_benches_added_in_blocks_make_the_same_dragon(monkeypatch):
@@ -153,7 +168,7 @@ def test_benches_added_in_blocks_make_the_same_dragon(monkeypatch):
     blocks = gen.build_spec(design)
     monkeypatch.setattr(copies, "MAX_DIRECT", 10**6)
     direct = gen.build_spec(design)
-    assert gen.to_xml(blocks, design) == gen.to_xml(direct, design) == gen.model_text(design)
+    assert to_xml(blocks, design) == to_xml(direct, design) == gen.model_text(design)
     a, b = blocks.compile(), direct.compile()
     arrays = [k for k in dir(a) if isinstance(getattr(a, k, None), np.ndarray)]
     assert len(arrays) > 100
@@ -172,7 +187,6 @@ def test_every_size_of_another_design_reaches_every_bench():
         np.testing.assert_allclose(m.geom(f"{name}_look").size, [length / 2, 0.165, gen.VISUAL_THICKNESS_M / 2])
         for end, sign in (("front", 1), ("rear", -1)):
             np.testing.assert_allclose(m.site(f"{name}_{end}").pos, [sign * (length / 2 - 0.3), 0, 0], atol=1e-12)
-            np.testing.assert_allclose(m.site(f"{name}_{end}").size[0], 0.035)
-            np.testing.assert_allclose(m.geom(f"{name}_{end}_handle").size[:2], [0.035, gen.HANDLE_HEIGHT_M])
+            np.testing.assert_allclose(m.site(f"{name}_{end}").size[:2], [0.035, gen.HANDLE_TOP_M])
     np.testing.assert_allclose(m.site("head_mocap_site").size[0], 0.07)
     assert read_geometry(m).handle_distance_m.tolist() == pytest.approx([2.4, 1.8, 1.8, 1.8, 1.8, 1.8, 1.3])

@@ -417,16 +417,17 @@ def test_sigterm_leaves_no_file_and_exits_143(tmp_path):
 
 
 def test_a_narrower_board_class_renders_narrower_benches(tmp_path):
-    """One edit of segment_board's width changes what collides and what is seen: the looks follow the boards."""
+    """One edit of the width in segment_board and segment_look changes what collides and what is seen."""
     model = (REPO / "models" / "bench_dragon.xml").read_text()
-    marker = '<default class="segment_board">'
-    head, rest = model.split(marker, 1)
-    geom_end = rest.index("/>")
-    geom = rest[:geom_end]
-    sizes = geom.split('size="', 1)[1].split('"', 1)[0].split()
-    narrow_sizes = [sizes[0], "0.05", *sizes[2:]]
-    narrowed = head + marker + geom.replace(f'size="{" ".join(sizes)}"', f'size="{" ".join(narrow_sizes)}"') \
-        + rest[geom_end:]
+    narrowed = model
+    for marker in ('<default class="segment_board">', '<default class="segment_look">'):
+        head, rest = narrowed.split(marker, 1)
+        geom_end = rest.index("/>")
+        geom = rest[:geom_end]
+        sizes = geom.split('size="', 1)[1].split('"', 1)[0].split()
+        narrow_sizes = [sizes[0], "0.05", *sizes[2:]]
+        narrowed = head + marker + geom.replace(f'size="{" ".join(sizes)}"', f'size="{" ".join(narrow_sizes)}"') \
+            + rest[geom_end:]
     assert narrowed != model
     narrow = tmp_path / "narrow.xml"
     narrow.write_text(narrowed)

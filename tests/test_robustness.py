@@ -179,7 +179,7 @@ def _edited_model(tmp_path: Path, old: str | re.Pattern, new: str) -> Path:
      '<geom name="body_050_board" class="segment_board" size="1.1 inf 1" />', ("body_050_board", "size")),
     ('<site name="body_033_front" class="segment_front" />',
      '<site name="body_033_front" class="segment_front" pos="NaN 0 0" />', ("body_033_front", "pos")),
-    ('<geom name="tail_board" class="tail_board" />', '<geom name="tail_board" class="tail_board" margin="1e999" />',
+    ('<geom name="tail_board" class="segment_board" />', '<geom name="tail_board" class="segment_board" margin="1e999" />',
      ("tail_board", "margin")),
 ])
 def test_a_non_finite_number_in_the_model_is_one_line_naming_element_and_attribute(tmp_path, old, new, words):

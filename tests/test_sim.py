@@ -199,3 +199,26 @@ def test_the_probe_is_posed_as_free_joints_would_pose_it(dragon):
     mujoco.mj_kinematics(model, data)
     assert data.geom_xpos.tobytes() == oracle.data.geom_xpos.tobytes()
     assert data.geom_xmat.tobytes() == oracle.data.geom_xmat.tobytes()
+
+
+@pytest.mark.parametrize("benches", [("body_100",), "all"])
+def test_a_bench_on_a_free_joint_is_refused_in_one_line(tmp_path, benches):
+    # Models of an earlier version moved each bench on a free joint; a bench is now slide x, slide y, hinge z.
+    import re
+
+    from conftest import DEFAULT_MODEL
+    from dragon_mj.driver.sim import DragonSim
+    from dragon_mj.model.readback import ModelError
+
+    text = DEFAULT_MODEL.read_text()
+    names = r"\w+" if benches == "all" else "|".join(benches)
+    free = re.sub(rf'<joint name="({names})_x"[^>]*/>\s*<joint name="\1_y"[^>]*/>\s*<joint name="\1_yaw"[^>]*/>',
+                  r'<freejoint name="\1_free" />', text)
+    assert free != text
+    path = tmp_path / "free.xml"
+    path.write_text(free)
+    with pytest.raises(ModelError) as caught:
+        DragonSim.from_xml_path(path)
+    message = str(caught.value)
+    assert "\n" not in message and "free joint" in message
+    assert ("bench body_100 " in message) if benches != "all" else ("bench head " in message)

@@ -1,5 +1,7 @@
-"""How each bench of a dragon model moves: three planar joints (as generated) or, in models of earlier
-versions, a free joint."""
+"""How each bench of a dragon model moves: three planar joints, slide x, slide y, hinge z (as generated).
+
+A bench on a free joint (a model of an earlier version) is refused: regenerate the model.
+"""
 
 from __future__ import annotations
 
@@ -14,14 +16,12 @@ _PLANAR_TYPES = np.array([jtype for jtype, _ in PLANAR_AXES])
 _PLANAR_AXIS = np.array([axis for _, axis in PLANAR_AXES], dtype=float)
 
 
-def bench_joints(model: mujoco.MjModel, names: tuple[str, ...], body_ids: np.ndarray) -> tuple[bool, np.ndarray,
+def bench_joints(model: mujoco.MjModel, names: tuple[str, ...], body_ids: np.ndarray) -> tuple[np.ndarray,
                                                                                               np.ndarray]:
-    """How every bench moves: (free, first qpos address of each bench, first dof address of each bench).
-
-    ``free`` is False when every bench is planar (see :func:`joints_of`), True when every bench has a free joint.
+    """The first qpos address and the first dof address of every bench's three planar joints.
 
     Raises:
-      ModelError: naming the first bench that is neither, or when the benches do not all move alike.
+      ModelError: naming the first bench that does not move on them (see :func:`joints_of`).
     """
     first, count = model.body_jntadr[body_ids], model.body_jntnum[body_ids]
     if np.all(count == 3):  # all planar, checked for all benches at once
@@ -31,25 +31,23 @@ def bench_joints(model: mujoco.MjModel, names: tuple[str, ...], body_ids: np.nda
                 and np.all(model.jnt_type[j] == _PLANAR_TYPES) and np.all(model.jnt_axis[j] == _PLANAR_AXIS)
                 and not np.any(model.jnt_pos[j]) and np.all(model.qpos0[qpos] == 0)
                 and np.all(qpos == qpos[:, :1] + np.arange(3))):
-            return False, qpos[:, 0].copy(), model.jnt_dofadr[first].copy()
+            return qpos[:, 0].copy(), model.jnt_dofadr[first].copy()
     joints = [joints_of(model, name) for name in names]
-    kinds = {kind for kind, _, _ in joints}
-    if len(kinds) != 1:
-        raise ModelError("every bench needs the same joints: all planar (slide x, slide y, hinge z) or all free")
-    return kinds == {"free"}, np.array([q for _, q, _ in joints]), np.array([v for _, _, v in joints])
+    return np.array([q for q, _ in joints]), np.array([v for _, v in joints])
 
 
-def joints_of(model: mujoco.MjModel, name: str) -> tuple[str, int, int]:
-    """How bench ``name`` moves: ("planar" or "free", first qpos address, first dof address).
+def joints_of(model: mujoco.MjModel, name: str) -> tuple[int, int]:
+    """Bench ``name``'s first qpos address and first dof address.
 
     Raises:
-      ModelError: unless its joints are one free joint, or slide x, slide y, hinge z in this order,
-        at the body origin, of a body in the world with no rotation of its own.
+      ModelError: unless its joints are slide x, slide y, hinge z in this order, at the body origin, of a body
+        in the world with no rotation of its own; a free joint is refused with its own message.
     """
     body = model.body(name)
     first, count = int(body.jntadr[0]), int(body.jntnum[0])
-    if count == 1 and model.jnt_type[first] == mujoco.mjtJoint.mjJNT_FREE:
-        return "free", int(model.jnt_qposadr[first]), int(model.jnt_dofadr[first])
+    if any(model.jnt_type[first + k] == mujoco.mjtJoint.mjJNT_FREE for k in range(count)):
+        raise ModelError(f"bench {name} moves on a free joint (a model of an earlier version); benches move on "
+                         "slide x, slide y and hinge z: regenerate the model with python -m dragon_mj.model")
     planar = count == 3 and model.body_parentid[body.id] == 0 and np.array_equal(model.body_quat[body.id],
                                                                                  [1, 0, 0, 0])
     if planar:
@@ -59,6 +57,6 @@ def joints_of(model: mujoco.MjModel, name: str) -> tuple[str, int, int]:
                                  and not np.any(model.jnt_pos[j]) and model.qpos0[model.jnt_qposadr[j]] == 0
                                  and model.jnt_qposadr[j] == model.jnt_qposadr[first] + k)
     if not planar:
-        raise ModelError(f"bench {name}: needs a free joint, or three planar joints (slide along x, slide along y, "
-                         "hinge about z, in this order, at the body origin, no ref) in a body of the world")
-    return "planar", int(model.jnt_qposadr[first]), int(model.jnt_dofadr[first])
+        raise ModelError(f"bench {name}: needs three planar joints (slide along x, slide along y, hinge about z, "
+                         "in this order, at the body origin, no ref) in a body of the world")
+    return int(model.jnt_qposadr[first]), int(model.jnt_dofadr[first])

@@ -1,50 +1,14 @@
 """The collision oracle: signed distances between non-neighbour benches, from MuJoCo.
 
-The oracle compiles two small models of its own from the dragon's boards, one
-body per bench in the dragon's order (:mod:`dragon_mj.driver.oracle_models`):
+The oracle compiles two small models of its own from the dragon's boards, one body per bench in the
+dragon's order (:mod:`dragon_mj.driver.oracle_models`): the **probe**, each board as the capsule that
+encloses it, whose contact buffer lists the candidate pairs, and the **boards**, each board itself on a
+mocap body, measured by ``mj_geomDistance``. :meth:`CollisionOracle.collide` poses both from free-joint
+coordinates (``BenchPoses.free_qpos``), lists the pairs through the probe and measures them on the boards.
 
-* the **probe**: each board as the capsule that encloses it (radius: half the
-  width, around the board's axis segment), neighbours excluded; its contact
-  buffer lists the candidate pairs;
-* the **boards**: each board itself (a box, as in the dragon) on a mocap body,
-  measured by ``mj_geomDistance`` only (no degrees of freedom: nothing to
-  compile but the geoms, and MuJoCo's kinematics only copies the poses).
-
-:meth:`CollisionOracle.collide` poses both from free-joint coordinates
-(``BenchPoses.free_qpos``: the driver keeps every bench's), lists the pairs
-through the probe's contact buffer and measures the listed pairs on the boards.
-
-MuJoCo workarounds, all in this module (measured on MuJoCo 4.0.1):
-
-* **Corner-corner pairs.** The box-box collider of the contact buffer is
-  exact when the closest features of two boards are a corner and a side, but
-  a pair whose closest features are a corner of each is missing or listed too
-  far. So pairs are found on the enclosing capsules (capsule-capsule is exact,
-  and two boards are at least as far apart as their capsules) and measured on
-  the boxes by ``mj_geomDistance``.
-* **GJK tolerance.** ``mj_geomDistance`` runs the native GJK for two boxes; at
-  MuJoCo's default ``ccd_tolerance`` (1e-6) it reads 0 for gaps of a few
-  1e-9 m. The oracle's tolerance is tightened to :data:`CCD_TOLERANCE`.
-* **Saturated depth.** Box-box penetration deeper than the thinner box reads
-  as that thickness along z; the generated boards are 2 m tall, so in-plane
-  depths are true far beyond any overlap a search meets.
-* **Detection distance at run time.** A geom's ``margin`` and ``gap`` add over
-  the two geoms of a pair, and a pair enters ``mjData.contact`` when its
-  distance is below the summed margin plus gap (the capsules carry the
-  boards' margins, and ``gap`` contacts take no part in dynamics, which is
-  never stepped here). The compiler folds margin + gap into each body's
-  ``body_margin`` (the midphase's bound), so a gap changed at run time
-  changes ``body_margin`` too (:meth:`CollisionOracle.set_board_gaps`).
-* **Mocap and welded bodies never collide with each other**, so the probe's
-  bodies are jointed; their joints are slides held at 0 and the poses are
-  written into ``body_pos`` and ``body_quat``, which keeps the compile linear
-  (see :mod:`dragon_mj.driver.oracle_models`). ``mj_geomDistance`` does not filter
-  bodies, so the boards are mocap bodies.
-* **The arena.** MuJoCo's default arena grows as the square of the degrees of
-  freedom (gigabytes at a few thousand bodies); the oracle's is sized from
-  the number of benches (``oracle_models.ARENA_KIB_PER_BENCH``), and when a
-  pose fills its contact buffer the oracle is compiled again with twice the
-  arena and the pose collided again: never a silent truncation.
+The MuJoCo workarounds, all in this module (corner-corner pairs, the GJK tolerance, the saturated
+depth, the detection distance at run time, mocap bodies that never collide, the arena grown and the
+pose collided again when a contact buffer fills): docs/proofs/oracle.md.
 
 Benches are numbered 0 (head) .. N-1 (tail) here.
 """

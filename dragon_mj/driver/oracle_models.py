@@ -1,24 +1,11 @@
 """The collision oracle's two models, built from the compiled dragon's boards (see :mod:`dragon_mj.driver.collision`).
 
-Both have one body per bench, in the dragon's order (bench k is body k + 1,
-its geom is geom k), named as the bench:
-
-* the **probe**: the capsule around each board (radius half the board's
-  width, around its axis segment, the board's margin), neighbours excluded.
-  Its bodies are posed through ``body_pos`` and ``body_quat``
-  (:func:`pose_probe`): each moves on one slide joint, held at 0, because
-  mocap bodies never collide with each other and MuJoCo's compile grows as
-  the square of the degrees of freedom unless every body has slide joints
-  only and an inertia at its origin (the 2,000-bench probe: 1.39 s on free
-  joints, 0.02 s so). MuJoCo's kinematics gives a body posed so the same
-  frame, to the bit, as a free joint with the same coordinates.
-* the **boards**: each board as it is (a box), on a mocap body, measured by
-  ``mj_geomDistance`` only (it collides with nothing).
-
-Each bench's elements are added by :func:`dragon_mj.model.copies.add_bodies`
-(linear time), and those of the last few dragons remembered
-(:func:`dragon_mj.model.copies.remembered`): each new dragon's specs are copies,
-sized from its boards.
+Both have one body per bench, in the dragon's order (bench k is body k + 1, its geom is geom k),
+named as the bench: the **probe** (the capsule around each board, neighbours excluded, each body on
+one slide joint held at 0 and posed through ``body_pos`` and ``body_quat`` by :func:`pose_probe`) and
+the **boards** (each board as it is, on a mocap body, for ``mj_geomDistance`` only). Their elements
+are added in linear time and those of the last few dragons remembered (:mod:`dragon_mj.model.copies`).
+Why the probe is posed so, and what it costs: docs/proofs/oracle.md.
 """
 
 from __future__ import annotations

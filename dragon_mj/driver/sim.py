@@ -11,7 +11,8 @@ alongside the dragon.
 
 Benches are numbered 0 (head) .. N-1 (tail) in this module; the searches
 report them 1-based. A bench moves on three planar joints (slide x, slide y,
-hinge z, as generated) or, in models of earlier versions, on a free joint.
+hinge z, as generated); a model with a free joint is refused
+(:mod:`dragon_mj.driver.bench_joints`).
 """
 
 from __future__ import annotations
@@ -99,7 +100,7 @@ class DragonSim:
       model: the compiled dragon model.
 
     Raises:
-      ModelError: when a bench lacks its joints, sites or board.
+      ModelError: when a bench lacks its joints (or moves on a free joint), sites or board.
     """
 
     def __init__(self, model: mujoco.MjModel):
@@ -107,19 +108,17 @@ class DragonSim:
         self.data = mujoco.MjData(model)
         self.geometry: DragonGeometry = read_geometry(model)
         names = self.geometry.names
-        self._free, self._qpos, dofs = bench_joints(model, names, self.geometry.body_ids)
-        width = (7, 6) if self._free else (3, 3)
+        self._qpos, dofs = bench_joints(model, names, self.geometry.body_ids)
         # Every bench's coordinates and velocities, front to back (a slice when contiguous).
-        self._qpos_index = _as_slice_if_contiguous((self._qpos[:, None] + np.arange(width[0])).ravel())
-        self._qvel_index = _as_slice_if_contiguous((dofs[:, None] + np.arange(width[1])).ravel())
+        self._qpos_index = _as_slice_if_contiguous((self._qpos[:, None] + np.arange(3)).ravel())
+        self._qvel_index = _as_slice_if_contiguous((dofs[:, None] + np.arange(3)).ravel())
         self._front_site = _ids(model, mujoco.mjtObj.mjOBJ_SITE, names, "_front")
         self._rear_site = _ids(model, mujoco.mjtObj.mjOBJ_SITE, names, "_rear")
         self._handle_sites = np.concatenate((self._front_site[:1], self._rear_site))
         self.frames = BenchFrames.from_model(model, self._front_site, self._rear_site)
-        # A planar bench's slide coordinates are its displacement from the body's position in the file.
+        # A bench's slide coordinates are its displacement from the body's position in the file.
         self._offset = np.zeros((len(names), 3))
-        if not self._free:
-            self._offset[:, :2] = model.body_pos[self.geometry.body_ids, :2]
+        self._offset[:, :2] = model.body_pos[self.geometry.body_ids, :2]
         mocap_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "head_mocap")
         self._mocap = int(model.body_mocapid[mocap_body]) if mocap_body >= 0 else -1
         self.board_geoms = _ids(model, mujoco.mjtObj.mjOBJ_GEOM, names, "_board")
@@ -191,15 +190,8 @@ class DragonSim:
         k = poses.benches
         velocity = None if poses.planar_velocity is None else poses.planar_velocity[column]
         self._free_qpos[:k] = poses.free_qpos[column]
-        if self._free:
-            qpos = poses.free_qpos[column]
-            qvel = np.zeros((k, 6))
-            if velocity is not None:
-                # A free joint's angular velocity is in the body frame; about z it is the world's.
-                qvel[:, :2], qvel[:, 5] = velocity[:, :2], velocity[:, 2]
-        else:
-            qpos = poses.planar[column] - self._offset[:k]
-            qvel = np.zeros((k, 3)) if velocity is None else velocity
+        qpos = poses.planar[column] - self._offset[:k]
+        qvel = np.zeros((k, 3)) if velocity is None else velocity
         self.data.qpos[self._qpos_index[:qpos.size]] = qpos.reshape(-1)
         self.data.qvel[self._qvel_index[:qvel.size]] = qvel.reshape(-1)
         if self._mocap >= 0:

@@ -1,23 +1,12 @@
 """Parsing a long MJCF file in chunks: the spec MuJoCo's parser makes, in about linear time.
 
-MuJoCo 4.0.1's XML parser adds each element to the spec it builds, and each
-addition rebuilds the lists of the whole kinematic tree (see
-:mod:`dragon_mj.model.copies`), so parsing grows as the square of the elements:
-1.6 s of the 2,000-bench dragon's 2.2 s load. :func:`spec_from_xml` parses
-the file without the bodies of its world (the skeleton: options, classes,
-equalities, exclusions), then those bodies a chunk at a time, each chunk a
-small document with the file's compiler settings and classes, and attaches
-the chunks to the skeleton in the file's order, by reference (MuJoCo
-rebuilds its maps of names at each attachment, so the elements are unnamed
-while the chunks are attached and named again after). 0.3 s for the
-2,000-bench dragon; the compiled model is the parser's, byte for byte
-(tests/test_loading.py).
-
-Only a file of a plain shape is parsed so: the sections below, each once; a
-world of bodies only, holding bodies, joints, geoms, sites, inertials,
-cameras and lights; at least :data:`MIN_BODIES` of them. For any other file,
-and for one MuJoCo rejects, :func:`spec_from_xml` returns None and the caller
-parses the file whole, so that MuJoCo's own message names the problem.
+MuJoCo 4.0.1's XML parser grows as the square of the elements (each addition rebuilds the lists of the
+kinematic tree, :mod:`dragon_mj.model.copies`). :func:`spec_from_xml` parses the file without the bodies
+of its world (the skeleton), then those bodies a chunk at a time, and attaches the chunks to the skeleton
+in the file's order: 0.3 s for the 2,000-bench dragon instead of 1.6 s, to the parser's model byte for
+byte (tests/test_loading.py). Only a file of a plain shape (:data:`SECTIONS`, :data:`BODY_TAGS`, at least
+:data:`MIN_BODIES` bodies) is parsed so; for any other, and for one MuJoCo rejects, it returns None and
+the caller parses the file whole, so that MuJoCo's own message names the problem. How: docs/model.md.
 """
 
 from __future__ import annotations

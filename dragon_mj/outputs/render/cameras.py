@@ -12,7 +12,8 @@ if TYPE_CHECKING:  # imported lazily: MuJoCo must not be imported before the GL 
     import mujoco
 
 CAMERAS = ("top", "chase")
-# The geom group the staged model puts the handle cylinders in (see scene_option).
+# The site group of the handles, as the generator writes it (dragon_mj.model.design.HANDLE_GROUP; see
+# scene_option).
 HANDLE_GROUP = 2
 CHASE_RIG = "chase_rig"
 # Top camera framing: margin around the dragon, as a fraction of its half extent.
@@ -102,20 +103,19 @@ def project(model: "mujoco.MjModel", data: "mujoco.MjData", camera: str, points_
 
 
 def scene_option(handles: bool = True) -> "mujoco.MjvOption":
-    """MuJoCo's default visual options (geom groups 0-2: boards of group 3 hidden), with no sites, and
-    without the handles (HANDLE_GROUP) when ``handles`` is False.
+    """MuJoCo's default visual options (geom groups 0-2: boards of group 3 hidden), with no sites but the
+    handles (site group HANDLE_GROUP), and without those when ``handles`` is False.
 
-    The handle sites lie inside the handle cylinders; drawing them costs a
-    sphere each (447 of them) and shows nothing. The handle cylinders
-    themselves, about 2 pixels across in a top view of the whole dragon, cost
-    a fifth of the CPU renderer's time there; the chase camera and the
-    contact's inset show them.
+    The handles, cylinder sites about 2 pixels across in a top view of the whole
+    dragon, cost a fifth of the CPU renderer's time there; the chase camera and
+    the contact's inset show them. The other sites (the head's mocap site) are
+    not drawn.
     """
     import mujoco
 
     option = mujoco.MjvOption()
     option.sitegroup[:] = 0
-    option.geomgroup[HANDLE_GROUP] = int(handles)
+    option.sitegroup[HANDLE_GROUP] = int(handles)
     return option
 
 

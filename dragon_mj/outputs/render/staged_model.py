@@ -1,8 +1,7 @@
 """Compiling the dragon on the stage of ``render/stage.xml``, with the turn-around disc.
 
-The boards as seen (``<bench>_look``) take their length and width from the
-collision boards (``<bench>_board``) at load time, so one edit of a bench's
-size changes what collides and what is seen.
+The dragon is compiled as its file has it, as ``render/scene.xml`` and MuJoCo's viewer compile it: the
+boards as seen and the handle sites are sized and grouped by the generator (``models/README.md``).
 """
 
 from __future__ import annotations
@@ -13,7 +12,6 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from dragon_mj.outputs.render.cameras import HANDLE_GROUP
 from dragon_mj.outputs.render.errors import RenderError
 from dragon_mj.outputs.render.locations import STAGE_PATH
 
@@ -52,37 +50,12 @@ def load_staged_model(model_path: Path, width: int, height: int, stage_path: Pat
         spec = mujoco.MjSpec.from_string(wrapper)
         spec.visual.global_.offwidth = max(width, spec.visual.global_.offwidth)
         spec.visual.global_.offheight = max(height, spec.visual.global_.offheight)
-        match_looks_to_boards(spec)
-        group_handles(spec)
         if disc_radius_m is not None:
             _add_disc(spec, disc_radius_m)
         return spec.compile()
     except ValueError as err:
         first = str(err).strip().splitlines()[0] if str(err).strip() else "cannot be compiled"
         raise RenderError(f"model {model_path} on stage {stage_path}: {first}") from None
-
-
-def match_looks_to_boards(spec: "mujoco.MjSpec") -> int:
-    """Give every ``<bench>_look`` box the length and width (the first two half sizes) of ``<bench>_board``.
-
-    The look keeps its own thickness, height and colour. Returns how many looks were matched.
-    """
-    matched = 0
-    for geom in spec.geoms:
-        if geom.name.endswith("_look"):
-            board = spec.geom(geom.name[:-len("_look")] + "_board")
-            if board is not None:
-                geom.size[:2] = board.size[:2]
-                matched += 1
-    return matched
-
-
-def group_handles(spec: "mujoco.MjSpec") -> None:
-    """Put the visual handle cylinders (``*_handle`` geoms that collide with nothing) into HANDLE_GROUP,
-    so that a top view can leave them out (see :func:`dragon_mj.outputs.render.cameras.scene_option`)."""
-    for geom in spec.geoms:
-        if geom.name.endswith("_handle") and geom.contype == 0 and geom.conaffinity == 0:
-            geom.group = HANDLE_GROUP
 
 
 def _add_disc(spec: "mujoco.MjSpec", radius_m: float) -> None:
