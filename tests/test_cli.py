@@ -68,7 +68,7 @@ def test_model_missing_a_handle_site(tmp_path):
 def test_board_not_containing_its_handles(tmp_path):
     broken = tmp_path / "broken.xml"
     broken.write_text(DEFAULT_MODEL.read_text().replace(
-        '<geom name="tail_board" class="tail_board" />', '<geom name="tail_board" class="tail_board" size="0.5 0.15 1" />'))
+        '<geom name="tail_board" class="segment_board" />', '<geom name="tail_board" class="segment_board" size="0.5 0.15 1" />'))
     assert_one_line_error(run_cli("--model", str(broken), "--out", str(tmp_path / "o")), "tail",
                           "does not contain its handles")
 
