@@ -320,7 +320,7 @@ def test_dragon_is_where_the_kinematics_puts_it():
     """)
     assert result["inside"] == result["benches"]  # the top camera frames the whole dragon
     assert result["matches"] >= 0.98 * result["benches"], result
-    assert result["head_geom"] in ("head_look", "head_front_handle"), result
+    assert result["head_geom"] == "head_look", result  # the top view leaves out the handles
 
 
 def test_top_view_frames_are_the_same_without_mipmaps():
