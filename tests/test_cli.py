@@ -94,3 +94,19 @@ def test_benches_colliding_at_the_start(tmp_path):
 def test_head_reaching_the_centre_is_a_clear_error(tmp_path):
     proc = run_cli("--questions", "1", "--start-turn", "1", "--out", str(tmp_path / "o"))
     assert_one_line_error(proc, "centre")
+
+
+@pytest.mark.parametrize("args", [[], ["--render"], ["--sweep"]])
+def test_the_benchmark_help_reads_as_plain_text(args):
+    proc = run_cli(*args, "--help", module="dragon_mj.benchmark")
+    assert proc.returncode == 0 and "usage:" in proc.stdout and "``" not in proc.stdout, proc.stdout
+
+
+def test_run_and_render_give_the_same_absolute_default_model():
+    import re
+
+    said = {}
+    for module in ("dragon_mj.run", "dragon_mj.render"):
+        text = " ".join(run_cli("--help", module=module).stdout.split())
+        said[module] = re.search(r"dragon MJCF model \(default: (\S+)\)", text).group(1)
+    assert said["dragon_mj.run"] == said["dragon_mj.render"] and said["dragon_mj.run"].startswith("/"), said

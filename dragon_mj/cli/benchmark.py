@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 from dragon_mj import api
-from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, signal_exit, signals_unwrapped
+from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, help_line, signal_exit, signals_unwrapped
 from dragon_mj.errors import DragonError
 from dragon_mj.model.loading import model_from_text
 from dragon_mj.model.generate import FLAGS, MAX_BENCHES, DragonDesign, default_model_path, model_text
@@ -47,7 +47,7 @@ def peak_memory_mib() -> float:
 
 
 def _parser() -> OneLineParser:
-    p = OneLineParser(prog="python -m dragon_mj.benchmark", description=__doc__.splitlines()[0])
+    p = OneLineParser(prog="python -m dragon_mj.benchmark", description=help_line(__doc__))
     source = p.add_mutually_exclusive_group()
     source.add_argument("--benches", type=int, default=None,
                         help=f"time a generated dragon of this many benches, 2 to {MAX_BENCHES}, default sizes")

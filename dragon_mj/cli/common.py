@@ -17,7 +17,7 @@ from dragon_mj.cli.startup import (EXIT_INTERRUPTED, EXIT_TERMINATED, Terminated
 from dragon_mj.scenario import Scenario, flag_fields
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_INTERRUPTED", "EXIT_TERMINATED", "OneLineParser", "SCENARIO_FLAGS", "Terminated",
-           "add_scenario_flags", "decimal", "scenario_argv", "scenario_from_args", "signal_behind", "signal_exit",
+           "add_scenario_flags", "decimal", "help_line", "scenario_argv", "scenario_from_args", "signal_behind", "signal_exit",
            "signal_status", "signal_words", "signals_unwrapped"]
 
 EXIT_BAD_INPUT = 2
@@ -31,6 +31,11 @@ class OneLineParser(argparse.ArgumentParser):
     def error(self, message: str):  # noqa: D102 (argparse's signature)
         print(f"error: {message} (see {self.prog} --help)", file=sys.stderr)
         raise SystemExit(EXIT_BAD_INPUT)
+
+
+def help_line(doc: str) -> str:
+    """A module docstring's first line as a ``--help`` description: its double backticks (reST literals) dropped."""
+    return doc.strip().splitlines()[0].replace("``", "")
 
 
 def decimal(text: str) -> float:

@@ -1,30 +1,9 @@
 """Render speed figures: ``python -m dragon_mj.benchmark --render [flags]`` prints where a frame's time goes.
 
-First each stage of a frame alone, one after another, in milliseconds per
-frame: the wall time, and the CPU time of this process, which counts the CPU
-renderer's own threads (Mesa's llvmpipe rasterises on them):
-
-- pose: the benches, their colours and the cameras for the frame;
-- scene update: ``mjv_updateScene``;
-- mjr_render: MuJoCo's GL commands, issued (llvmpipe transforms and bins them);
-- draw: ``mjr_finish`` (llvmpipe's threads rasterise what was issued);
-- readPixels: ``mjr_readPixels`` and the flip of the rows that ``mujoco.Renderer`` does;
-- overlay: caption, legend, labels, rings and inset (Pillow);
-- encoder: the first frames again, through ffmpeg as a render writes them
-  (the pipe writes in this process; ffmpeg's CPU time besides);
-
-(a frame with the contact inset renders twice: both count), with their sum
-and the frame rate it allows on this machine's cores; then two floors of the
-renderer at this frame size: an empty scene (a frame cleared and read back)
-and the stage alone (geom group 0: the floor, the turn disc; no dragon).
-
-Then the frame loop as ``python -m dragon_mj.render`` runs it (posing and
-rendering on this thread, overlay and encoder on a worker, ffmpeg in its own
-process), into a temporary MP4, best of ``--repeats``: frames per second,
-where its time went, and how many cores it kept busy.
-
-Figures only: it checks nothing. Other work on the machine slows every
-figure, so its load average is printed with them.
+First each stage of a frame alone (pose, scene update, mjr_render, draw, readPixels, overlay, encoder), in
+milliseconds per frame of wall and CPU time, and two floors of the renderer at this frame size (an empty
+scene, the stage alone); then the frame loop as ``python -m dragon_mj.render`` runs it, into a temporary
+MP4, best of ``--repeats``. Figures only: it checks nothing (docs/cli.md says what each stage holds).
 """
 
 from __future__ import annotations

@@ -23,7 +23,7 @@ import json
 import tempfile
 import time
 
-from dragon_mj.cli.common import signal_exit, signals_unwrapped
+from dragon_mj.cli.common import help_line, signal_exit, signals_unwrapped
 from dragon_mj.outputs.sweep.engine import run_sweep
 
 GRID = {"--width": "0.26:0.35:0.03", "--body-length": "2.0:2.6:0.2"}
@@ -56,7 +56,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def _timing(argv: list[str] | None) -> int:
     """The command's work (see the module); its exit status."""
-    p = argparse.ArgumentParser(prog="python -m dragon_mj.benchmark --sweep", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m dragon_mj.benchmark --sweep", description=help_line(__doc__))
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
     p.add_argument("--grid", choices=("model", "scenario"), default="model",
                    help="model: width by body length (a dragon built per configuration); scenario: pitch by "

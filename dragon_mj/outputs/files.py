@@ -1,26 +1,11 @@
-"""Writing results so that nothing is lost and nothing is mixed.
+"""Writing results so that nothing is lost and nothing is mixed (docs/outputs.md).
 
-* :func:`atomic_path` / :func:`write_text_atomic`: one file, through a
-  temporary file in the same folder and a rename; a reader never sees a
-  half-written file and a failed write leaves nothing behind.
-* :func:`publish_set`: a run's output folder as one set. Its files are
-  written into a staging folder beside the target, under a lock that a second
-  run into the same folder refuses on in one line; on success the staging
-  folder is swapped in whole, with a manifest (``.result-set.json``: the run
-  id, every file's size and SHA-256). Files of the earlier run that this run
-  does not rewrite are not left beside it: the earlier set is moved, whole,
-  into ``previous/<its run id>/``. A failure or a signal (SIGINT, SIGTERM
-  raised as an exception) before the swap removes the staging folder and
-  leaves the earlier set as it was, byte for byte; the swap itself runs with
-  both signals blocked. A folder holding files that no run wrote is refused.
-
-Any output joins the set the same way (workbooks, summary.json, figures,
-a report page)::
-
-    with publish_set(Path("results")) as results:
-        write_workbook(results.path("result1.xlsx"), sheets)
-        results.write_text("summary.json", text)
-    results.published, results.moved_to
+* :func:`atomic_path` / :func:`write_text_atomic`: one file, through a temporary file and a rename.
+* :func:`publish_set`: a run's output folder as one set, built in a staging folder beside it under a lock
+  (a second run into the folder refuses in one line) and swapped in whole with a manifest
+  (``.result-set.json``); an earlier set this run does not fully rewrite is moved into
+  ``previous/<its run id>/``; a failure or a signal before the swap leaves the earlier set as it was.
+  A folder holding files that no run wrote is refused.
 """
 
 from __future__ import annotations
@@ -34,7 +19,6 @@ import glob
 import hashlib
 import json
 import os
-import re
 import secrets
 import shutil
 import signal
@@ -47,8 +31,6 @@ from dragon_mj.errors import DragonError
 
 MANIFEST = ".result-set.json"
 PREVIOUS = "previous"
-# Outputs of runs from before the manifest existed.
-LEGACY_OUTPUT = re.compile(r"result\d+\.xlsx|summary\.json")
 
 
 class ResultSetError(DragonError, OSError):
@@ -190,9 +172,7 @@ def _earlier_set(out: Path) -> _Earlier | None:
         run_id, listed = str(manifest["run_id"]), {PurePosixPath(f).parts[0] for f in manifest["files"]}
     foreign = []
     for entry in sorted(os.listdir(out)):
-        ours = (entry in (MANIFEST, PREVIOUS) or (entry in listed if listed is not None
-                                                  else LEGACY_OUTPUT.fullmatch(entry) is not None))
-        if not ours:
+        if entry not in (MANIFEST, PREVIOUS) and (listed is None or entry not in listed):
             foreign.append(entry)
     if foreign:
         shown = ", ".join(foreign[:3]) + (f" and {len(foreign) - 3} more" if len(foreign) > 3 else "")

@@ -1,22 +1,11 @@
 """Figures of the five answers (matplotlib, Agg): what a modeller puts in the paper.
 
 :func:`make_figures` returns them as matplotlib Figures, :func:`write_figures`
-writes each as PNG (150 dpi) and SVG. One function per figure, in
+writes each as PNG (150 dpi) and SVG; :data:`FIGURES` names them with their
+question (docs/outputs.md says what each shows). One function per figure, in
 :mod:`.plots`; the words of both languages in :mod:`.labels`; the fonts and
 the writer in :mod:`.style`; drawing the dragon in :mod:`.draw`; the curves
-the answers do not hold already (clearance against pitch, speed ratios over
-the turn) in :mod:`.data`.
-
-===================  ========  ==============================================================
-name                 question  what
-===================  ========  ==============================================================
-``q1_coil_in``       1         the dragon at 0, 100, 200, 300 s over the spiral, the head's path
-``q2_clearance``     2         clearance against time over the coil-in, termination marked
-``q2_termination``   2         the dragon at the termination, the touching pair, a contact zoom
-``q3_min_pitch``     3         smallest clearance against pitch, the critical moment
-``q4_turn``          4         the turn-around geometry; length against radius ratio
-``q5_speed_ratio``   5         largest handle speed ratio over the turn; along the body at its peak
-===================  ========  ==============================================================
+the answers do not hold already in :mod:`.data`.
 """
 
 from __future__ import annotations

@@ -91,14 +91,49 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
 
     import_mediapy()
     times = LoopTimes()
-    frames: queue.Queue = queue.Queue(QUEUE_FRAMES)
-    stop = threading.Event()
-    failure: list[BaseException] = []
     # disable=None: off when stderr is not a terminal.
     bar = tqdm(total=count, desc=f"{spec.scene}/{spec.camera}", unit="frame", disable=None if progress else True,
                leave=False, dynamic_ncols=True)
+    try:
+        with atomic_path(out) as tmp:
+            start, cpu, children = time.perf_counter(), cpu_s(resource.RUSAGE_SELF), cpu_s(resource.RUSAGE_CHILDREN)
+            with mujoco.Renderer(model, spec.height, spec.width) as renderer, video_writer(tmp, spec) as writer:
+                if setup_renderer is not None:
+                    setup_renderer(renderer)
+                _frame_loop(renderer, writer, count, hold_at, hold, render_frame, finish_frame, times, bar)
+            times.wall_s = time.perf_counter() - start
+            times.cpu_s = cpu_s(resource.RUSAGE_SELF) - cpu
+            times.encoder_cpu_s = cpu_s(resource.RUSAGE_CHILDREN) - children  # ffmpeg, ended with the writer
+    except BaseException as err:
+        reported = _reported(err, out)
+        if reported is None:
+            raise
+        raise reported from None
+    finally:
+        bar.close()
+    return times
 
-    def work(writer) -> None:
+
+def _reported(err: BaseException, out: Path) -> BaseException | None:
+    """The error to raise instead of ``err`` (None: ``err`` itself): the signal that stopped ffmpeg too (whose
+    close then failed), or an :class:`EncodeError` for ffmpeg's failure to write ``out``."""
+    interrupt = err if isinstance(err, KeyboardInterrupt) else err.__context__
+    if isinstance(interrupt, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):
+        return type(interrupt)()
+    if isinstance(err, RuntimeError) and str(err).startswith("Error writing"):
+        return EncodeError(f"ffmpeg could not write {out}: {str(err).split(':', 2)[-1].strip() or 'no reason given'}")
+    return None
+
+
+def _frame_loop(renderer, writer, count: int, hold_at: int, hold: int, render_frame: Callable,
+                finish_frame: Callable, times: LoopTimes, bar) -> None:
+    """Render the frames here and hand them to a worker thread that finishes (overlays) and writes them; a
+    worker's error is raised here, and an interruption ends the worker before the writer is closed."""
+    frames: queue.Queue = queue.Queue(QUEUE_FRAMES)
+    stop = threading.Event()
+    failure: list[BaseException] = []
+
+    def work() -> None:
         try:
             while not stop.is_set():
                 item = frames.get()
@@ -126,43 +161,23 @@ def encode_frames(spec: ClipSpec, out: Path, count: int, hold_at: int, hold: int
             except queue.Full:
                 continue
 
+    worker = threading.Thread(target=work, name="overlay-encode", daemon=True)
+    worker.start()
     try:
-        with atomic_path(out) as tmp:
-            start, cpu, children = time.perf_counter(), cpu_s(resource.RUSAGE_SELF), cpu_s(resource.RUSAGE_CHILDREN)
-            with mujoco.Renderer(model, spec.height, spec.width) as renderer, video_writer(tmp, spec) as writer:
-                if setup_renderer is not None:
-                    setup_renderer(renderer)
-                worker = threading.Thread(target=work, args=(writer,), name="overlay-encode", daemon=True)
-                worker.start()
-                try:
-                    for k in range(count):
-                        put((k, render_frame(renderer, k, times)))
-                        bar.update(1)
-                    put(None)
-                    worker.join()
-                finally:
-                    stop.set()
-                    if worker.is_alive():  # interrupted: unblock and end the worker before ffmpeg is closed
-                        while True:
-                            try:
-                                frames.get_nowait()
-                            except queue.Empty:
-                                break
-                        frames.put(None)
-                        worker.join()
-                if failure:
-                    raise failure[0]
-            times.wall_s = time.perf_counter() - start
-            times.cpu_s = cpu_s(resource.RUSAGE_SELF) - cpu
-            times.encoder_cpu_s = cpu_s(resource.RUSAGE_CHILDREN) - children  # ffmpeg, ended with the writer
-    except BaseException as err:
-        interrupt = err if isinstance(err, KeyboardInterrupt) else err.__context__
-        if isinstance(interrupt, KeyboardInterrupt) and not isinstance(err, KeyboardInterrupt):
-            raise type(interrupt)() from None  # the signal stopped ffmpeg too, whose close then failed
-        if isinstance(err, RuntimeError) and str(err).startswith("Error writing"):
-            raise EncodeError(f"ffmpeg could not write {out}: {str(err).split(':', 2)[-1].strip() or 'no reason given'}"
-                              ) from None
-        raise
+        for k in range(count):
+            put((k, render_frame(renderer, k, times)))
+            bar.update(1)
+        put(None)
+        worker.join()
     finally:
-        bar.close()
-    return times
+        stop.set()
+        if worker.is_alive():  # interrupted: unblock and end the worker before ffmpeg is closed
+            while True:
+                try:
+                    frames.get_nowait()
+                except queue.Empty:
+                    break
+            frames.put(None)
+            worker.join()
+    if failure:
+        raise failure[0]

@@ -18,10 +18,9 @@ import math
 import re
 from typing import Iterable, Mapping
 
-from dragon_mj.cli import common as cli
 from dragon_mj.errors import DragonError
 from dragon_mj.model.generate import DragonDesign
-from dragon_mj.scenario import Scenario
+from dragon_mj.scenario import Scenario, flag_fields
 
 
 class AxisError(DragonError, ValueError):
@@ -80,20 +79,11 @@ def _unit(field: str) -> str:
 
 
 def scenario_parameters() -> list[Parameter]:
-    """Every scenario flag of ``dragon_mj.run`` as a Parameter.
-
-    Read from the Scenario fields' ``metadata`` (``flag``, and ``unit`` and
-    ``range`` where given) where they carry it, else from
-    :data:`dragon_mj.cli.common.SCENARIO_FLAGS` (units from the field names).
-    """
-    out = []
-    for f in dataclasses.fields(Scenario):
-        if "flag" in f.metadata:
-            bounds = f.metadata.get("range")
-            out.append(Parameter(f.metadata["flag"], f.name, "scenario", f.metadata.get("unit", _unit(f.name)),
-                                 bounds=None if bounds is None else tuple(bounds)))
-    return out or [Parameter(entry[0], entry[1], "scenario", _unit(entry[1]))
-                   for entry in getattr(cli, "SCENARIO_FLAGS", ())]
+    """Every scenario flag of ``dragon_mj.run`` as a Parameter, from the Scenario fields' ``metadata``
+    (:func:`dragon_mj.scenario.flag_fields`: ``flag``, ``unit``, ``range``)."""
+    return [Parameter(f.metadata["flag"], f.name, "scenario", f.metadata.get("unit", _unit(f.name)),
+                      bounds=None if f.metadata.get("range") is None else tuple(f.metadata["range"]))
+            for f in flag_fields()]
 
 
 def parameters() -> dict[str, Parameter]:

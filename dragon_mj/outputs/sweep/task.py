@@ -3,7 +3,7 @@
 :func:`answer_configuration` takes and returns plain data (dicts of numbers
 and strings), so it ships to any worker that has dragon_mj installed; it
 writes no file. The dragon is built in memory (MjSpec, no XML) and answered
-through :mod:`dragon_mj.api`, the functions behind ``python -m dragon_mj.run``.
+by the questions' own functions, with the summaries ``python -m dragon_mj.run`` writes.
 """
 
 from __future__ import annotations
@@ -11,9 +11,13 @@ from __future__ import annotations
 import threading
 import time
 
-from dragon_mj import api
+from dragon_mj.driver.sim import DragonSim
 from dragon_mj.errors import DragonError
-from dragon_mj.model.generate import DragonDesign
+from dragon_mj.model.generate import DragonDesign, build_spec
+from dragon_mj.questions.pitch import find_min_pitch
+from dragon_mj.questions.speed import find_speed_limit
+from dragon_mj.questions.termination import find_termination
+from dragon_mj.questions.turnaround import TurnInfeasibleError, check_turn
 from dragon_mj.scenario import Scenario
 
 # Questions a sweep answers: those with one number per configuration.
@@ -28,10 +32,42 @@ def _dragon(design: DragonDesign):
     cached = getattr(_last, "dragon", None)
     if cached is not None and cached[0] == design:
         return cached[1]
-    _last.dragon = None
-    dragon = api.from_design(design)
+    _last.dragon, _last.turns = None, set()
+    dragon = DragonSim(build_spec(design).compile())
     _last.dragon = (design, dragon)
     return dragon
+
+
+def _termination(dragon: DragonSim, scenario: Scenario) -> dict:
+    """Question 2's summary."""
+    return find_termination(dragon, scenario).summary()
+
+
+def _min_pitch(dragon: DragonSim, scenario: Scenario) -> dict:
+    """Question 3's summary (as :func:`dragon_mj.api.question3` has it)."""
+    found = find_min_pitch(dragon, scenario)
+    return {**found.summary(), "critical_time_s": found.time_s, "critical_benches": list(found.benches),
+            "critical_head_radius_m": found.head_radius_m, "turn_radius_m": scenario.turn_radius_m}
+
+
+def _speed_limit(dragon: DragonSim, scenario: Scenario) -> dict:
+    """Question 5's summary, once the turn-around is proven feasible (at 1 m/s, as :func:`dragon_mj.api.turn_check`
+    proves it; once per turn for this thread's dragon; a refusal names its moment at the scenario's speed)."""
+    scenario.validate()
+    turn = (scenario.turn_pitch_m, scenario.turn_diameter_m, scenario.radius_ratio, scenario.start_turn)
+    if turn not in _last.turns:
+        try:
+            check_turn(dragon, scenario.at_head_speed(1.0))
+        except TurnInfeasibleError:
+            if scenario.head_speed_mps != 1.0:
+                check_turn(dragon, scenario)
+            raise
+        _last.turns.add(turn)
+    return find_speed_limit(dragon.geometry, scenario).summary()
+
+
+# Each sweep question's summary, from the dragon and the scenario.
+SUMMARIES = {2: _termination, 3: _min_pitch, 5: _speed_limit}
 
 
 def one_line(err: BaseException) -> str:
@@ -66,7 +102,7 @@ def answer_configuration(design: dict, scenario: dict, questions: list[int]) -> 
     for q in questions:
         begin = time.perf_counter()
         try:
-            answers[q] = {"status": "ok", "summary": api.QUESTIONS[q](dragon, scene).summary}
+            answers[q] = {"status": "ok", "summary": SUMMARIES[q](dragon, scene)}
         except DragonError as err:
             answers[q] = {"status": one_line(err), "summary": {}}
         answers[q]["seconds"] = time.perf_counter() - begin
