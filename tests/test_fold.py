@@ -14,7 +14,7 @@ from dragon_mj.kinematics import chain
 from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
 from dragon_mj.proofs.continuity import FOLD_MARGIN, check_continuity
-from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.kinematics.turn_window import scan_window_m, unit_speed_motion
 from dragon_mj.questions.turnaround import TurnInfeasibleError
 
 # A head board of 9.55 m (handle distance 9 m, about the turn-around disc's diameter) on the default S-curve.

@@ -13,7 +13,7 @@ from dragon_mj.scenario import Scenario
 from dragon_mj.proofs import probe
 from dragon_mj.proofs.front_bounds import (DISTMAX_M, FrontKinematics, benches_near_fronts, cones_bound, front_pairs,
                                            witness_separation)
-from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.kinematics.turn_window import scan_window_m, unit_speed_motion
 from dragon_mj.questions.turnaround import scan_horizon_s
 
 

@@ -9,7 +9,8 @@ import pytest
 
 from dragon_mj.kinematics import chain
 from dragon_mj.scenario import Scenario
-from dragon_mj.questions.speed import SpeedLimitError, find_speed_limit, scan_window_m
+from dragon_mj.kinematics.turn_window import scan_window_m
+from dragon_mj.questions.speed import SpeedLimitError, find_speed_limit
 from dragon_mj.kinematics.turn import TurnMotion
 
 SCENARIO = Scenario()

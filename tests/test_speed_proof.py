@@ -17,7 +17,8 @@ from dragon_mj.scenario import Scenario
 from dragon_mj.proofs import peak_bounds
 from dragon_mj.proofs.peak_bounds import interval_bounds
 from dragon_mj.proofs.peak_proof import Samples, prove_peak
-from dragon_mj.questions.speed import find_speed_limit, scan_window_m, unit_speed_motion
+from dragon_mj.kinematics.turn_window import scan_window_m, unit_speed_motion
+from dragon_mj.questions.speed import find_speed_limit
 from dragon_mj.questions.speed.reduced import reduced_plan
 from dragon_mj.questions.speed.search import UnitChain, coarse_grid, maximise
 

@@ -13,7 +13,7 @@ from dragon_mj import api
 from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
 from dragon_mj.proofs.clearance import CoilScan
-from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.kinematics.turn_window import scan_window_m, unit_speed_motion
 from dragon_mj.proofs.strands import alike_behind_head, certify_strands
 from dragon_mj.questions.turnaround import check_turn, scan_horizon_s
 

@@ -17,7 +17,7 @@ from dragon_mj.kinematics import chain
 from dragon_mj.model.generate import DragonDesign, build_spec
 from dragon_mj.scenario import Scenario
 from dragon_mj.proofs.continuity import check_continuity, fold_margins, nearest_root_proved
-from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.kinematics.turn_window import scan_window_m, unit_speed_motion
 from dragon_mj.questions.turnaround import TurnInfeasibleError, check_turn
 from dragon_mj.driver.sim import DragonSim
 

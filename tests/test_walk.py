@@ -10,7 +10,7 @@ from reference import rectangles as rect_reference
 from dragon_mj import api
 from dragon_mj.model.generate import DragonDesign
 from dragon_mj.scenario import Scenario
-from dragon_mj.questions.speed import scan_window_m, unit_speed_motion
+from dragon_mj.kinematics.turn_window import scan_window_m, unit_speed_motion
 from dragon_mj.questions.turnaround import check_turn, scan_horizon_s
 from dragon_mj.proofs.walk import WALK_BENCHES, certify_walk
 
