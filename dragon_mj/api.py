@@ -16,7 +16,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
 from dragon_mj.questions import tables
+from dragon_mj.questions.pitch import find_min_pitch
+from dragon_mj.questions.speed import find_speed_limit
+from dragon_mj.questions.termination import find_termination
+from dragon_mj.questions.turnaround import TurnInfeasibleError, check_turn
 from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.kinematics.turn import TurnMotion
 from dragon_mj.model.generate import DragonDesign, build_spec, default_model_path
 from dragon_mj.scenario import Scenario
 from dragon_mj.driver.sim import DragonSim
@@ -87,8 +92,6 @@ def _motion_tables(state) -> dict[str, pd.DataFrame]:
 
 def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Termination: the first moment two benches touch while coiling in, and every handle then."""
-    from dragon_mj.questions.termination import find_termination
-
     term = find_termination(dragon, scenario)
     benches = dragon.geometry.benches
     i, j = term.benches
@@ -109,8 +112,6 @@ def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
 
 def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Minimum pitch: the smallest pitch at which the head coils in to the turn-around circle with no contact."""
-    from dragon_mj.questions.pitch import find_min_pitch
-
     found = find_min_pitch(dragon, scenario)
     i, j = found.benches
     benches = dragon.geometry.benches
@@ -127,8 +128,6 @@ def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
 
 def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Turning around: the S-curve, whether it can be shortened, and the motion from -100 s to 100 s."""
-    from dragon_mj.kinematics.turn import TurnMotion
-
     scenario.validate()
     check = turn_check(dragon, scenario)
     motion = TurnMotion(dragon.geometry, scenario)
@@ -174,8 +173,6 @@ def turn_check(dragon: DragonSim, scenario: Scenario = Scenario()):
     Raises:
       TurnInfeasibleError: naming the first bench, the moment and why.
     """
-    from dragon_mj.questions.turnaround import TurnInfeasibleError, check_turn
-
     key = tuple(getattr(scenario, f) for f in _TURN_FIELDS)
     cache = dragon.__dict__.setdefault("_turn_checks", {})
     if key not in cache:
@@ -201,8 +198,6 @@ def forget_turn_checks(dragon: DragonSim) -> DragonSim:
 
 def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Speed limit: the largest head speed on the question-4 path with no handle above the limit."""
-    from dragon_mj.questions.speed import find_speed_limit
-
     scenario.validate()
     turn_check(dragon, scenario)
     limit = find_speed_limit(dragon.geometry, scenario)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import os
+import resource
 import sys
 import tempfile
 import time
@@ -117,8 +118,6 @@ def time_stages(clip, count: int) -> tuple[dict[str, Stage], list[np.ndarray]]:
 
 def time_encoder(spec, frames: list[np.ndarray], folder: Path) -> tuple[float, float, float]:
     """Wall and CPU time (s) of this process writing ``frames`` into ffmpeg, and ffmpeg's CPU time (s)."""
-    import resource
-
     import_mediapy()
     wall, here, children = time.perf_counter(), cpu_s(), cpu_s(resource.RUSAGE_CHILDREN)
     with video_writer(folder / "encoder.mp4", spec) as writer:

@@ -26,6 +26,8 @@ import time
 import traceback
 from pathlib import Path
 
+import pandas as pd
+
 from dragon_mj import api
 from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args, signal_exit, signals_unwrapped
 from dragon_mj.errors import DragonError
@@ -91,8 +93,6 @@ def parse_questions(text: str | None) -> list[int]:
 
 def print_report(answer: api.Answer) -> None:
     """Print an answer's report tables and lines to stdout (columns aligned for CJK labels)."""
-    import pandas as pd
-
     with pd.option_context("display.width", 200, "display.max_columns", 20, "display.float_format",
                            "{:.6f}".format, "display.unicode.east_asian_width", True):
         for title, body in answer.report:

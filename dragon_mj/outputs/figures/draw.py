@@ -5,7 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.cm import ScalarMappable
 from matplotlib.collections import PolyCollection
+from matplotlib.colors import ListedColormap, Normalize
+from matplotlib.patches import Rectangle
 
 from dragon_mj.kinematics.benches import DragonGeometry, board_corners, board_frame
 from dragon_mj.outputs.colors import CONTACT_RGBA as COLLISION_RGBA, bench_speed_ratios, speed_colors, speed_ratio_to_unit, unit_to_speed_ratio
@@ -105,8 +108,6 @@ def equal_axes(ax: Axes, xlabel: str, ylabel: str) -> None:
 
 def zoom_panel(ax: Axes, zoom: Axes, centre: np.ndarray, half_m: float) -> None:
     """Make ``zoom`` show the square of half side ``half_m`` (m) around ``centre``, outlined on ``ax``."""
-    from matplotlib.patches import Rectangle
-
     zoom.set_xlim(centre[0] - half_m, centre[0] + half_m)
     zoom.set_ylim(centre[1] - half_m, centre[1] + half_m)
     ax.add_patch(Rectangle(centre - half_m, 2 * half_m, 2 * half_m, fill=False, edgecolor="black",
@@ -119,9 +120,6 @@ COLORBAR_RATIOS = (0.5, 0.9, 0.99, 1.0, 1.01, 1.1, 1.5)
 
 def speed_colorbar(fig, axes, label: str):
     """A colour bar of the speed colour map beside ``axes``, ticks at :data:`COLORBAR_RATIOS`."""
-    from matplotlib.cm import ScalarMappable
-    from matplotlib.colors import ListedColormap, Normalize
-
     t = np.linspace(-1.0, 1.0, 256)
     cmap = ListedColormap(speed_colors(unit_to_speed_ratio(t))[:, :3])
     bar = fig.colorbar(ScalarMappable(Normalize(-1.0, 1.0), cmap), ax=axes, shrink=0.8, pad=0.02)

@@ -15,6 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.kinematics.turn import TurnMotion
 from dragon_mj.outputs.colors import CONTACT_RGBA as COLLISION_RGBA
 from dragon_mj.outputs.figures import data, draw
 from dragon_mj.outputs.figures.labels import bench_name, handle_name, text
@@ -205,8 +206,6 @@ def turn(answer, dragon, scenario, lang: str = "en") -> Figure:
 
 def speed_ratio(answer, dragon, scenario, lang: str = "en") -> Figure:
     """Question 5: the largest handle speed ratio against time over the turn, and along the dragon at its peak."""
-    from dragon_mj.kinematics.turn import TurnMotion
-
     limit = answer.detail
     motion = TurnMotion(dragon.geometry, scenario.at_head_speed(1.0))
     curve = data.ratio_curve(motion, limit.scan_window_m, limit.peak_head_s_m)

@@ -1,8 +1,8 @@
 """The scenes' motion: the coil-in (questions 1-2) with its first contact, and the turn-around (question 4).
 
-MuJoCo must not be imported before the GL backend is chosen, and the motion
-modules import it (through ``dragon_mj.model.readback``), so they are imported
-inside the functions here.
+MuJoCo must not be imported before the GL backend is chosen, so the driver and
+the termination search (which import it) are imported inside the functions here;
+the motions (numpy only) are not.
 """
 
 from __future__ import annotations
@@ -13,6 +13,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from dragon_mj.errors import DragonError
+from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.kinematics.turn import TurnMotion
 from dragon_mj.scenario import Scenario
 from dragon_mj.outputs.render.errors import RenderError
 
@@ -32,10 +34,7 @@ def shows_contact(time_s: float, termination: Termination | None) -> bool:
 def scene_motion(scene: str, geometry, scenario: Scenario):
     """The motion of ``scene``: an object with ``states(times_s) -> ChainState`` and ``.path``."""
     if scene == "coil":
-        from dragon_mj.kinematics.coil import CoilIn
         return CoilIn(geometry, scenario)
-    from dragon_mj.kinematics.turn import TurnMotion
-
     try:
         with np.errstate(over="raise", divide="raise", invalid="raise"):  # an error here, not a warning and a NaN
             return TurnMotion(geometry, scenario)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import importlib
 import logging
 import os
 import sys
@@ -200,8 +201,6 @@ def run_sweep(axes: Mapping[str, object], questions=(2,), out: str | Path | None
 
 def _worker_ready() -> str:
     """Import the task's modules on a worker (so the first task does not pay for it); where dragon_mj is."""
-    import importlib
-
     for name in ("dragon_mj.outputs.sweep.task", "dragon_mj.questions.termination", "dragon_mj.questions.pitch",
                  "dragon_mj.questions.speed", "dragon_mj.kinematics.turn"):
         module = importlib.import_module(name)
