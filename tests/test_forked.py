@@ -13,11 +13,11 @@ import time
 
 import pytest
 
-from dragon_mj.cli import run
+from dragon_mj.cli import beside, run
 from dragon_mj.errors import DragonError
 from dragon_mj.scenario import Scenario
 
-pytestmark = pytest.mark.skipif(not run.two_cores(), reason="needs fork and two cores")
+pytestmark = pytest.mark.skipif(not beside.two_cores(), reason="needs fork and two cores")
 
 
 def _gone(pid: int) -> bool:
@@ -104,3 +104,44 @@ def test_a_signal_ends_the_second_process_with_the_run(tmp_path, signum, status)
     _, err = proc.communicate(timeout=10)
     assert proc.returncode == status and len(err.splitlines()) == 1, err
     assert all(_gone(int(c)) for c in children)
+
+
+def test_the_figures_shared_are_the_figures_in_one_process(dragon, answers, tmp_path):
+    from dragon_mj.outputs.figures import figure_names
+
+    made = [answers(q) for q in (2, 4)]
+    paths = {}
+    for parallel in (False, True):
+        out = tmp_path / str(parallel)
+        written = run.write_figures_and_page(out, made, dragon, Scenario(), parallel=parallel)
+        paths[parallel] = [p.relative_to(out) for p in written]
+        assert all(p.is_file() for p in written) and not list(out.rglob("*.tmp*"))
+    assert paths[True] == paths[False] and len(paths[True]) == 2 * len(figure_names(made)) + 1
+    for p in paths[True]:
+        if p.suffix == ".png":                   # (an SVG holds its date and random ids)
+            assert (tmp_path / "True" / p).read_bytes() == (tmp_path / "False" / p).read_bytes(), p
+
+
+def test_a_workbook_that_cannot_be_written_beside_the_figures_is_one_line_and_no_set(tmp_path, monkeypatch, capsys):
+    def full(path, *args, **kwargs):
+        raise OSError(28, "No space left on device", str(path))
+
+    monkeypatch.setattr(run, "write_workbook", full)          # the second process is a fork: it has it too
+    out = tmp_path / "results"
+    assert run.main(["--questions", "1,4", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("error: [Errno 28] No space left on device: ") and "result" in err[0]
+    assert not out.exists() and os.listdir(tmp_path) == []
+
+
+def test_every_item_is_made_once_here_or_beside(tmp_path):
+    beside.share([str(k) for k in range(7)], _touch, tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [str(k) for k in range(7)]
+    assert len({p.read_text() for p in tmp_path.iterdir()}) == 2          # both processes made some
+
+
+def _touch(folder, item):
+    import time as clock
+
+    (folder / item).write_text(str(os.getpid()))
+    clock.sleep(0.05)

@@ -9,26 +9,24 @@ is writing refuses in one line. Errors are one line on stderr and exit status
 2; SIGINT and SIGTERM leave the earlier results as they were and exit with
 130 and 143.
 
-Where there are two cores, a second process (a fork) answers question 3, the
-longest, beside the others; the same files as in one process (``--one-process``).
+Where there are two cores, a second process (:mod:`dragon_mj.cli.beside`) answers
+question 3, the longest, beside the others, then shares the figures, the page and
+the workbooks; the same files as in one process (``--one-process``).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
-import os
 import re
-import signal
 import sys
 import time
-import traceback
 from pathlib import Path
 
 import pandas as pd
 
 from dragon_mj import api
+from dragon_mj.cli import beside
 from dragon_mj.cli.common import EXIT_BAD_INPUT, OneLineParser, add_scenario_flags, scenario_from_args, signal_exit, signals_unwrapped
 from dragon_mj.errors import DragonError
 from dragon_mj.model.generate import default_model_path
@@ -69,8 +67,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--lang", choices=("en", "zh"), default="en",
                    help="language of the figures' labels (zh needs Noto Sans CJK; default: %(default)s)")
     p.add_argument("--one-process", action="store_true",
-                   help="do everything in this process (by default, where there are two cores, question 3 is "
-                        "answered by a second process beside it)")
+                   help="do everything in this process (by default, where there are two cores, a second process "
+                        "answers question 3 and shares the figures and the workbooks)")
     add_scenario_flags(p)
     return p
 
@@ -108,12 +106,23 @@ def workbook_properties(question: int, run_id: str) -> dict:
 
 def write_results(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer]) -> None:
     """Write every answer's workbook and summary.json (this run's answers only) into the set."""
-    books = [(results.path(a.workbook), a) for a in answers if a.workbook]     # (the set lists them first)
+    _write_workbooks(write_summary(results, model_path, benches, answers))
+
+
+def write_summary(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer]) -> list:
+    """Write summary.json into the set; return the workbooks to write, (path, sheets, properties) each (their
+    files are in the set already, before summary.json)."""
+    books = [(results.path(a.workbook), a.tables, workbook_properties(a.question, results.run_id))
+             for a in answers if a.workbook]
     summary = {"run_id": results.run_id, "model": str(model_path), "benches": benches}
     summary.update({f"q{a.question}": a.summary for a in answers})
     results.write_text("summary.json", json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
-    for path, a in books:
-        write_workbook(path, a.tables, properties=workbook_properties(a.question, results.run_id))
+    return books
+
+
+def _write_workbooks(books: list) -> None:
+    for path, sheets, properties in books:
+        write_workbook(path, sheets, properties=properties)
 
 
 class QuestionFailed(DragonError):
@@ -122,50 +131,27 @@ class QuestionFailed(DragonError):
 
 # The question answered in a second process beside the others, where there are two cores: the longest one.
 BESIDE = 3
-# The second process's dragon and scenario (set in it by _start_worker).
-_WORKER_INPUT: list = []
 
 
 def start_beside(dragon, scenario: Scenario, questions: list[int], parallel: bool = True):
-    """Question ``BESIDE`` started in a second process, with ``parallel`` where there are other questions to
-    answer meanwhile: (the pool, the answer to come), else (None, None); the caller terminates the pool.
-
-    The process is a fork (a :class:`multiprocessing.pool.Pool` of one), so it has the dragon already, and
-    none of this process's open files of the run (it is started before the output folder is locked)."""
+    """Question ``BESIDE`` started in a second process (:mod:`dragon_mj.cli.beside`), with ``parallel`` where
+    there are other questions to answer meanwhile: (the pool, the answer to come), else (None, None); the
+    caller terminates the pool. (Started before the output folder is locked: it holds no file of the run.)"""
     if not (parallel and BESIDE in questions and len(questions) > 1):
         return None, None
-    pool = multiprocessing.get_context("fork").Pool(1, initializer=_start_worker, initargs=(dragon, scenario))
-    return pool, pool.apply_async(_answer_beside)
+    pool = beside.start(dragon, scenario)
+    return pool, beside.submit(pool, _timed_beside)
 
 
-def _start_worker(dragon, scenario: Scenario) -> None:
-    """The second process's start: Ctrl-C is its command's to handle (which terminates it), SIGTERM ends it,
-    and it holds none of the command's standard streams (a reader of them waits for no one else)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    null = os.open(os.devnull, os.O_RDWR)
-    for fd in (0, 1, 2):
-        os.dup2(null, fd)
-    os.close(null)
-    _WORKER_INPUT[:] = [dragon, scenario]
-
-
-def _answer_beside() -> tuple[api.Answer, float]:
-    """Question ``BESIDE`` in the second process; a DragonError comes back as one with its message, a bug
-    as a RuntimeError holding its traceback (whatever its class, it travels)."""
-    try:
-        return _timed(BESIDE, *_WORKER_INPUT)
-    except DragonError as err:
-        raise DragonError(str(err)) from None
-    except Exception:  # noqa: BLE001 (a bug: its traceback goes to the command)
-        raise RuntimeError("in the second process:\n" + traceback.format_exc()) from None
+def _timed_beside(dragon, scenario: Scenario) -> tuple[api.Answer, float]:
+    return _timed(BESIDE, dragon, scenario)
 
 
 def answer_all(dragon, scenario: Scenario, questions: list[int],
-               beside=None) -> tuple[list[api.Answer], dict[int, float]]:
+               coming=None) -> tuple[list[api.Answer], dict[int, float]]:
     """Compute the answers; return them in question order, and each one's time (s).
 
-    ``beside``: question ``BESIDE``'s answer to come from the second process (:func:`start_beside`), collected
+    ``coming``: question ``BESIDE``'s answer to come from the second process (:func:`start_beside`), collected
     here. Errors are those of the serial order: when questions fail, the first one's. Progress goes to stderr
     only on a terminal (and a failed question's line is erased there), so that on error stderr holds only the
     one error line.
@@ -173,18 +159,18 @@ def answer_all(dragon, scenario: Scenario, questions: list[int],
     tty = sys.stderr.isatty()
     answers, seconds = {}, {}
     for q in questions:
-        if q == BESIDE and beside is not None:
+        if q == BESIDE and coming is not None:
             continue
-        if q > BESIDE and beside is not None and BESIDE not in answers and beside.ready():
-            _collect(beside, answers, seconds, tty)     # done already: its error, if any, comes first
+        if q > BESIDE and coming is not None and BESIDE not in answers and coming.ready():
+            _collect(coming, answers, seconds, tty)     # done already: its error, if any, comes first
         try:
             answers[q], seconds[q] = _answer(q, dragon, scenario, tty)
         except QuestionFailed:
-            if q > BESIDE and beside is not None and BESIDE not in answers:
-                _collect(beside, answers, seconds, tty)   # the serial order: question BESIDE's error first
+            if q > BESIDE and coming is not None and BESIDE not in answers:
+                _collect(coming, answers, seconds, tty)   # the serial order: question BESIDE's error first
             raise
-    if beside is not None and BESIDE not in answers:
-        _collect(beside, answers, seconds, tty)
+    if coming is not None and BESIDE not in answers:
+        _collect(coming, answers, seconds, tty)
     return [answers[q] for q in questions], {q: seconds[q] for q in questions}
 
 
@@ -200,10 +186,10 @@ def _answer(q: int, dragon, scenario: Scenario, tty: bool) -> tuple[api.Answer, 
     return _with_progress(q, f"question {q}", lambda: _timed(q, dragon, scenario), tty)
 
 
-def _collect(beside, answers: dict, seconds: dict, tty: bool) -> None:
+def _collect(coming, answers: dict, seconds: dict, tty: bool) -> None:
     """Question ``BESIDE``'s answer from the second process, with its progress line on a terminal."""
     answers[BESIDE], seconds[BESIDE] = _with_progress(BESIDE, f"question {BESIDE} (in a second process)",
-                                                      beside.get, tty)
+                                                      coming.get, tty)
 
 
 def _with_progress(q: int, label: str, compute, tty: bool) -> tuple[api.Answer, float]:
@@ -234,11 +220,14 @@ def main(argv: list[str] | None = None) -> int:
             ignored = ignored_collision_geoms(dragon.model, dragon.geometry)
             if ignored:
                 print(f"warning: {ignored}", file=sys.stderr)
-            pool, beside = start_beside(dragon, scenario, questions, parallel=not args.one_process and two_cores())
+            parallel = not args.one_process and beside.two_cores()
+            pool, coming = start_beside(dragon, scenario, questions, parallel=parallel)
             try:
                 with publish_set(Path(args.out)) as results:
-                    answers, seconds = answer_all(dragon, scenario, questions, beside)
-                    status = write_outputs(results, args, answers, dragon, scenario, model_path)
+                    answers, seconds = answer_all(dragon, scenario, questions, coming)
+                    if pool is not None:
+                        pool.terminate()                # (done: the outputs' sharing forks anew, with the answers)
+                    status = write_outputs(results, args, answers, dragon, scenario, model_path, parallel)
             finally:
                 if pool is not None:
                     pool.terminate()
@@ -269,11 +258,6 @@ def _inputs(args) -> tuple[list[int], Scenario, Path]:
     return questions, scenario, (Path(args.model) if args.model is not None else default_model_path()).resolve()
 
 
-def two_cores() -> bool:
-    """Whether a second process can run beside this one: ``fork`` exists and there are two cores."""
-    return "fork" in multiprocessing.get_all_start_methods() and (os.cpu_count() or 1) >= 2
-
-
 def print_run(model_path: Path, benches: int, answers: list[api.Answer], seconds: dict[int, float],
               results: ResultSet) -> None:
     """The run's lines on stdout: the model, each answer's report, the times, the files written."""
@@ -287,31 +271,37 @@ def print_run(model_path: Path, benches: int, answers: list[api.Answer], seconds
               f"{', '.join(results.moved)}")
 
 
-def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario, model_path: Path) -> int:
-    """The set's files: the workbooks and summary.json, the clips (``--render``), the figures and the page; the
-    run's exit status."""
+def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario, model_path: Path,
+                  parallel: bool = False) -> int:
+    """The set's files: summary.json, the clips (``--render``), the workbooks, the figures and the page; the
+    run's exit status. With ``parallel``, a second process shares the workbooks, the figures and the page."""
     status = 0
     videos: list[Path] = []
-    write_results(results, model_path, dragon.geometry.benches, answers)
+    books = write_summary(results, model_path, dragon.geometry.benches, answers)
     if args.render:
         status = render_default_clips(model_path, scenario, videos)
-    if not args.no_figures:
-        write_figures(results, answers, dragon, scenario, args.lang, videos, model_path)
+    if args.no_figures:
+        _write_workbooks(books)
+    else:
+        write_figures(results, answers, dragon, scenario, args.lang, videos, model_path, books, parallel)
     return status
 
 
 def write_figures(results: ResultSet, answers, dragon, scenario: Scenario, lang: str, videos: list[Path],
-                  model_path: Path) -> None:
+                  model_path: Path, books: list = (), parallel: bool = False) -> None:
     """The figures and report.html, into the set (their links are relative, and the staging folder lies
-    beside the output folder, so they hold once it is published)."""
-    for path in write_figures_and_page(results.staging, answers, dragon, scenario, lang, videos, model_path):
+    beside the output folder, so they hold once it is published), and the workbooks ``books``."""
+    for path in write_figures_and_page(results.staging, answers, dragon, scenario, lang, videos, model_path,
+                                       books, parallel):
         results.path(path.relative_to(results.staging).as_posix())
 
 
 def write_figures_and_page(out_dir: Path, answers, dragon, scenario: Scenario, lang: str = "en",
-                           videos: list[Path] = (), model_path: Path | None = None) -> list[Path]:
-    """``out_dir/figures/*.png|svg``, then ``out_dir/report.html``; return their paths, the figures' in
-    :data:`dragon_mj.outputs.figures.FIGURES` order.
+                           videos: list[Path] = (), model_path: Path | None = None, books: list = (),
+                           parallel: bool = False) -> list[Path]:
+    """``out_dir/figures/*.png|svg``, then ``out_dir/report.html`` (and the workbooks ``books``, from
+    :func:`write_summary`), shared with a second process with ``parallel``; return the figures' and the page's
+    paths, the figures' in :data:`dragon_mj.outputs.figures.FIGURES` order.
 
     Raises:
       FontMissing: for ``lang="zh"`` without a CJK font (checked before anything is written).
@@ -321,9 +311,28 @@ def write_figures_and_page(out_dir: Path, answers, dragon, scenario: Scenario, l
     figures.check_language(lang)
     folder = Path(out_dir) / FIGURES_DIR
     names = figures.figure_names(answers)
+    # The page links the figures' files by name: whichever process writes it need not wait for them.
     written = [path for name in names for path in figures.figure_files(folder / name)]
-    figures.make_and_write(names, folder, dragon, answers, scenario, lang)
-    return written + [report.write_report(out_dir, answers, dragon, scenario, written, videos, model_path)]
+    state = (out_dir, answers, dragon, scenario, lang, videos, model_path, written, books)
+    beside.share(names + [report.PAGE] + ([WORKBOOKS] if books else []), _make_output, *state, parallel=parallel)
+    return written + [Path(out_dir) / report.PAGE]
+
+
+# The workbooks, among the items the figures share.
+WORKBOOKS = "workbooks"
+
+
+def _make_output(out_dir: Path, answers, dragon, scenario: Scenario, lang: str, videos, model_path, written,
+                 books, item: str) -> None:
+    """Make and write one item: a figure (by name), the page, or the workbooks."""
+    from dragon_mj.outputs import figures
+
+    if item == WORKBOOKS:
+        _write_workbooks(books)
+    elif item == report.PAGE:
+        report.write_report(out_dir, answers, dragon, scenario, written, videos, model_path)
+    else:
+        figures.make_and_write([item], Path(out_dir) / FIGURES_DIR, dragon, answers, scenario, lang)
 
 
 def render_default_clips(model_path: Path, scenario: Scenario, clips: list[Path] | None = None) -> int:

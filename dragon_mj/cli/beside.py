@@ -1,0 +1,84 @@
+"""The batch command's second process: a fork of it, as a :mod:`multiprocessing` pool of one worker.
+
+It answers question 3 beside the others, then takes the figures, the page and the workbooks one at a time
+from the back of their list whenever it is free, while the command works from the front (docs/cli.md).
+The worker ignores SIGINT (the command handles a Ctrl-C and terminates the pool), takes SIGTERM's default
+action (``Pool.terminate`` sends it) and holds none of the command's standard streams.
+"""
+
+from __future__ import annotations
+
+import collections
+import multiprocessing
+import multiprocessing.pool
+import os
+import signal
+import traceback
+from typing import Any, Callable
+
+from dragon_mj.errors import DragonError
+
+# Items the worker holds at a time (while it makes one, the next waits in its queue: it does not idle until this
+# process next looks; at the end this process waits for at most one item more than it would with one).
+AHEAD = 2
+# The worker's state, from the fork (set by _start_worker; not pickled).
+_STATE: list = []
+
+
+def two_cores() -> bool:
+    """Whether a second process can run beside this one: ``fork`` exists and there are two cores."""
+    return "fork" in multiprocessing.get_all_start_methods() and (os.cpu_count() or 1) >= 2
+
+
+def start(*state: Any) -> multiprocessing.pool.Pool:
+    """A second process that holds ``state`` (a fork has it: nothing is pickled); the caller terminates it."""
+    return multiprocessing.get_context("fork").Pool(1, initializer=_start_worker, initargs=state)
+
+
+def submit(pool: multiprocessing.pool.Pool, fn: Callable, *args: Any) -> multiprocessing.pool.AsyncResult:
+    """``fn(*state, *args)`` in the worker (``fn`` a module's function); ``get()`` returns it or raises its error:
+    a DragonError or an OSError as one with the same message, a bug as a RuntimeError holding its traceback."""
+    return pool.apply_async(_in_worker, (fn, args))
+
+
+def share(items: list, make: Callable, *state: Any, parallel: bool = True) -> None:
+    """``make(*state, item)`` for every item: here from the front of ``items``; with ``parallel``, a second
+    process (a fork holding ``state``) takes the next item from the back as it finishes one (it holds
+    :data:`AHEAD`); no estimate of the items' times."""
+    if not parallel or len(items) < 2:
+        for item in items:
+            make(*state, item)
+        return
+    todo = collections.deque(items)
+    with start(*state) as pool:                 # (its end terminates the worker, however the block ends)
+        jobs = collections.deque(submit(pool, make, todo.pop()) for _ in range(min(AHEAD, len(todo) - 1)))
+        while todo:
+            if jobs and jobs[0].ready():
+                jobs.popleft().get()
+                jobs.append(submit(pool, make, todo.pop()))
+            else:
+                make(*state, todo.popleft())
+        for job in jobs:
+            job.get()
+
+
+def _start_worker(*state: Any) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    null = os.open(os.devnull, os.O_RDWR)
+    for fd in (0, 1, 2):
+        os.dup2(null, fd)
+    os.close(null)
+    _STATE[:] = state
+
+
+def _in_worker(fn: Callable, args: tuple) -> Any:
+    """``fn(*state, *args)``, its error as one that travels whatever its class (see :func:`submit`)."""
+    try:
+        return fn(*_STATE, *args)
+    except DragonError as err:
+        raise DragonError(str(err)) from None
+    except OSError as err:
+        raise (OSError(err.errno, err.strerror, err.filename) if err.errno is not None else OSError(str(err))) from None
+    except Exception:  # noqa: BLE001 (a bug: its traceback goes to the command)
+        raise RuntimeError("in the second process:\n" + traceback.format_exc()) from None
