@@ -69,7 +69,10 @@ def signal_exit(err: BaseException, outcome: str, separator: str = "; ") -> int:
 
 def run_command(load_main: Callable[[], Callable[[], int]], outcome: str) -> NoReturn:
     """A command's whole life as ``__main__``: :func:`install`, ``load_main()`` (its imports; a signal there is
-    the one line with ``outcome``), then exit with ``main()``'s status."""
+    the one line with ``outcome``), then exit with ``main()``'s status (a signal after main's own handling:
+    the signal's status, no second line).
+
+    Ignores signals once main has returned: in the teardown (atexit, threads) one would print a traceback."""
     install()
     try:
         main = load_main()
@@ -82,7 +85,6 @@ def run_command(load_main: Callable[[], Callable[[], int]], outcome: str) -> NoR
         status = main()
     except KeyboardInterrupt as err:    # after main's own handling ended: its lines are out
         status = signal_status(err)
-    # Ignored from here: a signal in the interpreter's teardown (atexit, threads) would print a traceback.
     for signum in SIGNAL_WORDS:
         signal.signal(signum, signal.SIG_IGN)
     sys.exit(status)
