@@ -31,11 +31,11 @@ def _gone(pid: int) -> bool:
 
 def test_the_answers_beside_are_the_answers_in_one_process(dragon, answers):
     questions = [2, 3, 4]                       # one before question 3, one after (it collects 3 first if done)
-    pool, beside = run.start_beside(dragon, Scenario(), questions)
+    worker, coming = run.start_beside(dragon, Scenario(), questions)
     try:
-        got, seconds = run.answer_all(dragon, Scenario(), questions, beside)
+        got, seconds = run.answer_all(dragon, Scenario(), questions, coming)
     finally:
-        pool.terminate()
+        worker.terminate()
     assert [a.question for a in got] == questions and sorted(seconds) == questions
     for a in got:
         assert a.summary == answers(a.question).summary, a.question      # to the bit
@@ -50,12 +50,12 @@ def test_the_error_is_the_first_failing_questions_as_in_one_process(dragon, chan
     questions = [1, 3, 4]
     with pytest.raises(run.QuestionFailed) as alone:
         run.answer_all(dragon, scenario, questions)
-    pool, beside = run.start_beside(dragon, scenario, questions)
+    worker, coming = run.start_beside(dragon, scenario, questions)
     try:
         with pytest.raises(run.QuestionFailed) as together:
-            run.answer_all(dragon, scenario, questions, beside)
+            run.answer_all(dragon, scenario, questions, coming)
     finally:
-        pool.terminate()
+        worker.terminate()
     assert str(together.value) == str(alone.value) and str(alone.value).startswith(f"question {first}: ")
 
 
@@ -69,12 +69,12 @@ def test_a_dragon_error_in_the_second_process_is_one_line_and_a_bug_keeps_its_tr
     assert capsys.readouterr().err.splitlines() == ["error: question 3: no pitch here"]
     assert os.listdir(tmp_path) == []
     monkeypatch.setitem(run.api.QUESTIONS, 3, lambda *args: 1 / 0)
-    pool, beside = run.start_beside(dragon, Scenario(), [1, 3])
+    worker, coming = run.start_beside(dragon, Scenario(), [1, 3])
     try:
         with pytest.raises(RuntimeError, match="ZeroDivisionError"):
-            run.answer_all(dragon, Scenario(), [1, 3], beside)
+            run.answer_all(dragon, Scenario(), [1, 3], coming)
     finally:
-        pool.terminate()
+        worker.terminate()
 
 
 def test_one_process_starts_none_and_writes_the_same_answers(dragon, tmp_path, monkeypatch):
@@ -145,3 +145,25 @@ def _touch(folder, item):
 
     (folder / item).write_text(str(os.getpid()))
     clock.sleep(0.05)
+
+
+def test_a_worker_killed_alone_is_one_line_not_a_wait(tmp_path):
+    import multiprocessing
+
+    before = set(multiprocessing.active_children())
+    with beside.Worker() as worker:
+        job = worker.submit(_mark_and_sleep, tmp_path / "working")
+        (process,) = set(multiprocessing.active_children()) - before
+        deadline = time.monotonic() + 30
+        while not (tmp_path / "working").exists() and time.monotonic() < deadline:
+            time.sleep(0.01)                     # (killed at its work: not while it takes the task off the queue)
+        os.kill(process.pid, signal.SIGKILL)
+        start = time.monotonic()
+        with pytest.raises(ChildProcessError, match="ended without its result"):
+            job.get()
+        assert time.monotonic() - start < 5
+
+
+def _mark_and_sleep(path):
+    path.write_text("")
+    time.sleep(60)

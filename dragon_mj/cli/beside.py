@@ -21,6 +21,8 @@ from dragon_mj.errors import DragonError
 # Items the worker holds at a time (while it makes one, the next waits in its queue: it does not idle until this
 # process next looks; at the end this process waits for at most one item more than it would with one).
 AHEAD = 2
+# How often a wait for the worker looks whether it still lives (s).
+WATCH_S = 0.1
 # The worker's state, from the fork (set by _start_worker; not pickled).
 _STATE: list = []
 
@@ -30,15 +32,47 @@ def two_cores() -> bool:
     return "fork" in multiprocessing.get_all_start_methods() and (os.cpu_count() or 1) >= 2
 
 
-def start(*state: Any) -> multiprocessing.pool.Pool:
-    """A second process that holds ``state`` (a fork has it: nothing is pickled); the caller terminates it."""
-    return multiprocessing.get_context("fork").Pool(1, initializer=_start_worker, initargs=state)
+class Worker:
+    """A second process holding ``state`` (a fork has it: nothing is pickled); :meth:`terminate` ends it (so
+    does the end of a ``with`` block)."""
+
+    def __init__(self, *state: Any):
+        before = set(multiprocessing.active_children())
+        self._pool = multiprocessing.get_context("fork").Pool(1, initializer=_start_worker, initargs=state)
+        self._processes = set(multiprocessing.active_children()) - before
+
+    def submit(self, fn: Callable, *args: Any) -> Job:
+        """``fn(*state, *args)`` in the worker (``fn`` a module's function)."""
+        return Job(self._pool.apply_async(_in_worker, (fn, args)), self._processes)
+
+    def terminate(self) -> None:
+        self._pool.terminate()
+
+    def __enter__(self) -> Worker:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.terminate()
 
 
-def submit(pool: multiprocessing.pool.Pool, fn: Callable, *args: Any) -> multiprocessing.pool.AsyncResult:
-    """``fn(*state, *args)`` in the worker (``fn`` a module's function); ``get()`` returns it or raises its error:
-    a DragonError or an OSError as one with the same message, a bug as a RuntimeError holding its traceback."""
-    return pool.apply_async(_in_worker, (fn, args))
+class Job:
+    """A call in the worker: :meth:`ready`, and :meth:`get`, its result or its error (a DragonError or an
+    OSError as one with the same message, a bug as a RuntimeError holding its traceback)."""
+
+    def __init__(self, result: multiprocessing.pool.AsyncResult, processes: set):
+        self._result, self._processes = result, processes
+
+    def ready(self) -> bool:
+        return self._result.ready()
+
+    def get(self) -> Any:
+        """The result; ChildProcessError when the worker ended without it (killed alone, say)."""
+        while not self._result.ready():
+            self._result.wait(WATCH_S)
+            if not self._result.ready() and not all(p.is_alive() for p in self._processes):
+                raise ChildProcessError("the second process ended without its result; run again, or with "
+                                        "--one-process")
+        return self._result.get()
 
 
 def share(items: list, make: Callable, *state: Any, parallel: bool = True) -> None:
@@ -50,12 +84,12 @@ def share(items: list, make: Callable, *state: Any, parallel: bool = True) -> No
             make(*state, item)
         return
     todo = collections.deque(items)
-    with start(*state) as pool:                 # (its end terminates the worker, however the block ends)
-        jobs = collections.deque(submit(pool, make, todo.pop()) for _ in range(min(AHEAD, len(todo) - 1)))
+    with Worker(*state) as worker:             # (its end terminates the worker, however the block ends)
+        jobs = collections.deque(worker.submit(make, todo.pop()) for _ in range(min(AHEAD, len(todo) - 1)))
         while todo:
             if jobs and jobs[0].ready():
                 jobs.popleft().get()
-                jobs.append(submit(pool, make, todo.pop()))
+                jobs.append(worker.submit(make, todo.pop()))
             else:
                 make(*state, todo.popleft())
         for job in jobs:
@@ -73,7 +107,7 @@ def _start_worker(*state: Any) -> None:
 
 
 def _in_worker(fn: Callable, args: tuple) -> Any:
-    """``fn(*state, *args)``, its error as one that travels whatever its class (see :func:`submit`)."""
+    """``fn(*state, *args)``, its error as one that travels whatever its class (see :class:`Job`)."""
     try:
         return fn(*_STATE, *args)
     except DragonError as err:

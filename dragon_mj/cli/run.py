@@ -135,12 +135,12 @@ BESIDE = 3
 
 def start_beside(dragon, scenario: Scenario, questions: list[int], parallel: bool = True):
     """Question ``BESIDE`` started in a second process (:mod:`dragon_mj.cli.beside`), with ``parallel`` where
-    there are other questions to answer meanwhile: (the pool, the answer to come), else (None, None); the
-    caller terminates the pool. (Started before the output folder is locked: it holds no file of the run.)"""
+    there are other questions to answer meanwhile: (the worker, the answer to come), else (None, None); the
+    caller terminates the worker. (Started before the output folder is locked: it holds no file of the run.)"""
     if not (parallel and BESIDE in questions and len(questions) > 1):
         return None, None
-    pool = beside.start(dragon, scenario)
-    return pool, beside.submit(pool, _timed_beside)
+    worker = beside.Worker(dragon, scenario)
+    return worker, worker.submit(_timed_beside)
 
 
 def _timed_beside(dragon, scenario: Scenario) -> tuple[api.Answer, float]:
@@ -221,16 +221,16 @@ def main(argv: list[str] | None = None) -> int:
             if ignored:
                 print(f"warning: {ignored}", file=sys.stderr)
             parallel = not args.one_process and beside.two_cores()
-            pool, coming = start_beside(dragon, scenario, questions, parallel=parallel)
+            worker, coming = start_beside(dragon, scenario, questions, parallel=parallel)
             try:
                 with publish_set(Path(args.out)) as results:
                     answers, seconds = answer_all(dragon, scenario, questions, coming)
-                    if pool is not None:
-                        pool.terminate()                # (done: the outputs' sharing forks anew, with the answers)
+                    if worker is not None:
+                        worker.terminate()              # (done: the outputs' sharing forks anew, with the answers)
                     status = write_outputs(results, args, answers, dragon, scenario, model_path, parallel)
             finally:
-                if pool is not None:
-                    pool.terminate()
+                if worker is not None:
+                    worker.terminate()
             print_run(model_path, dragon.geometry.benches, answers, seconds, results)
             # Freed here, where a signal is still one line: freeing the dragon and its answers takes a moment.
             del dragon, answers
