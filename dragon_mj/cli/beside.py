@@ -1,7 +1,8 @@
 """The batch command's second process: a fork of it, as a :mod:`multiprocessing` pool of one worker.
 
-It answers question 3 beside the others, then takes the figures, the page and the workbooks one at a time
-from the back of their list whenever it is free, while the command works from the front (docs/cli.md).
+One answers question 3 beside the others; then a new one (a fork that has the answers) takes the figures,
+the page and the workbooks one at a time from the back of their list while the command works from the
+front (:func:`share`; docs/cli.md).
 The worker ignores SIGINT (the command handles a Ctrl-C and terminates the pool), takes SIGTERM's default
 action (``Pool.terminate`` sends it) and holds none of the command's standard streams.
 """
