@@ -3,81 +3,70 @@
 from __future__ import annotations
 
 import subprocess
-import sys
 
 import pytest
 
-from conftest import DEFAULT_MODEL, REPO
+from conftest import DEFAULT_MODEL, REPO, one_error_line, run_command
 
 
 def run_cli(*args: str, module: str = "dragon_mj.run", cwd=REPO) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", module, *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=300)
-
-
-def assert_one_line_error(proc: subprocess.CompletedProcess, *words: str) -> None:
-    assert proc.returncode == 2, proc.stderr
-    assert "Traceback" not in proc.stderr
-    lines = [line for line in proc.stderr.splitlines() if line.startswith("error:")]
-    assert len(lines) == 1, proc.stderr
-    for word in words:
-        assert word in lines[0], lines[0]
+    return run_command(module, *args, cwd=cwd)
 
 
 @pytest.mark.parametrize("flag", ["--pitch", "--head-speed", "--turn-diameter", "--turn-pitch", "--radius-ratio",
                                   "--speed-limit", "--start-turn"])
 def test_non_positive_parameters(tmp_path, flag):
     proc = run_cli(flag, "0", "--out", str(tmp_path / "out"))
-    assert_one_line_error(proc, flag)
+    one_error_line(proc, flag)
     assert not (tmp_path / "out").exists()
 
 
 def test_not_a_number(tmp_path):
-    assert_one_line_error(run_cli("--pitch", "abc", "--out", str(tmp_path)), "--pitch", "abc")
+    one_error_line(run_cli("--pitch", "abc", "--out", str(tmp_path)), "--pitch", "abc")
 
 
 def test_unknown_question(tmp_path):
-    assert_one_line_error(run_cli("--questions", "1,7", "--out", str(tmp_path / "out")), "unknown question", "7")
+    one_error_line(run_cli("--questions", "1,7", "--out", str(tmp_path / "out")), "unknown question", "7")
 
 
 def test_out_is_a_file(tmp_path):
     target = tmp_path / "taken"
     target.write_text("mine")
-    assert_one_line_error(run_cli("--questions", "1", "--out", str(target)), "is a file")
+    one_error_line(run_cli("--questions", "1", "--out", str(target)), "is a file")
     assert target.read_text() == "mine"
 
 
 def test_missing_model(tmp_path):
-    assert_one_line_error(run_cli("--model", str(tmp_path / "none.xml"), "--out", str(tmp_path / "o")),
+    one_error_line(run_cli("--model", str(tmp_path / "none.xml"), "--out", str(tmp_path / "o")),
                           "not found")
 
 
 def test_malformed_model(tmp_path):
     bad = tmp_path / "bad.xml"
     bad.write_text("<mujoco><worldbody>")
-    assert_one_line_error(run_cli("--model", str(bad), "--out", str(tmp_path / "o")), "cannot be loaded")
+    one_error_line(run_cli("--model", str(bad), "--out", str(tmp_path / "o")), "cannot be loaded")
     assert not (tmp_path / "o").exists()
 
 
 def test_model_missing_a_handle_site(tmp_path):
     broken = tmp_path / "broken.xml"
     broken.write_text(DEFAULT_MODEL.read_text().replace('"body_033_front"', '"body_033_handle"'))
-    assert_one_line_error(run_cli("--model", str(broken), "--out", str(tmp_path / "o")), "body_033")
+    one_error_line(run_cli("--model", str(broken), "--out", str(tmp_path / "o")), "body_033")
 
 
 def test_board_not_containing_its_handles(tmp_path):
     broken = tmp_path / "broken.xml"
     broken.write_text(DEFAULT_MODEL.read_text().replace(
         '<geom name="tail_board" class="segment_board" />', '<geom name="tail_board" class="segment_board" size="0.5 0.15 1" />'))
-    assert_one_line_error(run_cli("--model", str(broken), "--out", str(tmp_path / "o")), "tail",
+    one_error_line(run_cli("--model", str(broken), "--out", str(tmp_path / "o")), "tail",
                           "does not contain its handles")
 
 
 def test_model_command_bad_input(tmp_path):
-    assert_one_line_error(run_cli("--body-length", "0.4", "--out", str(tmp_path / "m.xml"), module="dragon_mj.model"),
+    one_error_line(run_cli("--body-length", "0.4", "--out", str(tmp_path / "m.xml"), module="dragon_mj.model"),
                           "too short")
     assert not (tmp_path / "m.xml").exists()
-    assert_one_line_error(run_cli("--benches", "x", module="dragon_mj.model"), "--benches")
+    one_error_line(run_cli("--benches", "x", module="dragon_mj.model"), "--benches")
 
 
 def test_help_works():
@@ -87,13 +76,13 @@ def test_help_works():
 
 def test_benches_colliding_at_the_start(tmp_path):
     proc = run_cli("--questions", "2", "--pitch", "0.3", "--out", str(tmp_path / "o"))
-    assert_one_line_error(proc, "already overlap", "--pitch")
+    one_error_line(proc, "already overlap", "--pitch")
     assert not (tmp_path / "o").exists()
 
 
 def test_head_reaching_the_centre_is_a_clear_error(tmp_path):
     proc = run_cli("--questions", "1", "--start-turn", "1", "--out", str(tmp_path / "o"))
-    assert_one_line_error(proc, "centre")
+    one_error_line(proc, "centre")
 
 
 @pytest.mark.parametrize("args", [[], ["--render"], ["--sweep"]])

@@ -3,27 +3,16 @@
 from __future__ import annotations
 
 import subprocess
-import sys
 import time
 
 import pytest
 
-from conftest import DEFAULT_MODEL, REPO
+from conftest import DEFAULT_MODEL, REPO, one_error_line, run_command
 from dragon_mj.model.generate import MAX_BENCHES
 
 
 def run_cli(*args: str, module: str, cwd=REPO) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", module, *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=120)
-
-
-def assert_one_line_error(proc: subprocess.CompletedProcess, *words: str) -> None:
-    """Exit status 2 and stderr exactly one line, ``error: ...``, holding every word."""
-    assert proc.returncode == 2, proc.stderr
-    lines = proc.stderr.splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
-    for word in words:
-        assert word in lines[0], lines[0]
+    return run_command(module, *args, cwd=cwd, timeout=120)
 
 
 def model(*args, cwd=REPO):
@@ -32,7 +21,7 @@ def model(*args, cwd=REPO):
 
 def test_no_out_is_refused_and_the_shipped_model_is_untouched(tmp_path):
     before = DEFAULT_MODEL.read_bytes()
-    assert_one_line_error(model("--benches", "10", cwd=tmp_path), "--out", "--overwrite")
+    one_error_line(model("--benches", "10", cwd=tmp_path), "--out", "--overwrite")
     assert DEFAULT_MODEL.read_bytes() == before
 
 
@@ -44,7 +33,7 @@ def test_a_hand_edited_file_is_kept_unless_overwrite(tmp_path):
     assert out.read_bytes() == generated
     edited = generated.replace(b'size="1.1 0.15 1"', b'size="1.15 0.15 1"')
     out.write_bytes(edited)
-    assert_one_line_error(model("--benches", "12", "--out", str(out)), "differs", "--overwrite")
+    one_error_line(model("--benches", "12", "--out", str(out)), "differs", "--overwrite")
     assert out.read_bytes() == edited
     assert model("--benches", "12", "--out", str(out), "--overwrite").returncode == 0
     assert out.read_bytes() == generated
@@ -54,7 +43,7 @@ def test_a_hand_edited_file_is_kept_unless_overwrite(tmp_path):
                                          ("--hole-offset", "0"), ("--tail-length", "inf")])
 def test_bad_sizes_name_the_flag(tmp_path, flag, value):
     proc = model(flag, value, "--out", str(tmp_path / "m.xml"))
-    assert_one_line_error(proc, flag)
+    one_error_line(proc, flag)
     assert "_m " not in proc.stderr and "width_m" not in proc.stderr
     assert not (tmp_path / "m.xml").exists()
 
@@ -62,7 +51,7 @@ def test_bad_sizes_name_the_flag(tmp_path, flag, value):
 def test_too_many_benches_is_refused_before_any_work(tmp_path):
     start = time.perf_counter()
     proc = model("--benches", "20000", "--out", str(tmp_path / "m.xml"))
-    assert_one_line_error(proc, "--benches", str(MAX_BENCHES))
+    one_error_line(proc, "--benches", str(MAX_BENCHES))
     assert time.perf_counter() - start < 10
     assert not (tmp_path / "m.xml").exists()
 
@@ -81,10 +70,10 @@ def test_the_tail_takes_the_body_length_unless_told(tmp_path):
 
 
 def test_timing_errors_are_one_line(tmp_path):
-    assert_one_line_error(run_cli("--model", str(tmp_path / "nope.xml"), module="dragon_mj.benchmark"), "not found")
-    assert_one_line_error(run_cli("--benches", "1", module="dragon_mj.benchmark"), "--benches")
-    assert_one_line_error(run_cli("--repeats", "x", module="dragon_mj.benchmark"), "--repeats")
-    assert_one_line_error(run_cli("--questions", "1,,2", module="dragon_mj.benchmark"), "--questions")
+    one_error_line(run_cli("--model", str(tmp_path / "nope.xml"), module="dragon_mj.benchmark"), "not found")
+    one_error_line(run_cli("--benches", "1", module="dragon_mj.benchmark"), "--benches")
+    one_error_line(run_cli("--repeats", "x", module="dragon_mj.benchmark"), "--repeats")
+    one_error_line(run_cli("--questions", "1,,2", module="dragon_mj.benchmark"), "--questions")
 
 
 def test_timing_prints_every_figure():

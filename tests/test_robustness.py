@@ -23,7 +23,7 @@ from pathlib import Path
 import openpyxl
 import pytest
 
-from conftest import DEFAULT_MODEL
+from conftest import DEFAULT_MODEL, one_error_line
 from dragon_mj.cli import common as cli, run
 from dragon_mj.cli.common import Terminated
 from dragon_mj.outputs.files import MANIFEST, PREVIOUS
@@ -39,12 +39,8 @@ def dragon_run(*args: str, cwd: Path, **kwargs) -> subprocess.CompletedProcess:
 
 
 def one_line(proc: subprocess.CompletedProcess, status: int = 2) -> str:
-    """The single stderr line of a failed command (asserting there is exactly one, and the exit status)."""
-    assert proc.returncode == status, proc.stderr
-    lines = proc.stderr.splitlines()
-    assert len(lines) == 1, proc.stderr
-    assert lines[0].startswith("error: "), lines[0]
-    return lines[0]
+    """The single stderr line of a failed command (:func:`conftest.one_error_line`)."""
+    return one_error_line(proc, status=status)
 
 
 def snapshot(folder: Path) -> dict[str, bytes]:
