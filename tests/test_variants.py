@@ -132,6 +132,7 @@ def test_q5_peak_against_finite_differences(variant):
     assert q5["max_head_speed_mps"] == pytest.approx(scenario.speed_limit_mps / q5["peak_speed_ratio"], rel=1e-12)
 
 
+@pytest.mark.slow
 def test_a_hand_edit_of_one_bench_is_respected_by_every_question(tmp_path):
     text = DEFAULT_MODEL.read_text().replace(
         '<site name="body_100_rear" class="segment_rear" />', '<site name="body_100_rear" class="segment_rear" pos="-0.625 0 0" />')
