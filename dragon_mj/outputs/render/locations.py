@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-# The repository root of a checkout (dragon_mj/render/ is two levels below it).
+# The repository root of a checkout (dragon_mj/outputs/render/ is three levels below it).
 REPO = Path(__file__).resolve().parents[3]
 # The stage: the checkout's render/stage.xml, else the copy packaged with an installed dragon_mj.
 _REPO_STAGE = REPO / "render" / "stage.xml"
