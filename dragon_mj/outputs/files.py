@@ -15,13 +15,14 @@ import dataclasses
 import datetime
 import errno
 import fcntl
-import glob
 import hashlib
 import json
 import os
+import re
 import secrets
 import shutil
 import signal
+import stat
 import tempfile
 import threading
 from pathlib import Path, PurePosixPath
@@ -65,6 +66,12 @@ def write_text_atomic(path: Path, text: str) -> Path:
     with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
     return Path(path)
+
+
+# What new_run_id makes; a manifest's run id is used in a path only if it is one.
+RUN_ID = re.compile(r"[0-9]{8}T[0-9]{6}Z-[0-9a-f]{6}")
+# tempfile.mkdtemp's random part, between the staging folder's prefix and suffix.
+_STAGING_RANDOM = r"[a-z0-9_]{8}"
 
 
 def new_run_id() -> str:
@@ -170,6 +177,8 @@ def _earlier_set(out: Path) -> _Earlier | None:
     with contextlib.suppress(OSError, ValueError, KeyError, TypeError):
         manifest = json.loads((out / MANIFEST).read_text(encoding="utf-8"))
         run_id, listed = str(manifest["run_id"]), {PurePosixPath(f).parts[0] for f in manifest["files"]}
+    if run_id is not None and not RUN_ID.fullmatch(run_id):
+        run_id = None       # an edited manifest: its id never becomes a path (previous/before-<new id> instead)
     foreign = []
     for entry in sorted(os.listdir(out)):
         if entry not in (MANIFEST, PREVIOUS) and (listed is None or entry not in listed):
@@ -237,8 +246,10 @@ def _make_folders(folder: Path) -> list[Path]:
 
 def _remove_dead_staging(out: Path) -> None:
     """Remove staging folders of runs into ``out`` that were killed outright (the caller holds the lock)."""
-    for path in glob.glob(os.path.join(glob.escape(str(out.parent)), glob.escape(f".{out.name}.") + "*.staging")):
-        shutil.rmtree(path, ignore_errors=True)
+    own = re.compile(re.escape(f".{out.name}.") + _STAGING_RANDOM + r"\.staging")
+    for entry in os.listdir(out.parent):
+        if own.fullmatch(entry):    # only this folder's: not those of a sibling named out.name + ".x"
+            shutil.rmtree(out.parent / entry, ignore_errors=True)
 
 
 class _Lock:
@@ -261,7 +272,15 @@ class _Lock:
 
     def _acquire(self) -> None:
         while True:
-            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+            except OSError as err:
+                if err.errno != errno.ELOOP:
+                    raise
+                raise ResultSetError(f"{self.path} is a symbolic link, not a run's lock; remove it") from None
+            if not stat.S_ISREG(os.fstat(fd).st_mode):
+                os.close(fd)
+                raise ResultSetError(f"{self.path} is not a regular file, so not a run's lock; remove it")
             try:
                 fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
             except OSError as err:

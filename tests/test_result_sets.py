@@ -1,0 +1,63 @@
+"""Result sets never reach outside their folder: the set's paths come from no file's contents, the lock
+follows no link, and a run removes only its own folder's leftovers (issue 27's attacks 1, 2 and 5)."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import pytest
+
+from dragon_mj.outputs.files import MANIFEST, RUN_ID, ResultSetError, publish_set
+
+
+def _publish(out, *names: str) -> str:
+    with publish_set(out) as results:
+        for name in names:
+            results.write_text(name, f"{name} of {results.run_id}\n")
+    return results.run_id
+
+
+def test_an_edited_run_id_never_becomes_a_path(tmp_path):
+    """A manifest whose run id is edited to a path outside: the earlier set goes to previous/ inside the folder,
+    and the outside file is untouched."""
+    out, victim = tmp_path / "res", tmp_path / "elsewhere"
+    victim.mkdir()
+    (victim / "summary.json").write_text("theirs\n")
+    _publish(out, "summary.json", "result1.xlsx")
+    manifest = json.loads((out / MANIFEST).read_text())
+    manifest["run_id"] = str(victim)
+    (out / MANIFEST).write_text(json.dumps(manifest))
+    new_id = _publish(out, "summary.json")                      # does not rewrite result1.xlsx: the set moves
+    assert (victim / "summary.json").read_text() == "theirs\n" and os.listdir(victim) == ["summary.json"]
+    assert os.listdir(out / "previous") == [f"before-{new_id}"]
+    assert (out / "previous" / f"before-{new_id}" / "result1.xlsx").is_file()
+
+
+def test_the_lock_follows_no_link(tmp_path):
+    victim = tmp_path / "victim.txt"
+    victim.write_text("keep me\n")
+    (tmp_path / ".res.lock").symlink_to(victim)
+    with pytest.raises(ResultSetError, match="symbolic link"):
+        _publish(tmp_path / "res", "summary.json")
+    assert victim.read_text() == "keep me\n" and not (tmp_path / "res").exists()
+
+
+def test_a_fifo_at_the_lock_is_refused(tmp_path):
+    os.mkfifo(tmp_path / ".res.lock")
+    with pytest.raises(ResultSetError, match="not a regular file"):
+        _publish(tmp_path / "res", "summary.json")
+
+
+def test_a_run_leaves_a_sibling_folders_staging_alone(tmp_path):
+    """``--out r.a`` is writing (its staging folder ``.r.a.<random>.staging``) when ``--out r`` starts."""
+    with publish_set(tmp_path / "r.a") as first:
+        first.write_text("summary.json", "first\n")
+        _publish(tmp_path / "r", "summary.json")
+        assert first.staging.is_dir()
+        first.write_text("result1.xlsx", "still writing\n")
+    assert (tmp_path / "r.a" / "result1.xlsx").read_text() == "still writing\n"
+
+
+def test_new_run_ids_match_what_a_manifest_must_hold(tmp_path):
+    assert RUN_ID.fullmatch(_publish(tmp_path / "res", "summary.json"))
