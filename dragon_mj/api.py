@@ -7,6 +7,9 @@ user gets the same answers without files::
     dragon = api.load()                      # the default model
     q1 = api.question1(dragon)               # Scenario() defaults
     q1.tables["位置"].loc["龙头x (m)", "300 s"]
+
+A question this input gives no answer to returns an :class:`Answer` with an outcome instead (``status`` and
+``reason``, no tables, no workbook; :data:`OUTCOMES`, docs/outcomes.md); bad input and bugs raise.
 """
 
 from __future__ import annotations
@@ -15,13 +18,19 @@ import dataclasses
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
+import numpy as np
+
+from dragon_mj.proofs.certify import ScanError
 from dragon_mj.questions import tables
-from dragon_mj.questions.pitch import find_min_pitch
-from dragon_mj.questions.speed import find_speed_limit
-from dragon_mj.questions.termination import find_termination
+from dragon_mj.questions.pitch import MinPitchError, find_min_pitch
+from dragon_mj.questions.speed import SpeedLimitError, find_speed_limit
+from dragon_mj.questions.termination import CollidingAtStartError, NoTerminationError, find_termination
 from dragon_mj.questions.turnaround import TurnInfeasibleError, check_turn
 from dragon_mj.kinematics.coil import CoilIn
+from dragon_mj.kinematics.timeline import Timeline, show_timeline
 from dragon_mj.kinematics.turn import TurnMotion
+from dragon_mj.kinematics.turn_window import TurnWindowError
+from dragon_mj.errors import DragonError
 from dragon_mj.model.generate import DragonDesign, build_spec, default_model_path
 from dragon_mj.scenario import Scenario
 from dragon_mj.driver.sim import DragonSim
@@ -31,6 +40,30 @@ if TYPE_CHECKING:
 
 REPORT_TIMES_Q1_S = (0.0, 60.0, 120.0, 180.0, 240.0, 300.0)
 REPORT_TIMES_Q4_S = (-100.0, -50.0, 0.0, 50.0, 100.0)
+
+ANSWERED = "answered"
+# The outcomes of a question this input gives no answer to: status -> (the questions it can come from, what it
+# means). docs/outcomes.md says more.
+OUTCOMES = {
+    "reaches_centre": ((1,), "the head reaches the spiral centre before the question-1 end time"),
+    "colliding_at_start": ((2,), "two benches already overlap at time 0"),
+    "no_contact": ((2,), "no two benches touch before the head reaches the spiral centre"),
+    "no_minimum_pitch": ((3,), "no pitch of the range searched is the minimum: none feasible, all feasible, "
+                               "the head starting inside the turn circle, or a root that did not settle"),
+    "infeasible": ((4, 5), "the benches cannot follow the turn-around: a fold, a jump, a contact or an "
+                           "S-curve they cannot walk"),
+    "unresolved": ((2, 3, 4, 5), "the certified computation did not settle (a scan, the turn's window or the "
+                                 "peak speed ratio could not be proved)"),
+}
+# The errors each question turns into an outcome, in the order tried: (error class, status).
+_UNRESOLVED = ((ScanError, "unresolved"), (TurnWindowError, "unresolved"))
+_OUTCOME_ERRORS = {
+    2: ((CollidingAtStartError, "colliding_at_start"), (NoTerminationError, "no_contact"), *_UNRESOLVED),
+    3: ((MinPitchError, "no_minimum_pitch"), *_UNRESOLVED),
+    4: ((TurnInfeasibleError, "infeasible"), *_UNRESOLVED),
+    5: ((TurnInfeasibleError, "infeasible"), (SpeedLimitError, "unresolved"), *_UNRESOLVED),
+}
+_TITLES = {1: "coiling in", 2: "termination", 3: "minimum pitch", 4: "turning around", 5: "speed limit"}
 
 
 @dataclasses.dataclass
@@ -43,7 +76,9 @@ class Answer:
       tables: sheet name -> DataFrame, in the template layout (empty when the question has no workbook).
       workbook: file name of the result workbook (``result1.xlsx``), or None.
       report: the printed report: a title and a DataFrame or text lines.
-      detail: the raw result object of the computation.
+      detail: the raw result object of the computation (for an outcome, the error that names it).
+      status: ``"answered"``, or the question's outcome (a key of :data:`OUTCOMES`); ``summary`` then holds
+        ``status``, ``reason`` (one plain sentence) and the outcome's values.
     """
 
     question: int
@@ -52,6 +87,59 @@ class Answer:
     workbook: str | None
     report: list
     detail: object = None
+    status: str = ANSWERED
+
+    @property
+    def answered(self) -> bool:
+        """Whether the question has an answer (else an outcome: :attr:`status`)."""
+        return self.status == ANSWERED
+
+
+def outcome(question: int, status: str, reason: str, detail: object = None, **values) -> Answer:
+    """Question ``question``'s outcome ``status`` (a key of :data:`OUTCOMES`): no tables, no workbook; its
+    summary ``{"status", "reason", **values}`` and its report the one sentence ``reason``."""
+    return Answer(question=question, summary={"status": status, "reason": reason, **values}, tables={},
+                  workbook=None, report=[(f"Question {question}: {_TITLES[question]}: {status}", reason)],
+                  detail=detail, status=status)
+
+
+def _answered(answer: Answer) -> Answer:
+    """``answer`` with ``status: answered`` first in its summary."""
+    answer.summary = {"status": ANSWERED, **answer.summary}
+    return answer
+
+
+def _error_outcome(question: int, err: Exception, dragon: DragonSim, scenario: Scenario) -> Answer | None:
+    """The outcome that ``err`` names for ``question`` (None: ``err`` is not one of its outcomes)."""
+    status = next((name for kind, name in _OUTCOME_ERRORS.get(question, ()) if isinstance(err, kind)), None)
+    if status is None:
+        return None
+    values = {}
+    if status == "no_contact":
+        values["centre_time_s"] = CoilIn(dragon.geometry, scenario).centre_time_s
+    elif status == "infeasible":
+        values = {"bench": err.bench, "other_bench": err.other_bench, "time_s": err.time_s, "kind": err.reason}
+    return outcome(question, status, str(err), err.with_traceback(None), **values)
+
+
+def _with_outcomes(question: int):
+    """Decorate question ``question``'s function: its answer with ``status: answered``, or the outcome of
+    one of its named errors (:data:`_OUTCOME_ERRORS`) instead of raising; other errors pass."""
+    def wrap(answer_of: Callable[[DragonSim, Scenario], Answer]):
+        def answer(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
+            try:
+                found = answer_of(dragon, scenario)
+            except DragonError as err:
+                named = _error_outcome(question, err, dragon, scenario)
+                if named is None:
+                    raise
+                return named
+            return found if not found.answered else _answered(found)
+        answer.__name__, answer.__qualname__, answer.__doc__ = answer_of.__name__, answer_of.__qualname__, \
+            answer_of.__doc__
+        answer.__wrapped__ = answer_of
+        return answer
+    return wrap
 
 
 def load(model_path: str | Path | None = None) -> DragonSim:
@@ -68,10 +156,17 @@ def from_design(design: DragonDesign = DragonDesign()) -> DragonSim:
     return DragonSim(build_spec(design).compile())
 
 
+@_with_outcomes(1)
 def question1(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
-    """Coiling in: every handle's position and speed at every whole second."""
+    """Coiling in: every handle's position and speed at every whole second (outcome ``reaches_centre`` when
+    the head reaches the spiral centre before the end time)."""
     scenario.validate()
     motion = CoilIn(dragon.geometry, scenario)
+    if np.any(scenario.q1_times_s() >= motion.centre_time_s):
+        return outcome(1, "reaches_centre",
+                       f"the head reaches the spiral centre at {motion.centre_time_s:.6f} s, before the end of "
+                       f"question 1 at {scenario.q1_end_s:g} s (pitch {scenario.pitch_m:g} m): use a larger --pitch "
+                       "or --start-turn", centre_time_s=motion.centre_time_s)
     state = motion.states(scenario.q1_times_s())
     report_times = [t for t in REPORT_TIMES_Q1_S if t <= scenario.q1_end_s]
     return Answer(
@@ -90,6 +185,7 @@ def _motion_tables(state) -> dict[str, pd.DataFrame]:
     return {tables.POSITION_SHEET: tables.position_table(state), tables.SPEED_SHEET: tables.speed_table(state)}
 
 
+@_with_outcomes(2)
 def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Termination: the first moment two benches touch while coiling in, and every handle then."""
     term = find_termination(dragon, scenario)
@@ -110,6 +206,7 @@ def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     )
 
 
+@_with_outcomes(3)
 def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Minimum pitch: the smallest pitch at which the head coils in to the turn-around circle with no contact."""
     found = find_min_pitch(dragon, scenario)
@@ -126,6 +223,7 @@ def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
                   report=[("Question 3: minimum pitch", lines)], detail=found)
 
 
+@_with_outcomes(4)
 def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Turning around: the S-curve, whether it can be shortened, and the motion from -100 s to 100 s."""
     scenario.validate()
@@ -163,7 +261,7 @@ def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     )
 
 
-_TURN_FIELDS = ("turn_pitch_m", "turn_diameter_m", "radius_ratio", "start_turn")
+_TURN_FIELDS = ("turn_pitch_m", "turn_diameter_m", "radius_ratio", "start_turn", "margin_m")  # (margin_m: 0 if none)
 
 
 def turn_check(dragon: DragonSim, scenario: Scenario = Scenario()):
@@ -173,29 +271,55 @@ def turn_check(dragon: DragonSim, scenario: Scenario = Scenario()):
     Raises:
       TurnInfeasibleError: naming the first bench, the moment and why.
     """
-    key = tuple(getattr(scenario, f) for f in _TURN_FIELDS)
+    key = tuple(getattr(scenario, f, 0.0) for f in _TURN_FIELDS)
     cache = dragon.__dict__.setdefault("_turn_checks", {})
+    v = scenario.head_speed_mps
     if key not in cache:
         # The check is independent of the head speed; it is stored at 1 m/s and rescaled.
         try:
             cache[key] = check_turn(dragon, scenario.at_head_speed(1.0))
-        except TurnInfeasibleError:
-            if scenario.head_speed_mps == 1.0:
-                raise
-            check_turn(dragon, scenario)   # the refusal again, its moment at the scenario's head speed
-            raise
+        except TurnInfeasibleError as err:
+            cache[key] = err.with_traceback(None)
     found = cache[key]
-    v = scenario.head_speed_mps
+    if isinstance(found, TurnInfeasibleError):
+        raise _refusal_at(dragon, scenario, key, found)
     return dataclasses.replace(found, min_clearance_time_s=found.min_clearance_time_s / v,
                                window_s=(found.window_s[0] / v, found.window_s[1] / v))
 
 
+def _refusal_at(dragon: DragonSim, scenario: Scenario, key: tuple, at_unit_speed: TurnInfeasibleError):
+    """The turn's refusal ``at_unit_speed`` (found at 1 m/s) told at the scenario's head speed: the check
+    again at that speed (its moment in its message), remembered too; the 1 m/s one if that check passes."""
+    if scenario.head_speed_mps == 1.0:
+        return at_unit_speed
+    refusals = dragon.__dict__.setdefault("_turn_refusals", {})
+    at_speed = (key, scenario.head_speed_mps)
+    if at_speed not in refusals:
+        try:
+            check_turn(dragon, scenario)
+            refusals[at_speed] = at_unit_speed
+        except TurnInfeasibleError as err:
+            refusals[at_speed] = err.with_traceback(None)
+    return refusals[at_speed]
+
+
 def forget_turn_checks(dragon: DragonSim) -> DragonSim:
-    """Drop the turn-around proofs :func:`turn_check` remembers for ``dragon`` (for timing); return it."""
+    """Drop the turn-around proofs (and refusals) :func:`turn_check` remembers for ``dragon`` (for timing);
+    return it."""
     dragon.__dict__.pop("_turn_checks", None)
+    dragon.__dict__.pop("_turn_refusals", None)
     return dragon
 
 
+def timeline(dragon: DragonSim, scenario: Scenario = Scenario()) -> Timeline:
+    """The show's timeline on the question-4 path at the scenario's head speed: when the head reaches the turn
+    circle and its path length to it, the turn's duration, when the tail has left the turn
+    (:func:`dragon_mj.kinematics.timeline.show_timeline`; pure kinematics, meant for a feasible turn)."""
+    scenario.validate()
+    return show_timeline(dragon.geometry, scenario)
+
+
+@_with_outcomes(5)
 def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Speed limit: the largest head speed on the question-4 path with no handle above the limit."""
     scenario.validate()
@@ -216,11 +340,12 @@ QUESTIONS: dict[int, Callable[[DragonSim, Scenario], Answer]] = {
 def figures(dragon: DragonSim, answers: list[Answer], scenario: Scenario = Scenario(), lang: str = "en") -> dict:
     """The figures of ``answers`` as matplotlib Figures, by name (``q1_coil_in``, ...; see :mod:`dragon_mj.outputs.figures`).
 
-    ``answers`` must have been computed on ``dragon`` and ``scenario``; ``lang`` is ``"en"`` or ``"zh"``.
+    ``answers`` must have been computed on ``dragon`` and ``scenario``; ``lang`` is ``"en"`` or ``"zh"``. An
+    outcome (:attr:`Answer.answered` false) has no figure.
     """
     from dragon_mj.outputs.figures import make_figures
 
-    return make_figures(dragon, answers, scenario, lang)
+    return make_figures(dragon, [a for a in answers if a.answered], scenario, lang)
 
 
 def sweep(axes: dict, questions=(2,), out: str | Path | None = None, workers: int | None = None,

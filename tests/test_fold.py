@@ -61,16 +61,17 @@ def reference_moment(motion):
 def test_the_head_bench_folds_at_the_moment_the_reference_sees(fold_dragon, reference_moment):
     assert 3.0 < reference_moment < 3.1
     for question in (api.question4, api.question5):
-        with pytest.raises(TurnInfeasibleError) as err:
-            question(api.forget_turn_checks(fold_dragon), TURN)
-        assert err.value.reason == "fold" and err.value.bench == 1
-        assert err.value.time_s == pytest.approx(reference_moment, abs=1e-6)
-        assert "bench 1 (the head)" in str(err.value) and "fold" in str(err.value)
-        assert f"{reference_moment:.6f} s" in str(err.value)
+        answer = question(api.forget_turn_checks(fold_dragon), TURN)
+        assert answer.status == "infeasible" and answer.workbook is None and not answer.tables
+        err = answer.detail
+        assert isinstance(err, TurnInfeasibleError)
+        assert err.reason == "fold" and err.bench == 1 and answer.summary["kind"] == "fold"
+        assert err.time_s == pytest.approx(reference_moment, abs=1e-6) == answer.summary["time_s"]
+        assert "bench 1 (the head)" in str(err) and "fold" in str(err) and answer.summary["reason"] == str(err)
+        assert f"{reference_moment:.6f} s" in str(err)
     # Half the head speed: the same place on the path, twice the time.
-    with pytest.raises(TurnInfeasibleError) as slow:
-        api.question4(api.forget_turn_checks(fold_dragon), dataclasses.replace(TURN, head_speed_mps=0.5))
-    assert slow.value.reason == "fold" and slow.value.time_s == pytest.approx(2 * reference_moment, abs=2e-6)
+    slow = api.question4(api.forget_turn_checks(fold_dragon), dataclasses.replace(TURN, head_speed_mps=0.5)).detail
+    assert slow.reason == "fold" and slow.time_s == pytest.approx(2 * reference_moment, abs=2e-6)
 
 
 def test_at_the_fold_the_chord_is_perpendicular_and_the_speed_diverges(motion, reference_moment):

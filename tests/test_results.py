@@ -11,6 +11,7 @@ import pytest
 from conftest import DEFAULT_MODEL
 from dragon_mj import api
 from dragon_mj.cli import run
+from dragon_mj.errors import DragonError
 from dragon_mj.questions import tables
 
 
@@ -91,7 +92,14 @@ def test_result4_has_the_templates_layout(answers, templates, tmp_path):
     assert positions[1][1] == 7.778034 and positions[2][1] == 3.717164  # head at -100 s, docs/problem.md
 
 
-def test_a_failed_run_writes_nothing(tmp_path, capsys):
+def test_a_failed_run_writes_nothing(tmp_path, capsys, monkeypatch):
+    # (An input a question has no answer to is an outcome, written: tests/test_outcomes.py. An error that is no
+    # outcome still stops the run.)
+    def broken(*args):
+        raise DragonError("no answer here")
+
+    monkeypatch.setitem(run.api.QUESTIONS, 2, broken)
     out = tmp_path / "r"
-    assert run.main(["--questions", "1,2", "--pitch", "0.3", "--out", str(out)]) == 2
+    assert run.main(["--one-process", "--questions", "1,2", "--out", str(out)]) == 2
+    assert capsys.readouterr().err.splitlines() == ["error: question 2: no answer here"]
     assert not out.exists() or not any(out.iterdir())

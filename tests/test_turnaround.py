@@ -242,14 +242,14 @@ def test_nearest_root_proof_refuses_a_root_that_is_not_the_nearest(tight_dragon)
     (["--radius-ratio", "0.001"], "below half the board width"),
     (["--turn-diameter", "60"], "not inside the coil-in"),
 ])
-def test_an_impossible_s_curve_is_one_line_and_quick(tmp_path, args, words):
+def test_an_impossible_s_curve_is_an_outcome_and_quick(tmp_path, args, words):
     done = subprocess.run([sys.executable, "-m", "dragon_mj.run", "--questions", "5", "--out", str(tmp_path / "r"),
                            *args], capture_output=True, text=True, timeout=60)
-    assert done.returncode == 2
-    lines = done.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: question 5: the turn-around is infeasible"), lines
-    assert words in lines[0]
-    assert not (tmp_path / "r").exists()
+    assert done.returncode == 0, done.stderr
+    assert "Question 5: speed limit: infeasible\nthe turn-around is infeasible: " in done.stdout
+    q5 = json.loads((tmp_path / "r" / "summary.json").read_text())["q5"]
+    assert q5["status"] == "infeasible" and q5["kind"] == "geometry" and words in q5["reason"]
+    assert "max_head_speed_mps" not in q5
 
 
 def test_a_run_of_question_4_prints_and_leaves_nothing_of_mujocos_own(tmp_path):

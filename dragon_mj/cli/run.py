@@ -1,13 +1,12 @@
 """The batch command: ``python -m dragon_mj.run`` answers the questions and writes the results.
 
-The results are one set (:func:`dragon_mj.outputs.files.publish_set`): every file
-carries the run's id (``run_id`` in summary.json, the workbooks' document
-properties), the set is built beside the output folder and swapped in whole,
-an earlier set that this run does not fully rewrite is moved into
-``previous/<its run id>/``, and a second run into the same folder while one
-is writing refuses in one line. Errors are one line on stderr and exit status
-2; SIGINT and SIGTERM leave the earlier results as they were and exit with
-130 and 143.
+The results are one set (:func:`dragon_mj.outputs.files.publish_set`): every file carries the run's
+id, the set is built beside the output folder and swapped in whole, an earlier set that this run does
+not fully rewrite is moved into ``previous/<its run id>/``, and a second run into the same folder while
+one is writing refuses in one line. A question with no answer for this input has an outcome (``status``
+and ``reason`` in summary.json, one sentence printed, no workbook: docs/outcomes.md). Bad input is one
+line on stderr and exit status 2, before anything is written; SIGINT and SIGTERM leave the earlier
+results as they were and exit with 130 and 143.
 
 Where there are two cores, a second process (:mod:`dragon_mj.cli.beside`) answers
 question 3, the longest, beside the others, then shares the figures, the page and
@@ -104,18 +103,24 @@ def workbook_properties(question: int, run_id: str) -> dict:
             "keywords": f"run_id={run_id}", "comments": f"written by dragon_mj.run, run {run_id}"}
 
 
-def write_results(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer]) -> None:
-    """Write every answer's workbook and summary.json (this run's answers only) into the set."""
-    _write_workbooks(write_summary(results, model_path, benches, answers))
+def write_results(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer],
+                  scenario: Scenario = Scenario(), timeline=None) -> None:
+    """Write every answered question's workbook and summary.json (this run's answers only) into the set."""
+    _write_workbooks(write_summary(results, model_path, benches, answers, scenario, timeline))
 
 
-def write_summary(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer]) -> list:
-    """Write summary.json into the set; return the workbooks to write, (path, sheets, properties) each (their
+def write_summary(results: ResultSet, model_path: Path, benches: int, answers: list[api.Answer],
+                  scenario: Scenario = Scenario(), timeline=None) -> list:
+    """Write summary.json into the set (the scenario's margin, each question's answer or outcome, and the
+    show's ``timeline`` when given); return the workbooks to write, (path, sheets, properties) each (their
     files are in the set already, before summary.json)."""
     books = [(results.path(a.workbook), a.tables, workbook_properties(a.question, results.run_id))
              for a in answers if a.workbook]
-    summary = {"run_id": results.run_id, "model": str(model_path), "benches": benches}
+    summary = {"run_id": results.run_id, "model": str(model_path), "benches": benches,
+               "margin_m": getattr(scenario, "margin_m", 0.0)}
     summary.update({f"q{a.question}": a.summary for a in answers})
+    if timeline is not None:
+        summary["timeline"] = timeline.summary()
     results.write_text("summary.json", json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
     return books
 
@@ -227,11 +232,13 @@ def main(argv: list[str] | None = None) -> int:
                     answers, seconds = answer_all(dragon, scenario, questions, coming)
                     if worker is not None:
                         worker.terminate()              # (done: the outputs' sharing forks anew, with the answers)
-                    status = write_outputs(results, args, answers, dragon, scenario, model_path, parallel)
+                    timeline = show_timeline(dragon, scenario, answers)
+                    status = write_outputs(results, args, answers, dragon, scenario, model_path, parallel,
+                                           timeline)
             finally:
                 if worker is not None:
                     worker.terminate()
-            print_run(model_path, dragon.geometry.benches, answers, seconds, results)
+            print_run(model_path, dragon.geometry.benches, answers, seconds, results, timeline)
             # Freed here, where a signal is still one line: freeing the dragon and its answers takes a moment.
             del dragon, answers
     except (DragonError, OSError) as err:
@@ -258,12 +265,33 @@ def _inputs(args) -> tuple[list[int], Scenario, Path]:
     return questions, scenario, (Path(args.model) if args.model is not None else default_model_path()).resolve()
 
 
+def show_timeline(dragon, scenario: Scenario, answers: list[api.Answer]):
+    """The show's timeline (:func:`dragon_mj.api.timeline`) when question 4 or 5 is answered (the turn is
+    feasible), else None."""
+    if any(a.answered and a.question in (4, 5) for a in answers):
+        return api.timeline(dragon, scenario)
+    return None
+
+
+def timeline_lines(timeline) -> str:
+    """The show's timeline in two plain lines."""
+    t = timeline
+    return (f"the head walks {t.coil_in_length_m:.6f} m of the coil-in (pitch {t.pitch_m:g} m) and reaches the turn "
+            f"circle at {t.head_at_turn_circle_s:.6f} s; the turn takes {t.turn_duration_s:.6f} s "
+            f"({t.turn_length_m:.6f} m), the head leaving it at {t.head_leaves_turn_s:.6f} s\n"
+            f"the tail has left the turn at {t.tail_leaves_turn_s:.6f} s, {t.tail_leaves_after_entry_s:.6f} s "
+            f"after the head entered it (head at {t.head_speed_mps:g} m/s, times from the start of the coil-in)")
+
+
 def print_run(model_path: Path, benches: int, answers: list[api.Answer], seconds: dict[int, float],
-              results: ResultSet) -> None:
-    """The run's lines on stdout: the model, each answer's report, the times, the files written."""
+              results: ResultSet, timeline=None) -> None:
+    """The run's lines on stdout: the model, each answer's report (or outcome), the show's timeline, the
+    times, the files written."""
     print(f"model: {model_path} ({benches} benches)")
     for answer in answers:
         print_report(answer)
+    if timeline is not None:
+        print(f"\nThe show's timeline\n{timeline_lines(timeline)}")
     print("\nanswered in " + ", ".join(f"question {q} {s:.3f} s" for q, s in seconds.items()))
     print(f"wrote {', '.join(str(results.final(f)) for f in results.files)} (run {results.run_id})")
     if results.moved_to is not None:
@@ -272,12 +300,12 @@ def print_run(model_path: Path, benches: int, answers: list[api.Answer], seconds
 
 
 def write_outputs(results: ResultSet, args, answers, dragon, scenario: Scenario, model_path: Path,
-                  parallel: bool = False) -> int:
+                  parallel: bool = False, timeline=None) -> int:
     """The set's files: summary.json, the clips (``--render``), the workbooks, the figures and the page; the
     run's exit status. With ``parallel``, a second process shares the workbooks, the figures and the page."""
     status = 0
     videos: list[Path] = []
-    books = write_summary(results, model_path, dragon.geometry.benches, answers)
+    books = write_summary(results, model_path, dragon.geometry.benches, answers, scenario, timeline)
     if args.render:
         status = render_default_clips(model_path, scenario, videos)
     if args.no_figures:
@@ -310,7 +338,7 @@ def write_figures_and_page(out_dir: Path, answers, dragon, scenario: Scenario, l
 
     figures.check_language(lang)
     folder = Path(out_dir) / FIGURES_DIR
-    names = figures.figure_names(answers)
+    names = figures.figure_names([a for a in answers if a.answered])    # (an outcome has no figure)
     # The page links the figures' files by name: whichever process writes it need not wait for them.
     written = [path for name in names for path in figures.figure_files(folder / name)]
     state = (out_dir, answers, dragon, scenario, lang, videos, model_path, written, books)

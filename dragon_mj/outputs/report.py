@@ -154,8 +154,9 @@ def _head_path(motion, times_s: np.ndarray) -> np.ndarray:
 
 
 def top_views(sim: DragonSim, scenario: Scenario, answers) -> list[TopView]:
-    """The coil-in view (to the termination when question 2 was answered) and the turn-around view (question 4 or 5)."""
-    by_question = {a.question: a for a in answers}
+    """The coil-in view (to the termination when question 2 was answered) and the turn-around view (question 4 or 5
+    answered); an outcome (no answer) shows no view of its own."""
+    by_question = {a.question: a for a in answers if getattr(a, "answered", True)}
     views = []
     if 1 in by_question or 2 in by_question:
         end = by_question[2].detail.time_s if 2 in by_question else scenario.q1_end_s
