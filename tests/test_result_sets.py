@@ -5,9 +5,11 @@ from __future__ import annotations
 
 import json
 import os
+import stat
 
 import pytest
 
+from conftest import one_error_line, run_command
 from dragon_mj.outputs.files import MANIFEST, RUN_ID, ResultSetError, publish_set
 
 
@@ -61,3 +63,33 @@ def test_a_run_leaves_a_sibling_folders_staging_alone(tmp_path):
 
 def test_new_run_ids_match_what_a_manifest_must_hold(tmp_path):
     assert RUN_ID.fullmatch(_publish(tmp_path / "res", "summary.json"))
+
+
+def _special_files(tmp_path):
+    """A FIFO, and (as root) a character device node, both inside tmp_path."""
+    fifo = tmp_path / "fifo.xml"
+    os.mkfifo(fifo)
+    made = [fifo]
+    if os.geteuid() == 0:
+        node = tmp_path / "null.xml"
+        os.mknod(node, 0o600 | stat.S_IFCHR, os.makedev(1, 3))      # as /dev/null, but here
+        made.append(node)
+    return made
+
+
+def test_the_model_command_never_replaces_a_device_or_fifo(tmp_path):
+    for target in _special_files(tmp_path):
+        before = os.lstat(target)
+        proc = run_command("dragon_mj.model", "--benches", "5", "--out", str(target), "--overwrite", cwd=tmp_path)
+        one_error_line(proc, "not a regular file")
+        after = os.lstat(target)
+        assert (after.st_mode, after.st_ino, after.st_rdev) == (before.st_mode, before.st_ino, before.st_rdev)
+
+
+def test_render_refuses_a_fifo_named_mp4_before_any_frame(tmp_path):
+    fifo = tmp_path / "clip.mp4"
+    os.mkfifo(fifo)
+    proc = run_command("dragon_mj.render", "--no-progress", "--start", "100", "--end", "100.1", "--fps", "10",
+                       "--out", str(fifo), cwd=tmp_path, timeout=60)
+    one_error_line(proc, "not a regular file")
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode) and sorted(os.listdir(tmp_path)) == ["clip.mp4"]

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from dragon_mj.cli.common import OneLineParser, signal_exit, signals_unwrapped
 from dragon_mj.model.generate import FLAGS, MAX_BENCHES, REPO_MODEL_PATH, DragonDesign, model_text
-from dragon_mj.outputs.files import write_text_atomic
+from dragon_mj.outputs.files import check_replaceable, write_text_atomic
 
 
 def generate(design: DragonDesign, out: Path) -> Path:
@@ -49,10 +49,9 @@ def main(argv: list[str] | None = None) -> int:
             out = REPO_MODEL_PATH if args.out is None else args.out
             if str(out) == "" or out.is_dir():
                 raise ValueError(f"--out {str(out)!r} is not a file name; give one ending in .xml")
+            check_replaceable(out)         # never a device or FIFO, with --overwrite or without
             text = model_text(design)
             if out.exists() and not args.overwrite:
-                if not out.is_file():
-                    raise ValueError(f"--out {out} is not a regular file")
                 if out.read_bytes() != text.encode("utf-8"):
                     raise ValueError(f"{out} exists and differs from the generated model (hand edits?); "
                                      "pass --overwrite to replace it, or choose another --out")

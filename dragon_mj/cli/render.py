@@ -17,6 +17,7 @@ from typing import Sequence
 from dragon_mj.cli.common import EXIT_BAD_INPUT, SCENARIO_FLAGS, OneLineParser, scenario_from_args, signal_exit, signals_unwrapped
 from dragon_mj.errors import DragonError
 from dragon_mj.scenario import Scenario
+from dragon_mj.outputs.files import check_replaceable
 from dragon_mj.outputs.render.cameras import CAMERAS
 from dragon_mj.outputs.render.clip import render_clip
 from dragon_mj.outputs.render.encode import EncodeError
@@ -113,6 +114,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         # (A signal can surface wrapped, by ctypes converting a GL call's arguments under EGL, say: the block
         # raises it as the signal.)
         with signals_unwrapped():
+            check_replaceable(spec.out_path())   # a device or FIFO named *.mp4 is refused before any frame
             scenario = scenario_from_args(args)
             result = render_clip(spec, args.model, scenario, progress=not args.no_progress)
     except (GLUnavailable, EncodeError) as err:

@@ -38,10 +38,26 @@ class ResultSetError(DragonError, OSError):
     """The output folder cannot take a new set (another run holds it, or it holds foreign files)."""
 
 
+class NotARegularFileError(DragonError, OSError):
+    """An output's path holds something that is not a file (a device, a FIFO, a socket): it is never replaced."""
+
+
+def check_replaceable(path: Path) -> None:
+    """Raise :class:`NotARegularFileError` unless ``path`` is absent, a regular file or a link (a link is
+    replaced itself, its target untouched)."""
+    with contextlib.suppress(FileNotFoundError):
+        mode = os.lstat(path).st_mode
+        if not (stat.S_ISREG(mode) or stat.S_ISLNK(mode)):
+            kind = "a folder" if stat.S_ISDIR(mode) else "not a regular file (a device, FIFO or socket)"
+            raise NotARegularFileError(f"{path} is {kind}; give the path of a file to write")
+
+
 @contextlib.contextmanager
 def atomic_path(path: Path) -> Iterator[Path]:
-    """Yield a temporary path beside ``path``; on success rename it to ``path``, else delete it."""
+    """Yield a temporary path beside ``path``; on success rename it to ``path``, else delete it. Refuses a
+    ``path`` that holds a folder, device, FIFO or socket (:func:`check_replaceable`), before anything is made."""
     path = Path(path)
+    check_replaceable(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     # The temporary file keeps the suffix: writers such as ffmpeg pick the format from it.
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".tmp" + path.suffix)
