@@ -47,6 +47,8 @@ class Scenario:
         time 0 when the head's front handle starts the turn.
       speed_limit_mps: largest allowed handle speed in question 5 (m/s).
       min_pitch_bounds_m: pitch range searched in question 3 (m).
+      margin_m: the clearance two non-neighbour benches must keep (m): closer than this counts as touching
+        in questions 2 to 5 (0: the contest's touching).
     """
 
     # Ranges: physically sensible bounds for a danced dragon (a pitch of a
@@ -67,6 +69,8 @@ class Scenario:
     speed_limit_mps: float = _param(2.0, "--speed-limit", "m/s", 1e-4, 1000.0,
                                     "largest allowed handle speed, question 5")
     min_pitch_bounds_m: tuple[float, float] = (0.30, 0.55)
+    margin_m: float = _param(0.0, "--margin", "m", 0.0, 1.0,
+                             "clearance benches must keep: closer counts as touching, questions 2 to 5")
 
     def validate(self) -> None:
         """Raise ScenarioError naming the first parameter out of range (its flag and the range)."""

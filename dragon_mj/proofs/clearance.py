@@ -4,7 +4,8 @@ The clearance c(t) is the smallest signed distance between two non-neighbour ben
 negative = overlap), read from MuJoCo. :class:`CoilScan` proves, interval by interval, that no contact can
 hide between two samples (rate bounds, conservative advancement, whole samples, then the failing pairs
 alone), or finds the first contact; where the whole samples go and each interval's verdict are in
-:mod:`dragon_mj.proofs.clearance_steps`. Derivation: ``docs/proofs/clearance-scan.md``.
+:mod:`dragon_mj.proofs.clearance_steps`. With a margin M it scans c(t) - M (a contact: closer than M; the
+rate bounds stand). Derivation: ``docs/proofs/clearance-scan.md``.
 """
 
 from __future__ import annotations
@@ -64,12 +65,16 @@ class CoilScan:
         and ``states(times, benches=k)`` (such as :class:`dragon_mj.kinematics.turn.TurnMotion`).
       fronts: scan only the pairs whose front bench is among the first ``fronts`` (0-based i < fronts), for a
         caller that proves the others (:func:`dragon_mj.proofs.coil_front.coil_scan`); all pairs when None.
+      margin_m: a contact is two benches closer than this (m): the scan certifies c(t) - margin_m. The
+        samples, dips and pair tasks hold distances less the margin; what the scan returns (events, traces,
+        local minima) holds the distances themselves.
     """
 
-    def __init__(self, sim: DragonSim, coil, fronts: int | None = None):
+    def __init__(self, sim: DragonSim, coil, fronts: int | None = None, margin_m: float = 0.0):
         self.sim = sim
         self.coil = coil
         self.fronts = fronts
+        self.margin_m = float(margin_m)
         self.geometry = sim.geometry
         self.whole_samples = 0
         self.pair_samples = 0
@@ -130,20 +135,21 @@ class CoilScan:
         padded = np.concatenate((rates[:1], rates, rates[-1:]))
         widened = np.maximum(np.maximum(padded[:-2], padded[1:-1]), padded[2:])
         detection = np.maximum(detection_m, DETECTION_SHARE * (1.0 + RATE_ALLOWANCE) * widened * step)
-        out = []
+        out, margin = [], self.margin_m
         for k in range(first, last):
             t = state.times_s[k]
             self.sim.set_pose(poses, k, kinematics=False)
-            self.sim.set_detection_distance(float(detection[k]))
+            self.sim.set_detection_distance(margin + float(detection[k]))
             # Capsule distances (lower bounds) will do for the farther pairs.
             with self._pair_filter():
-                self.sim.collide(exact_below_m=EXACT_SHARE * float(detection[k]))
+                self.sim.collide(exact_below_m=margin + EXACT_SHARE * float(detection[k]))
             found = self.sim.contacts()
             exact = np.ones(len(found.benches), dtype=bool) if found.exact is None else found.exact
-            out.append(WholeSample(float(t), float(rates[k]), found.detection_m, found.benches, found.distance_m, exact))
+            out.append(WholeSample(float(t), float(rates[k]), found.detection_m - margin, found.benches,
+                                   found.distance_m - margin, exact))
             self._trace.append((float(t), out[-1].value))
             if found.distance_m.size:
-                self._note(float(found.distance_m[0]), float(t), found.benches[0])
+                self._note(float(found.distance_m[0] - margin), float(t), found.benches[0])
             if stop_on_overlap and out[-1].value < 0:
                 break
         return out
@@ -153,11 +159,11 @@ class CoilScan:
         return contextlib.nullcontext() if self.fronts is None else self.sim.oracle.pairs_with_first(self.fronts)
 
     def pair_values(self, pairs: np.ndarray, times: np.ndarray) -> np.ndarray:
-        """Signed distances (m) of ``pairs`` (0-based, shape (P, 2)) at ``times``, shape (T, P)."""
+        """Signed distances (m) less the margin of ``pairs`` (0-based, shape (P, 2)) at ``times``, shape (T, P)."""
         return self._pair_groups([(np.asarray(pairs, dtype=int).reshape(-1, 2), np.atleast_1d(times))])[0]
 
     def _pair_groups(self, groups: list[tuple[np.ndarray, np.ndarray]]) -> list[np.ndarray]:
-        """Signed distances of each group's pairs at its times, on one chain solve for all.
+        """Signed distances less the margin of each group's pairs at its times, on one chain solve for all.
 
         A moment asked for by several groups (neighbouring intervals share
         their ends) is solved and posed once.
@@ -172,7 +178,8 @@ class CoilScan:
             out.append(np.empty((len(group_times), len(pairs))))
             rows.extend((len(out) - 1, r) for r in range(len(group_times)))
         by_moment = np.argsort(where, kind="stable")
-        posed = -1
+        posed, margin = -1, self.margin_m
+        distmax = PAIR_DISTMAX_M + margin
         for k in by_moment:
             if where[k] != posed:
                 posed = where[k]
@@ -180,7 +187,7 @@ class CoilScan:
             g, r = rows[k]
             pairs = groups[g][0]
             for p, (i, j) in enumerate(pairs):
-                out[g][r, p] = self.sim.board_distance(i, j, PAIR_DISTMAX_M)
+                out[g][r, p] = self.sim.board_distance(i, j, distmax) - margin
         for (pairs, group_times), values in zip(groups, out):
             best = np.unravel_index(np.argmin(values), values.shape)
             self._note(float(values[best]), float(group_times[best[0]]), pairs[best[1]])
@@ -188,7 +195,7 @@ class CoilScan:
         return out
 
     def _note(self, value: float, time_s: float, pair) -> None:
-        """Keep the smallest clearance seen (with its pair) as the closest approach."""
+        """Keep the smallest clearance less the margin seen (with its pair) as the closest approach."""
         if self._closest is None or value < self._closest.distance_m:
             self._closest = Event(time_s, (int(pair[0]), int(pair[1])), value)
 
@@ -251,9 +258,18 @@ class CoilScan:
         raise ScanError("whole samples could not be spaced closely enough")
 
     def _result(self, contact: Event | None) -> ScanResult:
-        closest = contact if contact is not None else self._closest
+        """The scan's result, its distances with the margin added back."""
+        contact = self._distance(contact)
+        closest = contact if contact is not None else self._distance(self._closest)
         trace = np.array(sorted(self._trace), dtype=float).reshape(-1, 2)
-        return ScanResult(contact, closest, self.whole_samples, self.pair_samples, (trace[:, 0], trace[:, 1]))
+        return ScanResult(contact, closest, self.whole_samples, self.pair_samples,
+                          (trace[:, 0], trace[:, 1] + self.margin_m))
+
+    def _distance(self, event: Event | None) -> Event | None:
+        """``event`` (its distance less the margin) with its distance (m)."""
+        if event is None:
+            return None
+        return Event(event.time_s, event.benches, event.distance_m + self.margin_m)
 
     def _run_tasks(self, tasks: list[PairTask], need_root: bool) -> Event | None:
         """Resolve the tasks (in time order) together; the first contact among them, or None."""
@@ -319,7 +335,7 @@ class CoilScan:
         changes); the scan itself never relies on it.
 
         Returns:
-          the smallest value found, its time and pair.
+          the smallest distance found (m, the margin not taken off), its time and pair.
         """
         pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
         best = None
@@ -334,7 +350,7 @@ class CoilScan:
             lo, hi = grid[max(m - 1, 0)], grid[min(m + 1, ZOOM_POINTS - 1)]
             if hi - lo <= tol_s:
                 break
-        return best
+        return self._distance(best)
 
     def vertex(self, found: Event, half_s: float = VERTEX_HALF_S) -> Event:
         """The moment of a smooth minimum found by :meth:`local_min`, to far better than its zoom: the vertex of
@@ -342,6 +358,7 @@ class CoilScan:
         distance curves up there and the vertex lies between them; else ``found``)."""
         pair = np.array([found.benches])
         t = found.time_s
+        # (The margin taken off all three distances leaves the parabola's vertex where it is.)
         before, at, after = self.pair_values(pair, np.array([t - half_s, t, t + half_s]))[:, 0]
         curve = before - 2.0 * at + after
         if not curve > 0:
@@ -350,4 +367,5 @@ class CoilScan:
         if abs(offset) >= half_s:
             return found
         moment = t + offset
-        return Event(float(moment), found.benches, float(self.pair_values(pair, np.array([moment]))[0, 0]))
+        return self._distance(Event(float(moment), found.benches,
+                                    float(self.pair_values(pair, np.array([moment]))[0, 0])))

@@ -30,22 +30,27 @@ FRONT_STEP = 16
 
 
 def coil_scan(sim: DragonSim, coil: CoilIn, start_s: float, end_s: float, keep_m: float = KEEP_M,
-              fronts_only: bool = False) -> CoilScan:
+              fronts_only: bool = False, margin_m: float = 0.0) -> CoilScan:
     """A clearance scan of ``coil`` for the window [start_s, end_s] (s): on its front benches where the module
     docstring's proof holds with ``keep_m`` (m), else on the whole dragon; with ``fronts_only``, of the front
-    pairs alone where the proof holds (for the first contact and the window's closest approach only)."""
+    pairs alone where the proof holds (for the first contact and the window's closest approach only).
+
+    With ``margin_m`` (m) a contact is two benches closer than it (:class:`CoilScan`'s margin): the pairs
+    left out are then proved at least ``margin_m + keep_m`` apart."""
     geometry = sim.geometry
     if not alike_behind_head(geometry) or geometry.benches < WALK_BENCHES + 2:
-        return CoilScan(sim, coil)
+        return CoilScan(sim, coil, margin_m=margin_m)
+    # (keep_m + 0.0 is keep_m: with no margin the proofs are today's to the bit.)
+    keep = margin_m + keep_m
     try:
-        near = benches_near_fronts(coil, start_s, end_s, within_m=keep_m)
+        near = benches_near_fronts(coil, start_s, end_s, within_m=keep)
     except ChainError:
-        return CoilScan(sim, coil)
+        return CoilScan(sim, coil, margin_m=margin_m)
     if near >= geometry.benches and not fronts_only:
-        return CoilScan(sim, coil)          # every bench is near: the whole dragon, and no walk needed
-    if not certify_coil_walk(geometry, coil, keep_m, start_s).proved:
-        return CoilScan(sim, coil)
+        return CoilScan(sim, coil, margin_m=margin_m)   # every bench is near: the whole dragon, no walk needed
+    if not certify_coil_walk(geometry, coil, keep, start_s).proved:
+        return CoilScan(sim, coil, margin_m=margin_m)
     front = sim.front(min(geometry.benches, round_up(near, FRONT_STEP)))
     motion = coil if front is sim else CoilIn(front.geometry, coil.scenario)
-    return CoilScan(front, motion, FRONTS if fronts_only else None)
+    return CoilScan(front, motion, FRONTS if fronts_only else None, margin_m=margin_m)
 

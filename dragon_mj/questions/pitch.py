@@ -2,7 +2,8 @@
 
 For a pitch p the coil-in starts as in question 1 and lasts until the head's front handle reaches the
 circle of radius ``scenario.turn_radius_m``; the pitch is feasible when no two non-neighbour benches touch
-at any moment of that (scanned by :class:`dragon_mj.proofs.clearance.CoilScan`). Feasibility need not be
+(come closer than ``scenario.margin_m``) at any moment of that (scanned by
+:class:`dragon_mj.proofs.clearance.CoilScan`). Feasibility need not be
 monotone in p: the range is scanned from the top down to the last sign change, the bracket refined on the
 smallest clearance of the close approaches at its ends, and the root checked by a full scan just above
 it. The method in full: docs/questions/pitch.md.
@@ -31,6 +32,9 @@ PITCH_TOL_M = 1e-10
 APPROACH_HALF_WINDOW_S = 2.0
 # Refinements (each a scan at the candidate) before giving up.
 MAX_REFINEMENTS = 8
+# With a margin M the top of the range searched is raised by this many M: benches a pitch apart on the spiral
+# need about M more pitch to keep M apart (twice that leaves room).
+MARGIN_RAISE = 2.0
 
 
 class MinPitchError(DragonError, RuntimeError):
@@ -48,9 +52,10 @@ class MinPitch:
       head_theta_rad: polar angle of the head's front handle then (rad, measured along the spiral).
       head_radius_m: its distance from the centre then (m).
       benches: the pair closest then, 1-based (head = 1).
-      clearance_m: their distance then (m), about 0.
+      clearance_m: their distance then (m), about the margin.
       end_time_s: when the head reaches the turn-around circle at this pitch (s).
       scanned: (pitch m, feasible) of every pitch of the scan, top down.
+      margin_m: the clearance kept (m; 0: no contact).
     """
 
     pitch_m: float
@@ -61,10 +66,14 @@ class MinPitch:
     clearance_m: float
     end_time_s: float
     scanned: tuple[tuple[float, bool], ...]
+    margin_m: float = 0.0
 
     def summary(self) -> dict:
-        """The answer as ``summary.json`` holds it: the minimum pitch (m)."""
-        return {"min_pitch_m": self.pitch_m}
+        """The answer as ``summary.json`` holds it: the minimum pitch (m), and the margin (m) when not 0."""
+        out = {"min_pitch_m": self.pitch_m}
+        if self.margin_m:
+            out["margin_m"] = self.margin_m
+        return out
 
 
 @dataclasses.dataclass(frozen=True)
@@ -80,6 +89,7 @@ class _Pitches:
 
     def __init__(self, sim: DragonSim, scenario: Scenario):
         self.sim, self.scenario = sim, scenario
+        self.margin_m = scenario.margin_m
 
     def coil(self, pitch_m: float) -> tuple[CoilIn, float]:
         """The coil-in at ``pitch_m`` and the time (s) its head reaches the turn-around circle.
@@ -100,7 +110,8 @@ class _Pitches:
         """Scan the whole coil-in at ``pitch_m`` (stopping at the first overlap found): its front pairs, where
         :func:`dragon_mj.proofs.coil_front.coil_scan` proves the others."""
         coil, end = self.coil(pitch_m)
-        return coil_scan(self.sim, coil, 0.0, end, fronts_only=True).scan(0.0, end, need_root=False, dips=dips)
+        return coil_scan(self.sim, coil, 0.0, end, fronts_only=True,
+                         margin_m=self.margin_m).scan(0.0, end, need_root=False, dips=dips)
 
     def head_theta(self, coil: CoilIn, time_s: float) -> float:
         """Polar angle of the head's front handle at ``time_s`` (rad)."""
@@ -117,15 +128,17 @@ class _Pitches:
         best = CoilScan(self.sim, coil).local_min(np.array([approach.benches]), lo, hi)
         return best, Dip(approach.benches, lo, hi, best.distance_m)
 
-    def margin(self, pitch_m: float, approaches: list[_Approach]) -> tuple[float, Event, list[Dip]]:
-        """m(p): the smallest distance over the followed approaches (m), where, and their windows."""
+    def room(self, pitch_m: float, approaches: list[_Approach]) -> tuple[float, Event, list[Dip]]:
+        """m(p): the smallest distance over the followed approaches less the margin (m), where, and their
+        windows."""
         found = [self.follow(pitch_m, a) for a in approaches]
         best = min(found, key=lambda f: f[0].distance_m)[0]
-        return best.distance_m, best, [dip for _, dip in found]
+        return best.distance_m - self.margin_m, best, [dip for _, dip in found]
 
 
 def find_min_pitch(sim: DragonSim, scenario: Scenario) -> MinPitch:
-    """The smallest pitch at which the head coils in to the turn-around circle with no contact on the way.
+    """The smallest pitch at which the head coils in to the turn-around circle with no contact on the way
+    (no two benches closer than ``scenario.margin_m``).
 
     Args:
       sim: the MuJoCo driver of the dragon (its boards' gaps are changed).
@@ -149,16 +162,17 @@ def find_min_pitch(sim: DragonSim, scenario: Scenario) -> MinPitch:
             approaches.append(approach)
     for _ in range(MAX_REFINEMENTS):
         root = _refine(pitches, approaches, p_lo, p_hi)
-        value, best, dips = pitches.margin(root, approaches)
-        check = pitches.scan(root, dips=tuple(d for d in dips if d.distance_m > 0))
+        value, best, dips = pitches.room(root, approaches)
+        margin = scenario.margin_m
+        check = pitches.scan(root, dips=tuple(d for d in dips if d.distance_m > margin))
         if check.contact is None and value > 0:
             coil, end = pitches.coil(root)
             vertex = CoilScan(sim, coil).vertex(best)
-            best = vertex if vertex.distance_m > 0 else best
+            best = vertex if vertex.distance_m > margin else best
             theta = pitches.head_theta(coil, best.time_s)
             i, j = best.benches
             return MinPitch(root, best.time_s, theta, coil.path.b * theta, (i + 1, j + 1), best.distance_m, end,
-                            tuple(scanned))
+                            tuple(scanned), margin)
         if check.contact is not None:
             event = check.contact
             approaches.append(_Approach(event.benches, pitches.head_theta(pitches.coil(root)[0], event.time_s)))
@@ -166,13 +180,20 @@ def find_min_pitch(sim: DragonSim, scenario: Scenario) -> MinPitch:
     raise MinPitchError(f"the minimum pitch between {p_lo} m and {p_hi} m did not settle")
 
 
+def pitch_range_m(scenario: Scenario) -> tuple[float, float]:
+    """The pitch range question 3 searches (m): ``scenario.min_pitch_bounds_m``, its top raised by
+    ``MARGIN_RAISE`` times the margin."""
+    lo, hi = scenario.min_pitch_bounds_m
+    return lo, hi + MARGIN_RAISE * scenario.margin_m
+
+
 def _last_sign_change(pitches: _Pitches, scenario: Scenario):
-    """Scan pitches from the top of the range down to the first infeasible one.
+    """Scan pitches from the top of the range (:func:`pitch_range_m`) down to the first infeasible one.
 
     Returns:
       (feasible pitch, its scan, infeasible pitch below it, its scan, [(pitch, feasible), ...]).
     """
-    lo, hi = scenario.min_pitch_bounds_m
+    lo, hi = pitch_range_m(scenario)
     # Below this pitch the head starts inside the turn-around circle (it starts start_turn pitches out).
     inside = scenario.turn_radius_m / scenario.start_turn
     if inside >= hi:
@@ -190,8 +211,9 @@ def _last_sign_change(pitches: _Pitches, scenario: Scenario):
         scanned.append((float(pitch), feasible))
         if not feasible:
             if above is None:
+                meet = f"come within {scenario.margin_m:g} m of each other" if scenario.margin_m else "touch"
                 raise MinPitchError(f"the top of the pitch range, {hi} m, is not feasible: "
-                                    "benches touch before the head reaches the turn-around circle even there; "
+                                    f"benches {meet} before the head reaches the turn-around circle even there; "
                                     "use narrower or shorter benches, or a larger --turn-diameter")
             return above[0], above[1], float(pitch), result, scanned
         above = (float(pitch), result)
@@ -205,14 +227,14 @@ def _last_sign_change(pitches: _Pitches, scenario: Scenario):
 
 def _refine(pitches: _Pitches, approaches: list[_Approach], p_lo: float, p_hi: float) -> float:
     """The feasible end of the root of m(p) in [p_lo, p_hi], to ``PITCH_TOL_M`` (m)."""
-    f_hi, _, _ = pitches.margin(p_hi, approaches)
-    f_lo, _, _ = pitches.margin(p_lo, approaches)
+    f_hi, _, _ = pitches.room(p_hi, approaches)
+    f_lo, _, _ = pitches.room(p_lo, approaches)
     if not (f_hi > 0 > f_lo):
         # The followed approaches do not change sign across the bracket: bisect on full scans.
         return _bisect_on_scans(pitches, p_lo, p_hi)
-    root = brent_root(lambda p: pitches.margin(p, approaches)[0], p_hi, p_lo, f_hi, f_lo, PITCH_TOL_M)
+    root = brent_root(lambda p: pitches.room(p, approaches)[0], p_hi, p_lo, f_hi, f_lo, PITCH_TOL_M)
     for _ in range(8):
-        if pitches.margin(root, approaches)[0] > 0:
+        if pitches.room(root, approaches)[0] > 0:
             return root
         root += PITCH_TOL_M
     return min(root, p_hi)

@@ -7,9 +7,9 @@ the tail's rear handle has left the S-curve), in the head's arc length:
    circle inside the start of the coil-in;
 2. continuity (:mod:`dragon_mj.proofs.continuity`): every handle follows the
    path without a jump or a fold;
-3. clearance: the certified MuJoCo scan of :mod:`dragon_mj.proofs.clearance`
-   (the one question 2 uses) finds no contact between non-neighbour benches,
-   and its closest approach, minimised locally, is the smallest clearance.
+3. clearance: the certified MuJoCo scan of :mod:`dragon_mj.proofs.clearance` (the one question 2 uses)
+   finds no two non-neighbour benches closer than the scenario's margin (0: no contact), and its closest
+   approach, minimised locally, is the smallest clearance.
 
 Everything is computed with the head at 1 m/s (times are arc lengths) and
 reported at the scenario's head speed.
@@ -49,7 +49,8 @@ class TurnInfeasibleError(DragonError, ValueError):
     Attributes:
       bench: the 1-based bench concerned (head = 1), or None for the S-curve itself.
       time_s: the moment (s, time 0 when the head starts the turn, at the scenario's head speed), or None.
-      reason: ``"fold"``, ``"jump"``, ``"contact"`` or ``"geometry"``.
+      reason: ``"fold"``, ``"jump"``, ``"contact"``, ``"margin"`` (two benches closer than the scenario's
+        margin) or ``"geometry"``.
       other_bench: for a contact, the other bench (1-based).
     """
 
@@ -72,6 +73,7 @@ class TurnCheck:
       clearance_method: ``"front benches and bench 1's walk"`` (:mod:`dragon_mj.proofs.probe` and
         :mod:`dragon_mj.proofs.walk`), ``"front benches and strands"`` (the same with
         :mod:`dragon_mj.proofs.strands`) or ``"whole-dragon scan"`` (:mod:`dragon_mj.proofs.clearance`).
+      margin_m: the margin the clearance keeps (m; 0: no contact).
     """
 
     min_clearance_m: float
@@ -80,12 +82,16 @@ class TurnCheck:
     window_s: tuple[float, float]
     continuity_samples: int
     clearance_method: str
+    margin_m: float = 0.0
 
     def summary(self) -> dict:
-        """The values ``summary.json`` ``q4`` gains."""
-        return {"feasible": True, "min_clearance_m": self.min_clearance_m,
-                "min_clearance_time_s": self.min_clearance_time_s,
-                "min_clearance_benches": list(self.min_clearance_benches)}
+        """The values ``summary.json`` ``q4`` gains (the margin, m, when it is not 0)."""
+        out = {"feasible": True, "min_clearance_m": self.min_clearance_m,
+               "min_clearance_time_s": self.min_clearance_time_s,
+               "min_clearance_benches": list(self.min_clearance_benches)}
+        if self.margin_m:
+            out["margin_m"] = self.margin_m
+        return out
 
 
 def scan_horizon_s(motion, start_s: float, end_s: float) -> float | None:
@@ -244,15 +250,32 @@ def check_turn(sim: DragonSim, scenario: Scenario) -> TurnCheck:
             f"bench {number} ({bench_name(number, benches)}) cannot follow the S-curve continuously: {why}; "
             "use a larger --turn-diameter, a --radius-ratio nearer 1 or shorter benches",
             bench=number, time_s=t, reason=gap.kind)
-    scan = CoilScan(sim, motion)
+    margin = scenario.margin_m
+    scan = CoilScan(sim, motion, margin_m=margin)
     contact, best, method = _clearance(scan, start, end)
     if contact is not None:
         i, j = (b + 1 for b in contact.benches)
         t = contact.time_s / speed
+        if margin:
+            raise _margin_refusal(contact, margin, speed, benches, "first comes within the margin of")
         raise TurnInfeasibleError(
             f"bench {i} ({bench_name(i, benches)}) touches bench {j} ({bench_name(j, benches)}) at {t:.6f} s "
             f"into the turn; use a larger --turn-diameter or --turn-pitch",
             bench=i, time_s=t, reason="contact", other_bench=j)
+    if margin and best.distance_m < margin:
+        raise _margin_refusal(best, margin, speed, benches, "comes closest to")
     i, j = (b + 1 for b in best.benches)
     return TurnCheck(float(best.distance_m), float(best.time_s / speed), (i, j), (start / speed, end / speed),
-                     continuity.samples, method)
+                     continuity.samples, method, margin)
+
+
+def _margin_refusal(event, margin_m: float, speed_mps: float, benches: int, how: str) -> TurnInfeasibleError:
+    """The refusal of a turn on which two benches come closer than ``margin_m`` (m): ``event`` (0-based pair,
+    moment at 1 m/s) is where they do, as ``how`` says (its distance is what they keep then)."""
+    i, j = (b + 1 for b in event.benches)
+    t = event.time_s / speed_mps
+    return TurnInfeasibleError(
+        f"bench {i} ({bench_name(i, benches)}) {how} bench {j} ({bench_name(j, benches)}) at {t:.6f} s into "
+        f"the turn ({event.distance_m:.6f} m apart; the margin is {margin_m:g} m, --margin); use a "
+        "larger --turn-diameter or --turn-pitch, or a smaller --margin",
+        bench=i, time_s=t, reason="margin", other_bench=j)
