@@ -10,6 +10,7 @@ from __future__ import annotations
 
 
 
+import argparse
 import sys
 from pathlib import Path
 
@@ -18,6 +19,13 @@ from dragon_mj.errors import DragonError
 from dragon_mj.outputs.sweep.axes import parameters
 from dragon_mj.outputs.sweep.engine import MAX_CONFIGURATIONS, SweepError, default_workers, plan, run_sweep
 from dragon_mj.outputs.sweep.task import SWEEP_QUESTIONS
+
+
+def _folder(text: str) -> Path:
+    """``--out``'s folder; an empty or blank name is refused (it would write into the current folder)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("an empty name is not a folder; give one, like --out sweeps/width")
+    return Path(text)
 
 
 def _parser() -> OneLineParser:
@@ -29,7 +37,8 @@ def _parser() -> OneLineParser:
                "(--body-length 1.8:2.6:0.1); flags not given keep their defaults, and --tail-length, "
                "when not given, follows --body-length. Results land in DIR/parts/ as they finish: "
                "the same command again computes only what is missing.")
-    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--out", type=_folder, required=True,
+                   help="output folder (a new one, or one a sweep wrote: it holds only the sweep's files)")
     p.add_argument("--questions", default="2",
                    help=f"comma-separated, of {','.join(map(str, SWEEP_QUESTIONS))} (default: %(default)s)")
     p.add_argument("--workers", type=int, default=None,

@@ -24,6 +24,7 @@ import pandas as pd
 
 from dragon_mj.errors import DragonError
 from dragon_mj.outputs.sweep.axes import Axis, AxisError, Configuration, grid, parse_axes
+from dragon_mj.outputs.sweep.folder import check_folder, record
 from dragon_mj.outputs.sweep.store import Parts, table, write_tables
 from dragon_mj.outputs.sweep.task import SWEEP_QUESTIONS, answer_configuration, one_line
 
@@ -159,6 +160,8 @@ def run_sweep(axes: Mapping[str, object], questions=(2,), out: str | Path | None
     out = None if out is None else Path(out)
     if out is not None and out.exists() and not out.is_dir():
         raise SweepError(f"--out {out} is a file; give a folder")
+    if out is not None:
+        check_folder(out)
     say = log or (lambda line: None)
     parts = Parts(out)
     todo = [(c, parts.missing(c, qs)) for c in configs]
@@ -194,6 +197,7 @@ def run_sweep(axes: Mapping[str, object], questions=(2,), out: str | Path | None
 
             drawn, note = draw(out / "figures", parsed, frame, qs)
             files += drawn
+        record(out, files)
     return SweepResult(table=frame, files=files, figures_note=note, computed=len(todo), reused=reused,
                        internal_errors=internal, wall_s=wall_s, compute_s=compute_s, build_s=build_s,
                        workers=n_workers)
