@@ -36,6 +36,9 @@ HANDLE_GROUP = 2
 # the benches (its constants, mj_setConst, over every hinge): 20,000 would take
 # over a minute (see README's scaling table).
 MAX_BENCHES = 5_000
+# Every size of a bench (m): below a centimetre MuJoCo's compile refuses the geoms, and far above a board's
+# length the hole offsets are lost in the XML's digits (a 1e6 m board read back without its reach).
+SIZE_RANGE_M = (0.01, 100.0)
 # MuJoCo's arena per bench (bytes): MuJoCo's default sizing grows as the square
 # of the degrees of freedom (1.8 GB at 1,000 free bodies); this holds the
 # equality rows and the contacts of a posed dragon with room to spare.
@@ -105,6 +108,9 @@ class DragonDesign:
             value = getattr(self, field)
             if not (math.isfinite(value) and value > 0):
                 raise ValueError(f"{label(field)} must be a finite positive length in metres, got {value}")
+            if not SIZE_RANGE_M[0] <= value <= SIZE_RANGE_M[1]:
+                raise ValueError(f"{label(field)} must be from {SIZE_RANGE_M[0]:g} to {SIZE_RANGE_M[1]:g} m "
+                                 f"(a bench a person carries), got {value:g}")
         for kind in ("head", "body", "tail"):
             field = f"{kind}_length_m"
             length = getattr(self, field)

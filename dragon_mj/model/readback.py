@@ -15,7 +15,7 @@ import numpy as np
 from dragon_mj.errors import DragonError
 from dragon_mj.kinematics.benches import DragonGeometry
 
-BODY_NAME = re.compile(r"^body_(\d+)$")
+BODY_NAME = re.compile(r"^body_([0-9]+)$")   # ASCII digits only: int() reads others too
 
 
 class ModelError(DragonError, ValueError):

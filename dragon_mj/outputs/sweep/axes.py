@@ -145,9 +145,11 @@ def parse_values(parameter: Parameter, text: str) -> tuple:
         count = int((stop - start) / step) + 1
         numbers = [start + k * step for k in range(count)]
     else:
-        numbers = [_number(p, parameter) for p in text.split(",") if p.strip()]
-        if not numbers:
+        if not text.strip():
             raise AxisError(f"{parameter.flag}: no values in '{text}'")
+        if any(not p.strip() for p in text.split(",")):
+            raise AxisError(f"{parameter.flag}: an empty value in '{text}' (two commas together, or one at an end)")
+        numbers = [_number(p, parameter) for p in text.split(",")]
     if parameter.integer:
         if any(n != n.to_integral_value() for n in numbers):
             raise AxisError(f"{parameter.flag} takes whole numbers, got '{text}'")

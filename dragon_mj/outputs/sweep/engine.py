@@ -74,9 +74,7 @@ def parse_questions(questions) -> list[int]:
     out = []
     for item in items:
         text = str(item).strip()
-        if not text:
-            continue
-        if not text.isdigit() or int(text) not in SWEEP_QUESTIONS:
+        if not (text.isascii() and text.isdigit()) or int(text) not in SWEEP_QUESTIONS:
             raise SweepError(f"a sweep answers questions {', '.join(map(str, SWEEP_QUESTIONS))} "
                              f"(one number a configuration), not '{text}'")
         if int(text) not in out:

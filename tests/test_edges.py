@@ -1,0 +1,35 @@
+"""Inputs at the edges that the flags' parsers used to let through (issue 27, attacks 21, 26, 32): each is now
+one line and exit status 2 before any work, or refused by the reader in one line."""
+
+from __future__ import annotations
+
+import pytest
+
+from conftest import DEFAULT_MODEL, one_error_line, run_command
+
+
+@pytest.mark.parametrize("flag, value", [("--head-length", "1e308"), ("--width", "1e-12"),
+                                         ("--body-length", "1e6"), ("--hole-offset", "0.001")])
+def test_the_model_command_refuses_sizes_no_bench_has(tmp_path, flag, value):
+    one_error_line(run_command("dragon_mj.model", "--benches", "5", flag, value, "--out", "m.xml", cwd=tmp_path),
+                   flag)
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--pitch", "0.5,,0.6"], ["--pitch", "empty value"]),
+    (["--pitch", "0.5,"], ["--pitch", "empty value"]),
+    (["--questions", "\uff12", "--pitch", "0.5"], ["\uff12"]),          # a full-width 2
+    (["--questions", "2,", "--pitch", "0.5"], ["questions"])])
+def test_the_sweep_refuses_empty_values_and_other_digits(tmp_path, args, words):
+    one_error_line(run_command("dragon_mj.sweep", "--out", "out", *args, cwd=tmp_path), *words)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_body_numbered_in_full_width_digits_is_one_line(tmp_path):
+    model = tmp_path / "dragon.xml"
+    model.write_text(DEFAULT_MODEL.read_text().replace('name="body_001"', 'name="body_\uff10\uff10\uff11"'))
+    proc = run_command("dragon_mj.run", "--model", str(model), "--questions", "1", "--no-figures", "--out", "o",
+                       cwd=tmp_path)
+    one_error_line(proc, "body_")
+    assert "Traceback" not in proc.stderr and not (tmp_path / "o").exists()
