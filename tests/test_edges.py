@@ -33,3 +33,29 @@ def test_a_body_numbered_in_full_width_digits_is_one_line(tmp_path):
                        cwd=tmp_path)
     one_error_line(proc, "body_")
     assert "Traceback" not in proc.stderr and not (tmp_path / "o").exists()
+
+
+def _links_edited(tmp_path, old: str, new: str):
+    text = DEFAULT_MODEL.read_text()
+    assert old in text
+    model = tmp_path / "dragon.xml"
+    model.write_text(text.replace(old, new, 1))
+    return run_command("dragon_mj.run", "--model", str(model), "--questions", "1", "--no-figures", "--out", "o",
+                       cwd=tmp_path)
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ('site2="body_001_front"', 'site2="body_002_front"', ["head", "body_001", "not linked"]),
+    ("<equality>", "<equality><connect site1=\"body_003_rear\" site2=\"body_009_front\" />", ["not a bench's"]),
+])
+def test_links_between_the_wrong_handles_are_refused(tmp_path, old, new, words):
+    one_error_line(_links_edited(tmp_path, old, new), *words)
+
+
+def test_a_model_without_equalities_is_one_line(tmp_path):
+    import re
+    model = tmp_path / "dragon.xml"
+    model.write_text(re.sub(r"<equality>.*?</equality>", "", DEFAULT_MODEL.read_text(), flags=re.S))
+    proc = run_command("dragon_mj.run", "--model", str(model), "--questions", "1", "--no-figures", "--out", "o",
+                       cwd=tmp_path)
+    one_error_line(proc, "not linked")

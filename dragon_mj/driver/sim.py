@@ -25,6 +25,7 @@ import mujoco
 import numpy as np
 
 from dragon_mj.driver.bench_joints import bench_joints
+from dragon_mj.driver.links import check_links
 from dragon_mj.driver.collision import CCD_TOLERANCE, Clearance, CollisionOracle, Contacts, box_contacts
 from dragon_mj.kinematics.benches import DragonGeometry
 from dragon_mj.model.readback import ModelError, read_geometry
@@ -115,6 +116,7 @@ class DragonSim:
         self._front_site = _ids(model, mujoco.mjtObj.mjOBJ_SITE, names, "_front")
         self._rear_site = _ids(model, mujoco.mjtObj.mjOBJ_SITE, names, "_rear")
         self._handle_sites = np.concatenate((self._front_site[:1], self._rear_site))
+        check_links(model, names, self._front_site, self._rear_site)
         self.frames = BenchFrames.from_model(model, self._front_site, self._rear_site)
         # A bench's slide coordinates are its displacement from the body's position in the file.
         self._offset = np.zeros((len(names), 3))

@@ -50,6 +50,8 @@ def check_finite(model: mujoco.MjModel) -> None:
     for obj, prefix, attributes in _FINITE:
         for attribute in attributes:
             values = np.asarray(getattr(model, f"{prefix}_{attribute}"))
+            if values.size == 0:            # a model with none of these (no equality, say)
+                continue
             bad = np.flatnonzero(~np.all(np.isfinite(values.reshape(len(values), -1)), axis=1))
             if bad.size:
                 i = int(bad[0])
