@@ -42,21 +42,42 @@ def test_the_answers_beside_are_the_answers_in_one_process(dragon, answers):
     assert got[1].detail.pitch_m == answers(3).detail.pitch_m
 
 
-@pytest.mark.parametrize("change, first", [({"turn_diameter_m": 30.0}, 3),      # 3 and 4 fail: 3's error
-                                           ({"head_speed_mps": 50.0}, 1),       # 1 fails, 3 is still computing
-                                           ({"radius_ratio": 20.0}, 4)])        # only 4 fails
-def test_the_error_is_the_first_failing_questions_as_in_one_process(dragon, change, first):
-    scenario = dataclasses.replace(Scenario(), **change)
+@pytest.mark.parametrize("failing, first", [((3, 4), 3),      # 3 and 4 fail: 3's error
+                                            ((1,), 1),        # 1 fails, 3 is still computing
+                                            ((4,), 4)])       # only 4 fails
+def test_the_error_is_the_first_failing_questions_as_in_one_process(dragon, monkeypatch, failing, first):
+    for q in failing:                               # (errors that are no outcome: docs/outcomes.md)
+        def broken(*args, q=q):
+            raise DragonError(f"no answer to question {q}")
+
+        monkeypatch.setitem(run.api.QUESTIONS, q, broken)    # the second process is a fork: it has it too
     questions = [1, 3, 4]
     with pytest.raises(run.QuestionFailed) as alone:
-        run.answer_all(dragon, scenario, questions)
-    worker, coming = run.start_beside(dragon, scenario, questions)
+        run.answer_all(dragon, Scenario(), questions)
+    worker, coming = run.start_beside(dragon, Scenario(), questions)
     try:
         with pytest.raises(run.QuestionFailed) as together:
-            run.answer_all(dragon, scenario, questions, coming)
+            run.answer_all(dragon, Scenario(), questions, coming)
     finally:
         worker.terminate()
     assert str(together.value) == str(alone.value) and str(alone.value).startswith(f"question {first}: ")
+
+
+@pytest.mark.parametrize("change, statuses", [
+    ({"turn_diameter_m": 30.0}, ["answered", "no_minimum_pitch", "answered"]),   # 3 beside has the outcome
+    ({"pitch_m": 0.3}, ["reaches_centre", "answered", "answered"]),              # 1 has it, 3 is still computing
+    ({"radius_ratio": 20.0}, ["answered", "answered", "infeasible"])])          # only 4 has it
+def test_the_outcomes_beside_are_those_in_one_process(dragon, change, statuses):
+    scenario = dataclasses.replace(Scenario(), **change)
+    questions = [1, 3, 4]
+    alone, _ = run.answer_all(dragon, scenario, questions)
+    worker, coming = run.start_beside(dragon, scenario, questions)
+    try:
+        together, _ = run.answer_all(dragon, scenario, questions, coming)
+    finally:
+        worker.terminate()
+    assert [a.status for a in alone] == [a.status for a in together] == statuses
+    assert [a.summary for a in alone] == [a.summary for a in together]
 
 
 def test_a_dragon_error_in_the_second_process_is_one_line_and_a_bug_keeps_its_traceback(dragon, monkeypatch,

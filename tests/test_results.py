@@ -53,7 +53,8 @@ def test_summary_json(batch):
     summary = json.loads((batch / "summary.json").read_text())
     assert summary["benches"] == 223
     assert summary["model"] == str(DEFAULT_MODEL.resolve())
-    assert summary["q1"] == {"pitch_m": 0.55, "head_speed_mps": 1.0, "times_s": [0.0, 300.0]}
+    assert summary["q1"] == {"status": "answered", "pitch_m": 0.55, "head_speed_mps": 1.0, "times_s": [0.0, 300.0]}
+    assert summary["margin_m"] == 0.0 and "timeline" not in summary      # (the timeline: with question 4 or 5)
 
 
 def test_api_returns_template_labelled_frames(answers, templates):
