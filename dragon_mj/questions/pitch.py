@@ -33,8 +33,9 @@ APPROACH_HALF_WINDOW_S = 2.0
 # Refinements (each a scan at the candidate) before giving up.
 MAX_REFINEMENTS = 8
 # With a margin M the top of the range searched is raised by this many M: benches a pitch apart on the spiral
-# need about M more pitch to keep M apart (twice that leaves room).
-MARGIN_RAISE = 2.0
+# need about M more pitch to keep M apart (the default dragon's minimum pitch grows by 0.10, 0.30 and 0.99 m
+# with margins of 0.1, 0.3 and 1 m); a quarter more leaves room.
+MARGIN_RAISE = 1.25
 
 
 class MinPitchError(DragonError, RuntimeError):
@@ -125,7 +126,8 @@ class _Pitches:
         hi = min(end, centre + APPROACH_HALF_WINDOW_S)
         if not lo < hi:
             lo, hi = max(0.0, end - 2 * APPROACH_HALF_WINDOW_S), end
-        best = CoilScan(self.sim, coil).local_min(np.array([approach.benches]), lo, hi)
+        # (With a margin the scan's distances reach that much farther: MuJoCo's cap is raised by it.)
+        best = CoilScan(self.sim, coil, margin_m=self.margin_m).local_min(np.array([approach.benches]), lo, hi)
         return best, Dip(approach.benches, lo, hi, best.distance_m)
 
     def room(self, pitch_m: float, approaches: list[_Approach]) -> tuple[float, Event, list[Dip]]:
@@ -167,7 +169,7 @@ def find_min_pitch(sim: DragonSim, scenario: Scenario) -> MinPitch:
         check = pitches.scan(root, dips=tuple(d for d in dips if d.distance_m > margin))
         if check.contact is None and value > 0:
             coil, end = pitches.coil(root)
-            vertex = CoilScan(sim, coil).vertex(best)
+            vertex = CoilScan(sim, coil, margin_m=margin).vertex(best)
             best = vertex if vertex.distance_m > margin else best
             theta = pitches.head_theta(coil, best.time_s)
             i, j = best.benches
