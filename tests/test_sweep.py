@@ -38,8 +38,10 @@ def cluster():
 
 
 def _reference(design: dict, scenario: dict, question: int) -> dict:
-    """One single API call, as ``run`` makes it."""
-    return api.QUESTIONS[question](api.from_design(DragonDesign(**design)), Scenario(**scenario)).summary
+    """One single API call, as ``run`` makes it (its ``status`` left out: the sweep's rows have their own)."""
+    answer = api.QUESTIONS[question](api.from_design(DragonDesign(**design)), Scenario(**scenario))
+    assert answer.answered, answer.summary
+    return {k: v for k, v in answer.summary.items() if k != "status"}
 
 
 # -- axes -------------------------------------------------------------------------------------------
