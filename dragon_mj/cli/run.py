@@ -292,7 +292,8 @@ def print_run(model_path: Path, benches: int, answers: list[api.Answer], seconds
         print_report(answer)
     if timeline is not None:
         print(f"\nThe show's timeline\n{timeline_lines(timeline)}")
-    print("\nanswered in " + ", ".join(f"question {q} {s:.3f} s" for q, s in seconds.items()))
+    status = {a.question: "" if a.answered else f" ({a.status})" for a in answers}
+    print("\nanswered in " + ", ".join(f"question {q}{status[q]} {s:.3f} s" for q, s in seconds.items()))
     print(f"wrote {', '.join(str(results.final(f)) for f in results.files)} (run {results.run_id})")
     if results.moved_to is not None:
         print(f"moved the earlier results into {results.moved_to}, since this run does not rewrite "
