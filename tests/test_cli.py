@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import subprocess
 
 import pytest
@@ -74,15 +76,24 @@ def test_help_works():
     assert proc.returncode == 0 and "--turn-diameter" in proc.stdout
 
 
-def test_benches_colliding_at_the_start(tmp_path):
-    proc = run_cli("--questions", "2", "--pitch", "0.3", "--out", str(tmp_path / "o"))
-    one_error_line(proc, "already overlap", "--pitch")
-    assert not (tmp_path / "o").exists()
+def _outcome(proc, out, question: int) -> dict:
+    """A run whose question has an outcome, not an answer: exit 0, the set written, the outcome in summary.json."""
+    assert proc.returncode == 0 and proc.stderr == "", proc.stderr
+    return json.loads((out / "summary.json").read_text())[f"q{question}"]
 
 
-def test_head_reaching_the_centre_is_a_clear_error(tmp_path):
-    proc = run_cli("--questions", "1", "--start-turn", "1", "--out", str(tmp_path / "o"))
-    one_error_line(proc, "centre")
+def test_benches_colliding_at_the_start_is_an_outcome(tmp_path):
+    out = tmp_path / "o"
+    q2 = _outcome(run_cli("--questions", "2", "--pitch", "0.3", "--no-figures", "--out", str(out)), out, 2)
+    assert q2["status"] == "colliding_at_start" and "already overlap" in q2["reason"] and "--pitch" in q2["reason"]
+    assert not (out / "result2.xlsx").exists()
+
+
+def test_head_reaching_the_centre_is_an_outcome(tmp_path):
+    out = tmp_path / "o"
+    q1 = _outcome(run_cli("--questions", "1", "--start-turn", "1", "--no-figures", "--out", str(out)), out, 1)
+    assert q1["status"] == "reaches_centre" and "centre" in q1["reason"]
+    assert q1["centre_time_s"] == pytest.approx(1.860674, abs=1e-6) and not (out / "result1.xlsx").exists()
 
 
 @pytest.mark.parametrize("args", [[], ["--render"], ["--sweep"]])

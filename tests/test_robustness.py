@@ -102,7 +102,8 @@ def test_every_flag_has_a_documented_range_holding_its_default_and_the_tested_va
     for field in flag_fields():
         low, high = field.metadata["range"]
         assert field.metadata["flag"].startswith("--") and field.metadata["help"]
-        assert low < getattr(defaults, field.name) < high
+        assert low <= getattr(defaults, field.name) < high and (low < getattr(defaults, field.name)
+                                                               or field.name == "margin_m")   # 0: touching
     for variant in (Scenario(pitch_m=0.6, head_speed_mps=1.5), Scenario(pitch_m=3.0), Scenario(head_speed_mps=2.0),
                     Scenario(pitch_m=0.6, turn_pitch_m=1.8)):
         variant.validate()
@@ -138,11 +139,15 @@ def test_an_empty_out_is_refused(tmp_path):
     assert not list(tmp_path.iterdir())
 
 
-def test_a_failed_question_is_one_line_naming_it(tmp_path):
+def test_a_question_without_an_answer_is_an_outcome_beside_the_answered(tmp_path):
     # Question 1 is answered, question 2 has no answer: the wide coil never touches before the centre.
-    line = one_line(dragon_run("--questions", "1,2", "--pitch", "1", "--out", "o", cwd=tmp_path))
-    assert line.startswith("error: question 2: ") and "no termination" in line, line
-    assert not list(tmp_path.iterdir())
+    proc = dragon_run("--questions", "1,2", "--pitch", "1", "--out", "o", cwd=tmp_path)
+    assert proc.returncode == 0 and proc.stderr == "", proc.stderr
+    assert "Question 2: termination: no_contact" in proc.stdout
+    summary = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert summary["q1"]["status"] == "answered" and (tmp_path / "o" / "result1.xlsx").is_file()
+    assert summary["q2"]["status"] == "no_contact" and "no termination" in summary["q2"]["reason"]
+    assert not (tmp_path / "o" / "result2.xlsx").exists()
 
 
 def test_a_folder_holding_other_files_is_refused_and_left_alone(tmp_path):
