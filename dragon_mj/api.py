@@ -47,7 +47,7 @@ ANSWERED = "answered"
 OUTCOMES = {
     "reaches_centre": ((1,), "the head reaches the spiral centre before the question-1 end time"),
     "colliding_at_start": ((2,), "two benches already overlap at time 0"),
-    "no_contact": ((2,), "no two benches touch before the head reaches the spiral centre"),
+    "no_contact": ((2,), "no two benches touch (come within the margin) before the head reaches the spiral centre"),
     "no_minimum_pitch": ((3,), "no pitch of the range searched is the minimum: none feasible, all feasible, "
                                "the head starting inside the turn circle, or a root that did not settle"),
     "infeasible": ((4, 5), "the benches cannot follow the turn-around: a fold, a jump, a contact or an "
@@ -185,14 +185,30 @@ def _motion_tables(state) -> dict[str, pd.DataFrame]:
     return {tables.POSITION_SHEET: tables.position_table(state), tables.SPEED_SHEET: tables.speed_table(state)}
 
 
+def _kept(scenario: Scenario) -> str:
+    """What the coil-in keeps, in words: no contact, or the margin."""
+    return f"keeping at least {scenario.margin_m:g} m between benches (--margin)" if scenario.margin_m else "with no contact"
+
+
+def _apart(scenario: Scenario) -> str:
+    """What the turn keeps, in words."""
+    return (f"no two benches come within {scenario.margin_m:g} m (--margin)" if scenario.margin_m
+            else "no two benches touch")
+
+
+def _metres(value_m: float, scenario: Scenario) -> str:
+    """A closest approach: at a margin it is the margin to the scan's tolerance (micrometres shown)."""
+    return f"{value_m:.6f} m" if scenario.margin_m else f"{value_m:.2e} m"
+
+
 @_with_outcomes(2)
 def question2(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     """Termination: the first moment two benches touch while coiling in, and every handle then."""
     term = find_termination(dragon, scenario)
     benches = dragon.geometry.benches
     i, j = term.benches
-    lines = (f"termination at {term.time_s:.6f} s: bench {i} ({tables.bench_name(i, benches)}) touches "
-             f"bench {j} ({tables.bench_name(j, benches)})")
+    lines = (f"termination at {term.time_s:.6f} s: bench {i} ({tables.bench_name(i, benches)}) "
+             f"{term.contact_words} bench {j} ({tables.bench_name(j, benches)})")
     snapshot = tables.snapshot_table(term.state)
     return Answer(
         question=2,
@@ -213,7 +229,8 @@ def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     i, j = found.benches
     benches = dragon.geometry.benches
     lines = (f"minimum pitch {found.pitch_m:.6f} m: the head's front handle reaches r = {scenario.turn_radius_m:g} m "
-             f"with no contact on the way; at that pitch the closest approach is {found.clearance_m:.2e} m, "
+             f"{_kept(scenario)} on the way; at that pitch the closest approach is "
+             f"{_metres(found.clearance_m, scenario)}, "
              f"bench {i} ({tables.bench_name(i, benches)}) against bench {j} ({tables.bench_name(j, benches)}), "
              f"at {found.time_s:.6f} s with the head at r = {found.head_radius_m:.6f} m "
              f"(theta = {found.head_theta_rad:.6f} rad), before the end at {found.end_time_s:.6f} s")
@@ -243,7 +260,7 @@ def question4(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
             f"{k:g}: {v:.6f} m" for k, v in zip(summary["lengths_by_ratio"]["ratios"],
                                                  summary["lengths_by_ratio"]["lengths_m"])),
         f"can the arcs be adjusted to shorten it? {summary['reason']}",
-        f"feasible: every handle follows the S-curve continuously and no two benches touch; the smallest "
+        f"feasible: every handle follows the S-curve continuously and {_apart(scenario)}; the smallest "
         f"clearance is {check.min_clearance_m:.6f} m, bench {check.min_clearance_benches[0]} "
         f"({tables.bench_name(check.min_clearance_benches[0], dragon.geometry.benches)}) and bench "
         f"{check.min_clearance_benches[1]} ({tables.bench_name(check.min_clearance_benches[1], dragon.geometry.benches)})"
@@ -328,7 +345,8 @@ def question5(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
     lines = (f"largest head speed {limit.max_head_speed_mps:.6f} m/s (no handle above "
              f"{limit.speed_limit_mps:g} m/s); peak speed ratio {limit.peak_speed_ratio:.6f} at handle "
              f"{limit.peak_handle_label}, on {limit.where}, {limit.peak_time_unit_speed_s:.6f} s into the "
-             f"turn at 1 m/s ({limit.peak_time_s:.6f} s at the largest speed)")
+             f"turn at 1 m/s ({limit.peak_time_s:.6f} s at the largest speed)"
+             + (f"; the turn keeps the {scenario.margin_m:g} m margin" if scenario.margin_m else ""))
     return Answer(question=5, summary=limit.summary(), tables={}, workbook=None,
                   report=[("Question 5: speed limit", lines)], detail=limit)
 

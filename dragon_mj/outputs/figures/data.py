@@ -14,7 +14,7 @@ from dragon_mj.kinematics.coil import CoilIn
 from dragon_mj.scenario import Scenario
 from dragon_mj.proofs.clearance import CoilScan
 from dragon_mj.proofs.coil_front import coil_scan
-from dragon_mj.questions.pitch import MinPitch
+from dragon_mj.questions.pitch import MinPitch, pitch_range_m
 from dragon_mj.questions.speed import BLOCK_HANDLE_MOMENTS
 from dragon_mj.driver.sim import DragonSim
 from dragon_mj.kinematics.turn import TurnMotion
@@ -79,7 +79,7 @@ def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSwe
             pitches.append(pitch)
             smallest.append(0.0)
             contact.append(True)
-    top = scenario.min_pitch_bounds_m[1]
+    top = pitch_range_m(scenario)[1]          # question 3's own range (raised by a margin)
     for share in SWEEP_SHARES:
         pitch = found.pitch_m + share * (top - found.pitch_m)
         if not found.pitch_m < pitch <= top:
@@ -91,7 +91,7 @@ def pitch_sweep(sim: DragonSim, scenario: Scenario, found: MinPitch) -> PitchSwe
         smallest.append(min(scan.contact.distance_m, 0.0) if scan.contact is not None else scan.closest.distance_m)
         contact.append(scan.contact is not None)
     order = np.argsort(pitches)
-    lo, hi = scenario.min_pitch_bounds_m
+    lo, hi = pitch_range_m(scenario)
     final_p, final_v = [], []
     for pitch in np.linspace(max(lo, found.pitch_m - FINAL_ONLY_BELOW_M), hi, FINAL_ONLY_POINTS):
         coil = CoilIn(sim.geometry, dataclasses.replace(scenario, pitch_m=float(pitch)))

@@ -54,7 +54,8 @@ def _speed_limit(dragon: DragonSim, scenario: Scenario) -> dict:
     """Question 5's summary, once the turn-around is proven feasible (at 1 m/s, as :func:`dragon_mj.api.turn_check`
     proves it; once per turn for this thread's dragon; a refusal names its moment at the scenario's speed)."""
     scenario.validate()
-    turn = (scenario.turn_pitch_m, scenario.turn_diameter_m, scenario.radius_ratio, scenario.start_turn)
+    turn = (scenario.turn_pitch_m, scenario.turn_diameter_m, scenario.radius_ratio, scenario.start_turn,
+            scenario.margin_m)
     if turn not in _last.turns:
         try:
             check_turn(dragon, scenario.at_head_speed(1.0))
