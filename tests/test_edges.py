@@ -59,3 +59,12 @@ def test_a_model_without_equalities_is_one_line(tmp_path):
     proc = run_command("dragon_mj.run", "--model", str(model), "--questions", "1", "--no-figures", "--out", "o",
                        cwd=tmp_path)
     one_error_line(proc, "not linked")
+
+
+def test_a_two_bench_dragon_on_the_turn_is_one_line(tmp_path):
+    """Two benches have no pair that is not neighbours: no clearance to prove (an AttributeError traceback before)."""
+    assert run_command("dragon_mj.model", "--benches", "2", "--out", "two.xml", cwd=tmp_path).returncode == 0
+    proc = run_command("dragon_mj.run", "--model", "two.xml", "--questions", "4,5", "--no-figures", "--out", "o",
+                       cwd=tmp_path)
+    one_error_line(proc, "2 benches", "3 benches or more")
+    assert not (tmp_path / "o").exists()

@@ -199,6 +199,9 @@ def check_geometry(sim: DragonSim, scenario: Scenario, turn: TurnGeometry) -> No
       TurnInfeasibleError: an arc narrower than half the widest board, or the turn circle not inside
         the coil-in's start.
     """
+    if sim.geometry.benches < 3:
+        raise DragonError(f"a dragon of {sim.geometry.benches} benches has no two benches that are not neighbours, "
+                          "so no clearance to prove on the turn-around; give a model of 3 benches or more")
     half_width = float(np.max(sim.geometry.half_width_m))
     r1, r2 = turn.radii_m
     if min(r1, r2) < half_width:
