@@ -93,3 +93,20 @@ def test_render_refuses_a_fifo_named_mp4_before_any_frame(tmp_path):
                        "--out", str(fifo), cwd=tmp_path, timeout=60)
     one_error_line(proc, "not a regular file")
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode) and sorted(os.listdir(tmp_path)) == ["clip.mp4"]
+
+
+def test_previous_keeps_the_newest_sets_only(tmp_path):
+    """Each run that does not rewrite the whole set moves the earlier one to previous/: at most PREVIOUS_KEPT stay
+    (issue 27, attack 31); a folder of the user's there is left alone."""
+    from dragon_mj.outputs.files import PREVIOUS_KEPT
+
+    out = tmp_path / "res"
+    _publish(out, "summary.json", "result1.xlsx")
+    (out / "previous").mkdir()
+    (out / "previous" / "mine").mkdir()
+    for k in range(PREVIOUS_KEPT + 2):          # each run writes another file than the last: each moves it
+        _publish(out, "result2.xlsx" if k % 2 else "result4.xlsx")
+    kept = sorted(e.name for e in (out / "previous").iterdir() if e.name != "mine")
+    assert len(kept) == PREVIOUS_KEPT and (out / "previous" / "mine").is_dir()
+    assert all(any((out / "previous" / name / f).is_file() for f in ("result2.xlsx", "result4.xlsx", "result1.xlsx"))
+               for name in kept)

@@ -32,6 +32,8 @@ from dragon_mj.errors import DragonError
 
 MANIFEST = ".result-set.json"
 PREVIOUS = "previous"
+# How many earlier sets previous/ keeps (the newest; each can be tens of MB, so it does not grow without bound).
+PREVIOUS_KEPT = 3
 
 
 class ResultSetError(DragonError, OSError):
@@ -239,6 +241,19 @@ def _publish(results: ResultSet, earlier: _Earlier | None) -> None:
             os.rename(old / name, target)
         results.moved_to, results.moved = dest, stale
     shutil.rmtree(old)
+    _prune_previous(out / PREVIOUS)
+
+
+def _prune_previous(folder: Path) -> None:
+    """Keep the newest :data:`PREVIOUS_KEPT` earlier sets in ``folder`` (by the start time in their run ids);
+    folders not named as a run names them are not this program's and are left alone."""
+    if not folder.is_dir():
+        return
+    sets = sorted((entry.removeprefix("before-"), entry) for entry in os.listdir(folder)
+                  if RUN_ID.fullmatch(entry.removeprefix("before-")) and (folder / entry).is_dir()
+                  and not (folder / entry).is_symlink())
+    for _, entry in sets[:-PREVIOUS_KEPT]:
+        shutil.rmtree(folder / entry)
 
 
 def _describe(path: Path) -> dict:
