@@ -223,8 +223,10 @@ def test_infeasible_configurations_are_rows_with_reasons_and_the_heat_map(tmp_pa
 
 
 def test_sweep_questions_are_checked():
-    with pytest.raises(SweepError, match="not '4'"):
-        run_sweep({"--pitch": "0.5"}, "2,4")
+    """Question 1 is a table per configuration, not a number: a sweep refuses it, as any unknown question."""
+    for questions in ("2,1", "2,6"):
+        with pytest.raises(SweepError, match=f"not '{questions[-1]}'"):
+            run_sweep({"--pitch": "0.5"}, questions)
 
 
 def test_a_reused_dragon_answers_as_a_fresh_one():

@@ -1,4 +1,4 @@
-"""The command: ``python -m dragon_mj.sweep --out DIR [--questions 2,3,5] AXES...``.
+"""The command: ``python -m dragon_mj.sweep --out DIR [--questions 2,3,4,5] AXES...``.
 
 Bad axes or questions are one line on stderr and exit status 2, before any
 work; a configuration with no answer is a row with its reason, and the sweep
@@ -31,7 +31,7 @@ def _folder(text: str) -> Path:
 def _parser() -> OneLineParser:
     p = OneLineParser(
         prog="python -m dragon_mj.sweep", allow_abbrev=False,
-        description="Answer questions 2, 3 and 5 over the cross product of model and scenario axes, "
+        description="Answer questions 2, 3, 4 and 5 over the cross product of model and scenario axes, "
                     "on Dask; write DIR/sweep.parquet, DIR/sweep.csv and DIR/figures/.",
         epilog="An axis is a comma list (--width 0.25,0.3) or an inclusive range start:stop:step "
                "(--body-length 1.8:2.6:0.1); flags not given keep their defaults, and --tail-length, "

@@ -282,3 +282,53 @@ def _margin_refusal(event, margin_m: float, speed_mps: float, benches: int, how:
         f"the turn ({event.distance_m:.6f} m apart; the margin is {margin_m:g} m, --margin); use a "
         "larger --turn-diameter or --turn-pitch, or a smaller --margin",
         bench=i, time_s=t, reason="margin", other_bench=j)
+
+
+_TURN_FIELDS = ("turn_pitch_m", "turn_diameter_m", "radius_ratio", "start_turn", "margin_m")  # (margin_m: 0 if none)
+
+
+def turn_check(dragon: DragonSim, scenario: Scenario = Scenario()):
+    """Prove the turn-around feasible (:func:`check_turn`), at 1 m/s and told at the scenario's head speed;
+    remembered per dragon and turn, so questions 4 and 5 (of a run, or a sweep's configurations) share it.
+
+    Raises:
+      TurnInfeasibleError: naming the first bench, the moment and why.
+    """
+    key = tuple(getattr(scenario, f, 0.0) for f in _TURN_FIELDS)
+    cache = dragon.__dict__.setdefault("_turn_checks", {})
+    v = scenario.head_speed_mps
+    if key not in cache:
+        # The check is independent of the head speed; it is stored at 1 m/s and rescaled.
+        try:
+            cache[key] = check_turn(dragon, scenario.at_head_speed(1.0))
+        except TurnInfeasibleError as err:
+            cache[key] = err.with_traceback(None)
+    found = cache[key]
+    if isinstance(found, TurnInfeasibleError):
+        raise _refusal_at(dragon, scenario, key, found)
+    return dataclasses.replace(found, min_clearance_time_s=found.min_clearance_time_s / v,
+                               window_s=(found.window_s[0] / v, found.window_s[1] / v))
+
+
+def _refusal_at(dragon: DragonSim, scenario: Scenario, key: tuple, at_unit_speed: TurnInfeasibleError):
+    """The turn's refusal ``at_unit_speed`` (found at 1 m/s) told at the scenario's head speed: the check
+    again at that speed (its moment in its message), remembered too; the 1 m/s one if that check passes."""
+    if scenario.head_speed_mps == 1.0:
+        return at_unit_speed
+    refusals = dragon.__dict__.setdefault("_turn_refusals", {})
+    at_speed = (key, scenario.head_speed_mps)
+    if at_speed not in refusals:
+        try:
+            check_turn(dragon, scenario)
+            refusals[at_speed] = at_unit_speed
+        except TurnInfeasibleError as err:
+            refusals[at_speed] = err.with_traceback(None)
+    return refusals[at_speed]
+
+
+def forget_turn_checks(dragon: DragonSim) -> DragonSim:
+    """Drop the turn-around proofs (and refusals) :func:`turn_check` remembers for ``dragon`` (for timing);
+    return it."""
+    dragon.__dict__.pop("_turn_checks", None)
+    dragon.__dict__.pop("_turn_refusals", None)
+    return dragon

@@ -24,6 +24,7 @@ RENAMED = {"benches": "touching_benches"}
 # The answer of each question that a figure draws, and its label.
 HEADLINE = {2: ("termination_time_s", "termination time (s)"),
             3: ("min_pitch_m", "minimum pitch (m)"),
+            4: ("min_clearance_m", "smallest clearance on the turn (m)"),
             5: ("max_head_speed_mps", "largest head speed (m/s)")}
 
 

@@ -17,11 +17,11 @@ from dragon_mj.model.generate import DragonDesign, build_spec
 from dragon_mj.questions.pitch import find_min_pitch
 from dragon_mj.questions.speed import find_speed_limit
 from dragon_mj.questions.termination import find_termination
-from dragon_mj.questions.turnaround import TurnInfeasibleError, check_turn
+from dragon_mj.questions.turnaround import turn_check
 from dragon_mj.scenario import Scenario
 
 # Questions a sweep answers: those with one number per configuration.
-SWEEP_QUESTIONS = (2, 3, 5)
+SWEEP_QUESTIONS = (2, 3, 4, 5)
 
 # The last dragon built by each worker thread (a DragonSim holds mutable MuJoCo data: one per thread).
 _last = threading.local()
@@ -32,7 +32,7 @@ def _dragon(design: DragonDesign):
     cached = getattr(_last, "dragon", None)
     if cached is not None and cached[0] == design:
         return cached[1]
-    _last.dragon, _last.turns = None, set()
+    _last.dragon = None
     dragon = DragonSim(build_spec(design).compile())
     _last.dragon = (design, dragon)
     return dragon
@@ -50,25 +50,20 @@ def _min_pitch(dragon: DragonSim, scenario: Scenario) -> dict:
             "critical_head_radius_m": found.head_radius_m, "turn_radius_m": scenario.turn_radius_m}
 
 
+def _turnaround(dragon: DragonSim, scenario: Scenario) -> dict:
+    """Question 4's proof: feasible, the smallest clearance, its moment and pair (an infeasible turn raises,
+    its reason the row's status)."""
+    return turn_check(dragon, scenario).summary()
+
+
 def _speed_limit(dragon: DragonSim, scenario: Scenario) -> dict:
-    """Question 5's summary, once the turn-around is proven feasible (at 1 m/s, as :func:`dragon_mj.api.turn_check`
-    proves it; once per turn for this thread's dragon; a refusal names its moment at the scenario's speed)."""
-    scenario.validate()
-    turn = (scenario.turn_pitch_m, scenario.turn_diameter_m, scenario.radius_ratio, scenario.start_turn,
-            scenario.margin_m)
-    if turn not in _last.turns:
-        try:
-            check_turn(dragon, scenario.at_head_speed(1.0))
-        except TurnInfeasibleError:
-            if scenario.head_speed_mps != 1.0:
-                check_turn(dragon, scenario)
-            raise
-        _last.turns.add(turn)
+    """Question 5's summary, once the turn-around is proven feasible (the proof shared with question 4)."""
+    turn_check(dragon, scenario)
     return find_speed_limit(dragon.geometry, scenario).summary()
 
 
 # Each sweep question's summary, from the dragon and the scenario.
-SUMMARIES = {2: _termination, 3: _min_pitch, 5: _speed_limit}
+SUMMARIES = {2: _termination, 3: _min_pitch, 4: _turnaround, 5: _speed_limit}
 
 
 def one_line(err: BaseException) -> str:
