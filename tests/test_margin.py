@@ -132,6 +132,7 @@ def test_question_2_ends_when_the_clearance_first_drops_to_the_margin(dragon, an
     assert _closest_over(dragon.geometry, coil, times, 2 * MARGIN_M) >= MARGIN_M - 1e-9
 
 
+@pytest.mark.slow
 def test_a_margin_of_1_m_reaches_past_mujocos_distance_cap(dragon):
     """At 1 m the margin is MuJoCo's default cap on a pair distance: the scans raise the cap by the margin."""
     scenario = Scenario(pitch_m=1.5, margin_m=1.0)
@@ -143,6 +144,7 @@ def test_a_margin_of_1_m_reaches_past_mujocos_distance_cap(dragon):
     assert _closest_over(dragon.geometry, coil, times, 1.1) >= 1.0 - 1e-9
 
 
+@pytest.mark.slow
 def test_question_3_keeps_the_margin_to_the_turn_circle(dragon, answers):
     scenario = Scenario(margin_m=MARGIN_M)
     found = find_min_pitch(dragon, scenario)

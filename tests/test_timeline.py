@@ -51,6 +51,7 @@ def test_the_turn_takes_its_length_over_the_head_speed(geometry, unit, speed):
                                                      rel=1e-15)
 
 
+@pytest.mark.slow
 def test_the_tail_leaves_the_turn_where_a_scan_of_the_chain_sees_it(geometry, unit):
     motion = unit_speed_motion(geometry, Scenario())
     exit_u = float(motion.path.joint_u[-1])
