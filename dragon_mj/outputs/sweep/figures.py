@@ -67,6 +67,25 @@ def _fixed_text(axes: list[Axis], fixed: dict) -> str:
     return ", ".join(parts)
 
 
+# Hatches for the kinds of no-answer cells, one per reason (the legend names each).
+NO_ANSWER_HATCHES = ("xx", "//", "..", "\\\\", "++", "oo")
+
+
+def reason_kind(status: str, question: int) -> str:
+    """The short kind of a row's no-answer ``status`` for ``question``: its sentence up to the first colon or
+    semicolon, without its numbers and brackets, so cells with one reason share it (``status`` holds
+    ``question N: reason`` parts when several questions were asked)."""
+    for part in str(status).split("; question "):
+        part = part.removeprefix("question ")
+        if part.startswith(f"{question}: "):
+            status = part[len(f"{question}: "):]
+            break
+    short = status.split(":")[0].split(";")[0]
+    short = re.sub(r"\s+", " ", re.sub(r"[-+]?[0-9][0-9.]*(e[-+]?[0-9]+)?", "X", re.sub(r"\([^)]*\)", "", short)))
+    short = short.strip()
+    return short if len(short) <= 70 else short[:67] + "..."
+
+
 def heat_map(frame: pd.DataFrame, y_axis: Axis, x_axis: Axis, question: int, fixed_text: str = "") -> plt.Figure:
     """A heat map of question ``question``'s answer over two axes; cells with no answer hatched grey."""
     column, label = HEADLINE[question]
@@ -74,6 +93,7 @@ def heat_map(frame: pd.DataFrame, y_axis: Axis, x_axis: Axis, question: int, fix
     ny, nx = len(y_axis.values), len(x_axis.values)
     grid = np.full((ny, nx), np.nan)
     failed = np.zeros((ny, nx), dtype=bool)
+    kinds: dict[tuple[int, int], str] = {}
     yi = {v: k for k, v in enumerate(y_axis.values)}
     xi = {v: k for k, v in enumerate(x_axis.values)}
     for _, row in frame.iterrows():
@@ -81,6 +101,8 @@ def heat_map(frame: pd.DataFrame, y_axis: Axis, x_axis: Axis, question: int, fix
         value = _number(row[column])
         grid[i, j] = value
         failed[i, j] = not np.isfinite(value)
+        if failed[i, j]:
+            kinds[(i, j)] = reason_kind(row.get("status", ""), question)
     fig, ax = plt.subplots(figsize=FIGURE_INCHES, dpi=FIGURE_DPI, layout="constrained")
     image = ax.imshow(np.ma.masked_invalid(grid), origin="lower", aspect="auto", cmap="viridis",
                       interpolation="nearest")
@@ -91,12 +113,13 @@ def heat_map(frame: pd.DataFrame, y_axis: Axis, x_axis: Axis, question: int, fix
         for i, j in zip(*np.nonzero(np.isfinite(grid))):
             ax.text(j, i, f"{grid[i, j]:.4g}", ha="center", va="center", fontsize=7,
                     color="black" if grid[i, j] > middle else "white")
-    for i, j in zip(*np.nonzero(failed)):
+    hatch = {kind: NO_ANSWER_HATCHES[k % len(NO_ANSWER_HATCHES)] for k, kind in enumerate(sorted(set(kinds.values())))}
+    for (i, j), kind in kinds.items():
         ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, facecolor=NO_ANSWER_COLOR, edgecolor="0.5",
-                               hatch="xx", linewidth=0.5, gid="no_answer"))
-    if failed.any():
-        handles.append(Rectangle((0, 0), 1, 1, facecolor=NO_ANSWER_COLOR, edgecolor="0.5", hatch="xx",
-                                 label="no answer (see status)"))
+                               hatch=hatch[kind], linewidth=0.5, gid="no_answer"))
+    for kind, pattern in hatch.items():
+        handles.append(Rectangle((0, 0), 1, 1, facecolor=NO_ANSWER_COLOR, edgecolor="0.5", hatch=pattern,
+                                 label=f"no answer: {kind}"))
     dx, dy = _position(x_axis.values, defaults[x_axis.column]), _position(y_axis.values, defaults[y_axis.column])
     title = f"Question {question}: {label}"
     if dx is not None and dy is not None:
