@@ -100,6 +100,10 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+# How far the smallest-clearance readout looks (m); farther is shown as "> 0.100 m".
+READOUT_REACH_M = 0.1
+
+
 class Stage:
     """The staged dragon in the viewer: its motion, colour scale, first contact, and posing at a time."""
 
@@ -147,6 +151,7 @@ class Stage:
         contact = self.termination.benches if shows_contact(time_s, self.termination) else None
         self.model.geom_rgba[self.look_ids] = bench_colors(bench_speed_ratios(state.speed_mps)[:, 0], self.scale,
                                                            contact)
+        self.sim.set_detection_distance(READOUT_REACH_M)   # every pair within it listed, its distance exact
         self.sim.collide()
         clearance = self.sim.clearance()
         return {"head_speed_mps": float(state.speed_mps[0, 0]), "clearance": clearance, "contact": contact}
