@@ -157,6 +157,9 @@ class CollisionOracle:
         self._bodies = self._probes + 1
         self._fronts: int | None = None
         self._contype = self.model.geom_contype[self._probes].copy()
+        # The probes as the dragon's boards are: each lists its pairs within the boards' margin plus gap, so
+        # detection_m holds before any set_detection_distance (the probes had kept gaps of their own).
+        self.set_board_gaps(self.reach_m - self.margin_m)
 
     # -- detection distance ----------------------------------------------------------
 
