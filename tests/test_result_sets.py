@@ -110,3 +110,18 @@ def test_previous_keeps_the_newest_sets_only(tmp_path):
     assert len(kept) == PREVIOUS_KEPT and (out / "previous" / "mine").is_dir()
     assert all(any((out / "previous" / name / f).is_file() for f in ("result2.xlsx", "result4.xlsx", "result1.xlsx"))
                for name in kept)
+
+
+def test_files_added_while_a_run_writes_are_kept(tmp_path):
+    """A user's notes.txt and figures/mine.txt, put into the folder during a run, survive its publishing (issue
+    27, attack 4); the next run then refuses the folder, naming them."""
+    out = tmp_path / "res"
+    _publish(out, "summary.json", "figures/q1.png")
+    with publish_set(out) as results:
+        results.write_text("summary.json", "new\n")
+        (out / "notes.txt").write_text("mine\n")
+        (out / "figures" / "mine.txt").write_text("mine too\n")
+    assert (out / "notes.txt").read_text() == "mine\n" and (out / "figures" / "mine.txt").read_text() == "mine too\n"
+    assert (out / "summary.json").read_text() == "new\n"
+    with pytest.raises(ResultSetError, match="notes.txt"):
+        _publish(out, "summary.json")

@@ -240,8 +240,27 @@ def _publish(results: ResultSet, earlier: _Earlier | None) -> None:
             target.parent.mkdir(parents=True, exist_ok=True)
             os.rename(old / name, target)
         results.moved_to, results.moved = dest, stale
+    _keep_added(old, out, earlier, results)
     shutil.rmtree(old)
     _prune_previous(out / PREVIOUS)
+
+
+def _keep_added(old: Path, out: Path, earlier: _Earlier | None, results: ResultSet) -> None:
+    """Files put into the output folder while the run wrote (not the earlier set's, not this run's) go back
+    into the published folder: a run owns only the files it made (a later run then refuses the folder, naming
+    them). One whose name the new set took goes to ``previous/added-<run id>/``."""
+    owned = set(earlier.files if earlier else ()) | {MANIFEST}
+    for root, dirs, files in os.walk(old):
+        rel = Path(root).relative_to(old)
+        if rel == Path("."):
+            dirs[:] = [d for d in dirs if d != PREVIOUS]
+        for name in files:
+            path = str(PurePosixPath(*rel.parts, name))
+            if path in owned or not (old / path).exists():
+                continue
+            target = out / path if path not in results.files else out / PREVIOUS / f"added-{results.run_id}" / path
+            target.parent.mkdir(parents=True, exist_ok=True)
+            os.rename(old / path, target)
 
 
 def _prune_previous(folder: Path) -> None:
