@@ -218,7 +218,8 @@ def test_infeasible_configurations_are_rows_with_reasons_and_the_heat_map(tmp_pa
     assert fig.axes[1].get_ylabel() == "termination time (s)"  # the colour bar
     no_answer = sorted((p.get_x() + 0.5, p.get_y() + 0.5) for p in ax.patches if p.get_gid() == "no_answer")
     assert no_answer == [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)]
-    kinds = [t.get_text() for t in ax.get_legend().get_texts() if t.get_text().startswith("no answer: ")]
+    kinds = [" ".join(t.get_text().split()) for t in ax.get_legend().get_texts()
+             if t.get_text().startswith("no answer: ")]          # (wrapped over lines)
     assert len(kinds) == 2, kinds                   # one entry per reason, each with its own hatch
     assert any("no two benches touch" in k for k in kinds) and any("too short for two holes" in k for k in kinds), kinds
     (default,) = [p for p in ax.patches if p.get_gid() == "default"]

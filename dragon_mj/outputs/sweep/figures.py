@@ -13,6 +13,7 @@ from __future__ import annotations
 import itertools
 import math
 import re
+import textwrap
 from pathlib import Path
 
 import matplotlib
@@ -67,6 +68,8 @@ def _fixed_text(axes: list[Axis], fixed: dict) -> str:
     return ", ".join(parts)
 
 
+# Characters per line of a legend entry (a long reason would squeeze the map).
+LEGEND_WRAP = 45
 # Hatches for the kinds of no-answer cells, one per reason (the legend names each).
 NO_ANSWER_HATCHES = ("xx", "//", "..", "\\\\", "++", "oo")
 
@@ -81,7 +84,7 @@ def reason_kind(status: str, question: int) -> str:
             status = part[len(f"{question}: "):]
             break
     short = status.split(":")[0].split(";")[0]
-    short = re.sub(r"\s+", " ", re.sub(r"[-+]?[0-9][0-9.]*(e[-+]?[0-9]+)?", "X", re.sub(r"\([^)]*\)", "", short)))
+    short = re.sub(r"\s+", " ", re.sub(r"[-+]?[0-9][0-9.]*(e[-+]?[0-9]+)?", "…", re.sub(r"\([^)]*\)", "", short)))
     short = short.strip()
     return short if len(short) <= 70 else short[:67] + "..."
 
@@ -119,7 +122,7 @@ def heat_map(frame: pd.DataFrame, y_axis: Axis, x_axis: Axis, question: int, fix
                                hatch=hatch[kind], linewidth=0.5, gid="no_answer"))
     for kind, pattern in hatch.items():
         handles.append(Rectangle((0, 0), 1, 1, facecolor=NO_ANSWER_COLOR, edgecolor="0.5", hatch=pattern,
-                                 label=f"no answer: {kind}"))
+                                 label=textwrap.fill(f"no answer: {kind}", LEGEND_WRAP)))
     dx, dy = _position(x_axis.values, defaults[x_axis.column]), _position(y_axis.values, defaults[y_axis.column])
     title = f"Question {question}: {label}"
     if dx is not None and dy is not None:
@@ -139,7 +142,8 @@ def heat_map(frame: pd.DataFrame, y_axis: Axis, x_axis: Axis, question: int, fix
     ax.set_ylabel(y_axis.parameter.label)
     ax.set_title(title + (f"\n{fixed_text}" if fixed_text else ""), fontsize=10)
     if handles:
-        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(0, -0.12), ncol=2, fontsize=8, frameon=False)
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(0, -0.12), ncol=1 if kinds else 2, fontsize=8,
+                  frameon=False)
     return fig
 
 
