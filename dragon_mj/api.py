@@ -234,8 +234,7 @@ def question3(dragon: DragonSim, scenario: Scenario = Scenario()) -> Answer:
              f"bench {i} ({tables.bench_name(i, benches)}) against bench {j} ({tables.bench_name(j, benches)}), "
              f"at {found.time_s:.6f} s with the head at r = {found.head_radius_m:.6f} m "
              f"(theta = {found.head_theta_rad:.6f} rad), before the end at {found.end_time_s:.6f} s")
-    summary = {**found.summary(), "critical_time_s": found.time_s, "critical_benches": list(found.benches),
-               "critical_head_radius_m": found.head_radius_m, "turn_radius_m": scenario.turn_radius_m}
+    summary = found.question_summary(scenario.turn_radius_m)
     return Answer(question=3, summary=summary, tables={}, workbook=None,
                   report=[("Question 3: minimum pitch", lines)], detail=found)
 

@@ -76,6 +76,12 @@ class MinPitch:
             out["margin_m"] = self.margin_m
         return out
 
+    def question_summary(self, turn_radius_m: float) -> dict:
+        """Question 3's entry of ``summary.json`` (and of a sweep's row): :meth:`summary`, the critical moment
+        (s), pair and head radius (m), and the turn circle's radius (m) it was asked for."""
+        return {**self.summary(), "critical_time_s": self.time_s, "critical_benches": list(self.benches),
+                "critical_head_radius_m": self.head_radius_m, "turn_radius_m": turn_radius_m}
+
 
 @dataclasses.dataclass(frozen=True)
 class _Approach:

@@ -46,8 +46,7 @@ def _termination(dragon: DragonSim, scenario: Scenario) -> dict:
 def _min_pitch(dragon: DragonSim, scenario: Scenario) -> dict:
     """Question 3's summary (as :func:`dragon_mj.api.question3` has it)."""
     found = find_min_pitch(dragon, scenario)
-    return {**found.summary(), "critical_time_s": found.time_s, "critical_benches": list(found.benches),
-            "critical_head_radius_m": found.head_radius_m, "turn_radius_m": scenario.turn_radius_m}
+    return found.question_summary(scenario.turn_radius_m)
 
 
 def _turnaround(dragon: DragonSim, scenario: Scenario) -> dict:
